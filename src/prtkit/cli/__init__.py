@@ -1,0 +1,1 @@
+"""The `prtkit` command line (docs/cli.md)."""
