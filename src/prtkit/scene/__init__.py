@@ -1,0 +1,1 @@
+"""Scenes: meshes with transforms, albedo and roles, and ray casting through Embree."""
