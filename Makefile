@@ -27,3 +27,9 @@ bench: setup
 
 clean:
 	rm -rf $(VENV) prtkit-demo
+
+# The web viewer: TypeScript in viewer/, built into src/prtkit/viewer/static/ (committed, so users need no
+# Node.js). Run after changing viewer/src; tests/viewer checks the committed bundle in headless Chromium.
+.PHONY: viewer
+viewer:
+	cd viewer && npm ci --no-audit --no-fund && npm run build

@@ -1,3 +1,80 @@
-"""CLI commands of this area (placeholder until the area lands)."""
+"""`prtkit bake`: transfer vectors for a scene file, a mesh, or the built-in demo (docs/baking.md)."""
 
-COMMANDS: list = []
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import click
+
+from ..errors import PrtkitError
+
+__all__ = ["COMMANDS", "bake_command"]
+
+
+def _texels(value: str | None):
+    if value is None:
+        return None
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", value)
+    if not m:
+        raise click.BadParameter(f"expected WxH (e.g. 512x512), got {value!r}", param_hint="--texels")
+    return int(m.group(1)), int(m.group(2))
+
+
+@click.command("bake")
+@click.argument("scene", metavar="SCENE")
+@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="The .prt file to write.")
+@click.option("--order", "-n", type=int, default=6, show_default=True, help="SH order (bands), 1..16.")
+@click.option("--rays", "-r", type=int, default=1024, show_default=True, help="Directions per sample.")
+@click.option("--mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")), default="interreflected",
+              show_default=True, help="Transport to simulate.")
+@click.option("--bounces", "-b", type=int, default=2, show_default=True,
+              help="Interreflection bounces after the direct light.")
+@click.option("--tolerance", type=float, default=None,
+              help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
+@click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
+@click.option("--bounce-rays", type=int, default=None, help="Rays per sample for the bounces [default: rays/4].")
+@click.option("--bounce-order", type=int, default=None, help="SH order of the bounces [default: order].")
+@click.option("--albedo-apart", is_flag=True, help="Keep the albedo out of the transfer (better for compression).")
+@click.option("--direct", type=click.Choice(("shadowed", "unshadowed")), default="shadowed", show_default=True,
+              help="Direct light that the bounces start from (interreflected mode).")
+@click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
+@click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
+def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
+                 albedo_apart, direct, tmin, tmax, quiet):
+    """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
+    .glb), or `demo` (the built-in bunny on a ground plane)."""
+    from ..bake import bake
+    from ..io.prtfile import save_prt
+    from ..scene import demo_scene, load_scene
+
+    if output.suffix.lower() != ".prt":
+        raise PrtkitError(f"{output}: the output file must end in .prt")
+    tex = _texels(texels)
+    sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
+    if not quiet:
+        for obj in sc.objects:
+            for note in obj.repairs:
+                click.echo(f"{obj.name}: {note}", err=True)
+    data = bake(sc, order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
+                seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
+                tmin=tmin, tmax=tmax, direct=direct, progress=not quiet)
+    path = save_prt(output, data)
+    if not quiet:
+        m = data.metadata
+        size = path.stat().st_size
+        rate = m["rays_per_s"] or 0.0
+        extra = ""
+        if data.sample_kind == "texels":
+            extra = f" ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
+        click.echo(f"baked {data.n_samples} {data.sample_kind}{extra}, order {data.order}, {m['mode']}, "
+                   f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
+        click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
+                   f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
+        click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+COMMANDS = [bake_command]

@@ -1,3 +1,225 @@
-"""CLI commands of this area (placeholder until the area lands)."""
+"""`prtkit render` (relight a bake into an image or a lighting turntable) and `prtkit info` (docs/rendering.md)."""
 
-COMMANDS: list = []
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import click
+import numpy as np
+
+from ..errors import PrtkitError
+
+__all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
+
+
+def parse_numbers(text: str | None, counts: tuple[int, ...], option: str):
+    """Comma-separated floats of one of the allowed counts, or None; raise click.BadParameter otherwise."""
+    if text is None:
+        return None
+    try:
+        vals = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise click.BadParameter(f"expected comma-separated numbers, got {text!r}", param_hint=option) from None
+    if len(vals) not in counts or not all(np.isfinite(vals)):
+        raise click.BadParameter(f"expected {' or '.join(map(str, counts))} finite numbers, got {text!r}",
+                                 param_hint=option)
+    return vals
+
+
+def make_camera(data, camera: str | None, look_at: str | None, fov: float, width: int, height: int):
+    """The orbit camera (`az,el[,dist]`, auto-framed on the mesh bounds) or a look-at camera."""
+    from ..render.camera import look_at as make_look_at, orbit
+
+    if camera is not None and look_at is not None:
+        raise click.BadParameter("give --camera or --look-at, not both", param_hint="--camera")
+    if look_at is not None:
+        v = parse_numbers(look_at, (6,), "--look-at")
+        return make_look_at(v[:3], v[3:], fov=fov, width=width, height=height)
+    v = parse_numbers(camera, (2, 3), "--camera") or [30.0, 20.0]
+    verts = np.asarray(data.mesh_vertices if data.mesh_vertices is not None else data.positions)
+    bounds = np.stack([verts.min(axis=0), verts.max(axis=0)])
+    return orbit(v[0], v[1], distance=v[2] if len(v) == 3 else None, bounds=bounds, fov=fov, width=width,
+                 height=height)
+
+
+def _rotation(text: str | None):
+    v = parse_numbers(text, (3, 9), "--rotate")
+    if v is None:
+        return None
+    return np.array(v).reshape(3, 3) if len(v) == 9 else tuple(v)
+
+
+def _bounce(text: str):
+    if text.lower() in ("all", "total"):
+        return None
+    try:
+        k = int(text)
+    except ValueError:
+        raise click.BadParameter(f"expected an integer >= 0 or 'all', got {text!r}", param_hint="--bounce") from None
+    if k < 0:
+        raise click.BadParameter(f"expected an integer >= 0 or 'all', got {text!r}", param_hint="--bounce")
+    return k
+
+
+def _exposure(text: str):
+    if text.lower() == "auto":
+        return None
+    try:
+        x = float(text)
+    except ValueError:
+        raise click.BadParameter(f"expected a number of stops or 'auto', got {text!r}",
+                                 param_hint="--exposure") from None
+    if not np.isfinite(x):
+        raise click.BadParameter(f"expected a finite number of stops, got {text!r}", param_hint="--exposure")
+    return x
+
+
+@click.command("render")
+@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--light", "-l", "light_spec", required=True,
+              help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
+                   "join terms with '+'.")
+@click.option("--rotate", default=None, help="Turn the lighting: yaw,pitch,roll degrees or 9 numbers (row-major).")
+@click.option("--intensity", default=1.0, show_default=True, type=float, help="Linear light scale.")
+@click.option("--camera", default=None, help="Orbit camera az,el[,dist] in degrees (default 30,20, auto-framed).")
+@click.option("--look-at", default=None, help="Camera ex,ey,ez,tx,ty,tz.")
+@click.option("--fov", default=35.0, show_default=True, type=float, help="Vertical field of view, degrees.")
+@click.option("--width", default=512, show_default=True, type=click.IntRange(1, 16384))
+@click.option("--height", default=512, show_default=True, type=click.IntRange(1, 16384))
+@click.option("--spp", default=4, show_default=True, type=click.IntRange(1, 1024), help="Rays per pixel.")
+@click.option("--exposure", default="auto", show_default=True, help="Stops, or 'auto' (97th percentile of the "
+              "object to 0.6).")
+@click.option("--tonemap", "curve", default="filmic", show_default=True,
+              type=click.Choice(["srgb", "filmic", "linear"]))
+@click.option("--bounce", default="all", show_default=True, help="Bounce k only (0 = direct), or all.")
+@click.option("--background", default="probe", show_default=True, type=click.Choice(["probe", "black"]),
+              help="What missed rays show: the lighting (probe, or SH of a coefficient file) or black.")
+@click.option("--turntable", default=0, type=click.IntRange(0, 3600),
+              help="Frames of a lighting turntable (light yaw 0..360); output .gif or .webp.")
+@click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
+@click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
+def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
+               bounce, background, turntable, fps, output):
+    """Relight a .prt or .prtc bake and render it from a camera."""
+    from ..render.background import rotated, scaled
+    from ..render.lights import parse_light
+    from ..render.output import IMAGE_SUFFIXES, save_render
+    from ..render.relight import rotation_matrix
+    from ..render.renderer import View
+    from ..render.source import load_transfer, radiance_of
+    from ..render.tonemap import auto_exposure
+    from ..render.turntable import ANIMATION_SUFFIXES, save_animation, turntable_frames
+
+    suffix = output.suffix.lower()
+    if turntable and suffix not in ANIMATION_SUFFIXES:
+        raise click.BadParameter("a turntable is written as .gif or .webp", param_hint="--output")
+    if not turntable and suffix not in IMAGE_SUFFIXES:
+        raise click.BadParameter("an image is written as .png or .exr (use --turntable N for .gif/.webp)",
+                                 param_hint="--output")
+    if not np.isfinite(intensity):
+        raise click.BadParameter("must be a finite number", param_hint="--intensity")
+    rot = _rotation(rotate)
+    k = _bounce(bounce)
+    stops = _exposure(exposure)
+    t0 = time.perf_counter()
+    data = load_transfer(transfer)
+    light = parse_light(light_spec, data.order)
+    cam = make_camera(data, camera, look_at, fov, width, height)
+    R = rotation_matrix(rot)
+    env = None if background == "black" else light.environment
+    rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+    view = View(data, cam, spp=spp, show_progress=True)
+    if turntable:
+        if stops is None:  # the brightest of 8 frames sets the exposure, so no frame burns out
+            probes = [radiance_of(data, light.coeffs, rotation=rotation_matrix((a, 0, 0)) @ (np.eye(3) if R is None
+                                  else R), intensity=intensity, bounce=k) for a in np.linspace(0, 360, 8, False)]
+            stops = min(auto_exposure(view.shade(r), view.alpha) for r in probes)
+        frames = turntable_frames(data, view, light.coeffs, turntable, environment=env, rotation=R,
+                                  intensity=intensity, bounce=k, exposure=stops, curve=curve, show_progress=True)
+        save_animation(output, frames, fps)
+        what = f"{turntable} frames"
+    else:
+        img = view.shade(rad, scaled(rotated(env, R), intensity))
+        if stops is None:
+            stops = auto_exposure(img, view.alpha) if view.alpha.any() else auto_exposure(img)
+        save_render(output, img, exposure=stops, curve=curve)
+        what = f"{width}x{height}"
+    click.echo(f"wrote {output} ({what}, exposure {stops:+.2f} stops, {curve}, "
+               f"{time.perf_counter() - t0:.1f} s)")
+
+
+def energy_by_bounce(data) -> list[tuple[str, float]]:
+    """Mean exit radiance (RGB averaged) under a uniform white sky of radiance 1, per bounce and in total.
+
+    A unit constant sky has the single coefficient c00 = sqrt(4 pi); for an unshadowed white Lambertian
+    surface the answer is 1, so the numbers read as "fraction of a white sky's light sent back".
+    """
+    from ..io.prtfile import PRTData
+    from ..render.source import radiance_of
+
+    sky = np.zeros((data.order ** 2, 3))
+    sky[0] = np.sqrt(4.0 * np.pi)
+    rows = []
+    if isinstance(data, PRTData) and data.bounces is not None:
+        for b in range(data.bounces.shape[0]):
+            rows.append((f"bounce {b}", float(radiance_of(data, sky, bounce=b).mean())))
+    rows.append(("total", float(radiance_of(data, sky).mean())))
+    return rows
+
+
+def _mib(nbytes: int) -> str:
+    return f"{nbytes / 2 ** 20:.2f} MiB"
+
+
+@click.command("info")
+@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+def info_cmd(transfer):
+    """Describe a .prt or .prtc file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
+    import json
+
+    from ..io.prtfile import PRTData
+    from ..render.source import load_transfer
+
+    data = load_transfer(transfer)
+    is_prt = isinstance(data, PRTData)
+    out = [f"file          {transfer} ({_mib(transfer.stat().st_size)})",
+           f"format        {'.prt (transfer)' if is_prt else '.prtc (CPCA-compressed transfer)'}",
+           f"order         {data.order} ({data.order ** 2} coefficients)",
+           f"samples       {data.n_samples} {data.sample_kind}",
+           f"channels      {data.n_channels} ({'RGB' if data.n_channels == 3 else 'mono'})",
+           f"albedo        {'applied in transfer' if data.albedo_applied else 'kept apart'}"]
+    if data.mesh_faces is not None:
+        out.append(f"mesh          {len(data.mesh_vertices)} vertices, {len(data.mesh_faces)} triangles"
+                   + (", UVs" if data.mesh_uvs is not None else ""))
+    if data.texel_resolution is not None:
+        out.append(f"texels        {data.texel_resolution[0]}x{data.texel_resolution[1]} layout")
+    if is_prt:
+        nb = 0 if data.bounces is None else data.bounces.shape[0]
+        out.append(f"bounces       {nb} stored" + ("" if nb else " (total only)"))
+        arrays = {"transfer": data.transfer, "bounces": data.bounces}
+    else:
+        out.append(f"clusters      {data.n_clusters}, up to {data.max_vectors} vectors, {data.weight_kind} weights")
+        out.append(f"payload       {_mib(data.payload_bytes())}")
+        arrays = {"means": data.means, "basis": data.basis, "weights": data.weights}
+    for name, a in arrays.items():
+        if a is not None:
+            out.append(f"  {name:<11} {tuple(a.shape)} {a.dtype}, {_mib(a.nbytes)}")
+    out.append("energy        mean exit radiance under a uniform white sky of radiance 1:")
+    total = None
+    rows = energy_by_bounce(data)
+    total = rows[-1][1]
+    for name, e in rows:
+        share = f" ({100 * e / total:.1f}% of total)" if total and name != "total" else ""
+        out.append(f"  {name:<11} {e:.4f}{share}")
+    meta = dict(data.metadata)
+    if meta:
+        out.append("metadata")
+        for key, val in meta.items():
+            text = val if isinstance(val, str) else json.dumps(val)
+            out.append(f"  {key:<11} {text if len(text) <= 100 else text[:97] + '...'}")
+    click.echo("\n".join(out))
+
+
+COMMANDS = [render_cmd, info_cmd]

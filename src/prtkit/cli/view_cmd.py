@@ -1,3 +1,160 @@
-"""CLI commands of this area (placeholder until the area lands)."""
+"""`prtkit view` (the interactive web viewer) and `prtkit export` (static web bundle, glTF, engine lighting).
 
-COMMANDS: list = []
+docs/viewer.md and docs/exports.md.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+import click
+import numpy as np
+
+from ..errors import PrtkitError
+
+__all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
+
+
+def _load(path: Path):
+    from ..viewer import load_bake
+
+    return load_bake(path)
+
+
+def _probes(order: int, extra: tuple[Path, ...]):
+    from ..viewer import viewer_probes
+
+    return viewer_probes(order, extra=extra)
+
+
+def resolve_lighting(spec: str, order: int) -> tuple[str, np.ndarray]:
+    """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file."""
+    from ..viewer.probes import analytic_sky, probe_from_file
+
+    if spec == "sky":
+        return "sky", np.asarray(analytic_sky(order)["sh"])
+    p = Path(spec)
+    if p.exists():
+        return p.stem, np.asarray(probe_from_file(p, order)["sh"])
+    from ..lighting import BUNDLED_PROBES, bundled_probe
+
+    if spec in BUNDLED_PROBES:
+        return spec, np.asarray(probe_from_file(bundled_probe(spec), order)["sh"])
+    raise PrtkitError(f"--lighting {spec!r}: not a file, nor a bundled probe ({', '.join(BUNDLED_PROBES)}) "
+                      "nor 'sky'")
+
+
+@click.command("view")
+@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--port", type=int, default=None, help="Port on 127.0.0.1 (default: a free one).")
+@click.option("--probe", "probes", multiple=True, type=click.Path(dir_okay=False, exists=True, path_type=Path),
+              help="Extra light probe image(s) to offer (any layout prtkit reads).")
+@click.option("--clusters", default=64, show_default=True, help="CPCA clusters for a .prt.")
+@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster for a .prt.")
+@click.option("--open/--no-open", "open_browser", default=False, help="Open the page in a browser.")
+@click.option("--verbose", is_flag=True, help="Log every request.")
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose):
+    """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
+
+    In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
+    """
+    from ..viewer import build_payload, make_server
+    from ..viewer.server import PROBE_API
+
+    data = _load(file)
+    click.echo(f"prtkit view: preparing {file.name} ...", err=True)
+    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes), clusters=clusters,
+                            vectors=vectors, server_api=PROBE_API)
+    srv = make_server(payload, port=port, quiet=not verbose)
+    url = f"http://127.0.0.1:{srv.server_address[1]}/"
+    click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "
+               "Ctrl-C to stop)")
+    sys.stdout.flush()
+    if open_browser:
+        import webbrowser
+
+        webbrowser.open(url)
+    try:
+        srv.serve_forever(poll_interval=0.2)
+    except KeyboardInterrupt:
+        click.echo("prtkit view: stopped", err=True)
+    finally:
+        srv.server_close()
+
+
+@click.command("export")
+@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--web", "web_dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Write the viewer as a static site (index.html + assets + data) into this folder.")
+@click.option("--gltf", "gltf_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Write a .glb: the mesh with the compressed transfer as vertex attributes.")
+@click.option("--lighting", default=None,
+              help="Probe for the lighting files: uffizi, grace, sky, or an image file (default uffizi).")
+@click.option("--threejs-probe", type=click.Path(dir_okay=False, path_type=Path),
+              help="three.js LightProbe JSON (ObjectLoader) of the lighting.")
+@click.option("--gltf-ibl", type=click.Path(dir_okay=False, path_type=Path),
+              help="EXT_lights_image_based block (irradianceCoefficients) of the lighting, JSON.")
+@click.option("--unity-sh", type=click.Path(dir_okay=False, path_type=Path),
+              help="Unity SphericalHarmonicsL2 numbers of the lighting, JSON.")
+@click.option("--filament-sh", type=click.Path(dir_okay=False, path_type=Path),
+              help="Filament IndirectLight irradiance (cmgen sh.txt lines).")
+@click.option("--shaders", "shader_dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Copy the GLSL and HLSL decoding shaders into this folder.")
+@click.option("--clusters", default=64, show_default=True, help="CPCA clusters when FILE is a .prt.")
+@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster when FILE is a .prt.")
+@click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
+              help="Weight storage in the .glb when FILE is a .prt.")
+def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
+               shader_dir, clusters, vectors, weights):
+    """Export FILE (.prt or .prtc) for the web and for engines."""
+    lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
+    if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
+        raise click.UsageError("nothing to export: give --web, --gltf, --threejs-probe, --gltf-ibl, --unity-sh, "
+                               "--filament-sh or --shaders")
+    data = _load(file)
+    from ..io.prtcfile import PRTCData
+
+    light_name, light = resolve_lighting(lighting or "uffizi", data.order) \
+        if (lighting or gltf_path or any(lighting_outs.values())) else (None, None)
+    if web_dir:
+        from ..viewer import build_payload, write_web_bundle
+
+        payload = build_payload(data, name=file.name, probes=_probes(data.order, ()), clusters=clusters,
+                                vectors=vectors)
+        index = write_web_bundle(payload, web_dir)
+        click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
+                   f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")
+    if gltf_path:
+        from ..export import write_glb
+
+        prtc = data
+        if not isinstance(data, PRTCData):
+            from ..compress import compress
+
+            K = max(1, min(clusters, data.n_samples))
+            prtc = compress(data, clusters=K, vectors=min(vectors, data.n_channels * data.order ** 2),
+                            weights=weights)
+        extras = {"prtkit": {"source": file.name, "lighting": {"name": light_name,
+                                                               "sh": np.asarray(light).tolist()}}}
+        write_glb(gltf_path, prtc, name=file.stem, extras=extras)
+        click.echo(f"prtkit export: {gltf_path} ({gltf_path.stat().st_size / 2**20:.2f} MiB)")
+    if any(lighting_outs.values()):
+        from ..export import WRITERS
+
+        for kind, out in lighting_outs.items():
+            if out:
+                WRITERS[kind](out, light, light_name)
+                click.echo(f"prtkit export: {kind} lighting ({light_name}) -> {out}")
+    if shader_dir:
+        from ..export import SHADER_DIR
+
+        shader_dir.mkdir(parents=True, exist_ok=True)
+        for f in sorted(SHADER_DIR.iterdir()):
+            if f.is_file():
+                shutil.copyfile(f, shader_dir / f.name)
+        click.echo(f"prtkit export: shaders -> {shader_dir}")
+
+
+COMMANDS = [view_cmd, export_cmd]

@@ -25,7 +25,10 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["MAX_ORDER", "n_coeffs", "sh_index", "band_of", "check_order", "normalize_directions", "eval_sh"]
+__all__ = [
+    "MAX_ORDER", "n_coeffs", "sh_index", "band_of", "check_order", "normalize_directions", "eval_sh",
+    "eval_sh_grad",
+]
 
 #: Highest order (number of bands) the library accepts.
 MAX_ORDER = 64
@@ -84,21 +87,40 @@ def _legendre_coefficients(order: int) -> tuple[np.ndarray, np.ndarray]:
     return a, b
 
 
+def _prepare_directions(directions, name: str = "directions") -> np.ndarray:
+    """(..., 3) float32/float64 C-contiguous array of `directions`; other dtypes become float64."""
+    d = np.asarray(directions)
+    if d.dtype not in (np.float32, np.float64):
+        if not (np.issubdtype(d.dtype, np.number) or d.dtype == np.bool_):
+            raise PrtkitError(f"{name} must be numeric, got dtype {d.dtype}")
+        d = d.astype(np.float64)
+    if d.ndim == 0 or d.shape[-1] != 3:
+        raise PrtkitError(f"{name} must have shape (..., 3), got {d.shape}")
+    return np.ascontiguousarray(d)
+
+
+def _raise_bad_directions(d: np.ndarray, name: str) -> None:
+    if not np.all(np.isfinite(d)):
+        raise PrtkitError(f"{name} contain NaN or infinite values")
+    raise PrtkitError(f"{name} contain a zero-length vector")
+
+
 def eval_sh(directions, order: int, out: np.ndarray | None = None) -> np.ndarray:
-    """Evaluate the real SH basis at directions.
+    """Evaluate the real SH basis Y_i(d / |d|) at directions (docs/conventions.md, sec. 2).
 
     Parameters
     ----------
     directions : (..., 3) float32 or float64
-        Directions; non-unit vectors are normalised.
+        Directions; non-unit vectors are normalised (inside the kernel, no copy). Zero-length or non-finite
+        vectors raise PrtkitError. Other numeric dtypes are converted to float64.
     order : int
         Number of bands, 1..MAX_ORDER.
     out : (..., order**2) array, optional
-        Output buffer of the directions' dtype.
+        C-contiguous output buffer of the directions' dtype (reuse it to skip the allocation).
 
     Returns
     -------
-    (..., order**2) ndarray of the directions' float dtype.
+    (..., order**2) ndarray of the directions' float dtype (float32 values are computed in float64).
 
     Examples
     --------
@@ -106,17 +128,57 @@ def eval_sh(directions, order: int, out: np.ndarray | None = None) -> np.ndarray
     array([ 0.2820948, -0.       ,  0.4886025, -0.       ])
     """
     order = check_order(order)
-    d = normalize_directions(directions)
-    from ._kernels import eval_sh_into  # fast path (numba); falls back transparently
+    d = _prepare_directions(directions)
+    from ._kernels import eval_sh_into
 
     lead = d.shape[:-1]
-    flat = d.reshape(-1, 3)
+    shape = lead + (order * order,)
     if out is None:
-        out = np.empty(lead + (order * order,), dtype=d.dtype)
-    elif out.shape != lead + (order * order,) or out.dtype != d.dtype:
-        raise PrtkitError(f"out must have shape {lead + (order * order,)} and dtype {d.dtype}")
-    eval_sh_into(flat, order, out.reshape(-1, order * order))
+        out = np.empty(shape, dtype=d.dtype)
+    elif (not isinstance(out, np.ndarray) or out.shape != shape or out.dtype != d.dtype
+          or not out.flags.c_contiguous):
+        raise PrtkitError(f"out must be a C-contiguous array of shape {shape} and dtype {d.dtype}")
+    if eval_sh_into(d.reshape(-1, 3), order, out.reshape(-1, order * order)):
+        _raise_bad_directions(d, "directions")
     return out
+
+
+def eval_sh_grad(directions, order: int) -> tuple[np.ndarray, np.ndarray]:
+    """SH values and their analytic gradients with respect to the direction (docs/conventions.md, sec. 2).
+
+    The gradient is that of the function extended off the sphere as G_i(d) = Y_i(d / |d|): it is tangent to
+    the sphere (orthogonal to d) and scales as 1/|d|. At a unit direction it is the surface gradient of Y_i.
+    Chain rule: for a unit-speed path d(t) on the sphere, dY_i/dt = grad_i . d'(t).
+
+    Parameters
+    ----------
+    directions : (..., 3) float32 or float64
+        Directions, not necessarily unit; zero-length or non-finite ones raise PrtkitError.
+    order : int
+        Number of bands, 1..MAX_ORDER.
+
+    Returns
+    -------
+    values : (..., order**2) of the directions' float dtype
+    grad : (..., order**2, 3) of the same dtype; grad[..., i, :] = dG_i/dd.
+
+    Examples
+    --------
+    >>> v, g = eval_sh_grad([0.0, 0.0, 2.0], 2)   # Y11 = -0.4886 x: gradient (-0.4886, 0, 0) / |d|
+    >>> g[3].round(7)
+    array([-0.2443013,  0.       ,  0.       ])
+    """
+    order = check_order(order)
+    d = _prepare_directions(directions)
+    from ._kernels import eval_sh_grad_into
+
+    lead = d.shape[:-1]
+    n = order * order
+    out = np.empty(lead + (n,), dtype=d.dtype)
+    grad = np.empty(lead + (n, 3), dtype=d.dtype)
+    if eval_sh_grad_into(d.reshape(-1, 3), order, out.reshape(-1, n), grad.reshape(-1, n, 3)):
+        _raise_bad_directions(d, "directions")
+    return out, grad
 
 
 def eval_sh_numpy(d: np.ndarray, order: int) -> np.ndarray:

@@ -7,13 +7,104 @@ about +z gives (h * f)_lm = sqrt(4 pi / (2l+1)) h_l f_lm  (Funk-Hecke; docs/conv
 from __future__ import annotations
 
 from math import exp, lgamma, log
+from typing import Callable
 
 import numpy as np
 
 from ..errors import PrtkitError
-from .basis import band_of, check_order
+from .basis import band_of, check_order, eval_sh
 
-__all__ = ["clamped_cosine_zh", "convolve", "irradiance_from_radiance", "lambertian_band_factors"]
+__all__ = [
+    "clamped_cosine_zh", "convolve", "irradiance_from_radiance", "lambertian_band_factors", "project_zonal",
+    "zh_to_sh",
+]
+
+
+def project_zonal(f_of_cos_theta: Callable[[np.ndarray], np.ndarray], order: int, panels: int = 16,
+                  nodes_per_panel: int | None = None) -> np.ndarray:
+    """ZH coefficients z_l = 2 pi int_-1^1 h(t) Y_l0(t) dt of a function h(cos theta) symmetric about +z.
+
+    Y_l0(t) = sqrt((2l+1)/(4 pi)) P_l(t) (docs/conventions.md, sec. 5). The integral uses composite
+    Gauss-Legendre quadrature on `panels` equal panels of [-1, 1]: exact for polynomials of degree
+    < 2 * nodes_per_panel, and exact for piecewise polynomials whose kinks lie on panel edges (with an even
+    number of panels, t = 0, as for the clamped cosine max(t, 0)).
+
+    Parameters
+    ----------
+    f_of_cos_theta : callable
+        Takes t = cos(theta) as (k,) float64 and returns (k,) or (k, c) values.
+    order : int
+        Number of bands.
+    panels : int
+        Number of equal panels on [-1, 1].
+    nodes_per_panel : int, optional
+        Gauss-Legendre nodes per panel; default order + 8.
+
+    Returns
+    -------
+    (order,) float64, or (order, c) for a function with c channels.
+
+    Examples
+    --------
+    >>> np.allclose(project_zonal(lambda t: np.maximum(t, 0.0), 6), clamped_cosine_zh(6))
+    True
+    """
+    order = check_order(order)
+    if isinstance(panels, bool) or not isinstance(panels, (int, np.integer)) or panels < 1:
+        raise PrtkitError(f"panels must be a positive integer, got {panels!r}")
+    q = order + 8 if nodes_per_panel is None else int(nodes_per_panel)
+    if q < 1:
+        raise PrtkitError(f"nodes_per_panel must be >= 1, got {nodes_per_panel!r}")
+    x, w = np.polynomial.legendre.leggauss(q)
+    edges = np.linspace(-1.0, 1.0, panels + 1)
+    half = 0.5 * np.diff(edges)
+    t = (edges[:-1, None] + half[:, None] * (x[None, :] + 1.0)).ravel()
+    wt = (half[:, None] * w[None, :]).ravel()
+    vals = np.asarray(f_of_cos_theta(t), dtype=np.float64)
+    if vals.shape[:1] != t.shape:
+        raise PrtkitError(f"f_of_cos_theta returned shape {vals.shape} for {t.shape[0]} inputs")
+    # Y_l0(t) through the Legendre recurrence (stable upward in l)
+    p = np.empty((order, t.size))
+    p[0] = 1.0
+    if order > 1:
+        p[1] = t
+    for l in range(2, order):
+        p[l] = ((2 * l - 1) * t * p[l - 1] - (l - 1) * p[l - 2]) / l
+    y = p * np.sqrt((2 * np.arange(order) + 1) / (4.0 * np.pi))[:, None]
+    wv = wt.reshape((-1,) + (1,) * (vals.ndim - 1)) * vals
+    return 2.0 * np.pi * np.tensordot(y, wv, axes=(1, 0))
+
+
+def zh_to_sh(zh, axes) -> np.ndarray:
+    """SH coefficients of a zonal function rotated so that its +z axis points along `axes`.
+
+    y_lm = sqrt(4 pi / (2l+1)) z_l Y_lm(axis)   (docs/conventions.md, sec. 5; Sloan et al. 2005).
+
+    Parameters
+    ----------
+    zh : (order,) or (order, c) array_like
+        ZH coefficients (the m = 0 coefficients about +z), optionally per channel.
+    axes : (3,) or (..., 3) array_like
+        Axis directions (normalised; zero-length raises PrtkitError).
+
+    Returns
+    -------
+    (..., order**2) float64, or (..., order**2, c) when zh has channels; no leading axes for one axis.
+
+    Examples
+    --------
+    >>> z = clamped_cosine_zh(3)
+    >>> np.allclose(zh_to_sh(z, [0, 0, 1])[[0, 2, 6]], z)   # along +z it is the ZH itself
+    True
+    """
+    z = np.asarray(zh, dtype=np.float64)
+    if z.ndim not in (1, 2) or z.shape[0] < 1:
+        raise PrtkitError(f"zh must have shape (order,) or (order, c), got {z.shape}")
+    order = check_order(z.shape[0], name="order of zh")
+    y = eval_sh(np.asarray(axes, dtype=np.float64), order)          # (..., n)
+    scale = (np.sqrt(4.0 * np.pi / (2 * np.arange(order) + 1))[:, None] * z.reshape(order, -1))[band_of(order)]
+    out = y[..., :, None] * scale                                     # (..., n, c)
+    return out[..., 0] if z.ndim == 1 else out
 
 
 def clamped_cosine_zh(order: int) -> np.ndarray:

@@ -1,0 +1,234 @@
+"""CPCA compression benchmark: time and error beside scikit-learn, relighting speed, and the error/size table.
+
+    .venv/bin/python benchmarks/compress_bench.py [--quick] [--rays R] [--prt FILE]
+
+Data: the demo scene's interreflected transfer (bunny on a coloured ground plane, order 6, RGB) from
+prtkit.bake, cached in $TMPDIR/prtkit_bench_demo_o6_r{R}.prt; a synthetic stand-in (cosine lobes plus a
+low-rank term, same size) if the baker is not available (the output says which).
+
+Printed figures (all measured in this run, on this machine):
+1. compression time and relative RMS error: prtkit static / iterative against scikit-learn KMeans + PCA per
+   cluster, same K, N and seed (errors computed here from each reconstruction, in float64);
+2. relighting time per frame: compressed exit_radiance (float32 / int16 weights) against the uncompressed
+   dot products (numpy einsum and a numba kernel), and against the memory-bandwidth bound of reading the
+   compressed per-sample data once (bandwidth measured here with a large parallel sum);
+3. the error and size table for K in {1, 16, 64, 256}, N in {4, 8, 12, 16, 24}.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numba as nb
+import numpy as np
+
+from prtkit.compress import compress, compression_error, exit_radiance
+from prtkit.compress.encode import flatten_transfer
+from prtkit.compress.ratedistortion import sweep
+from prtkit.io.prtfile import PRTData, load_prt, save_prt
+
+
+def load_data(rays: int, path: str | None):
+    if path:
+        return load_prt(path), f"file {path}"
+    cache = Path(tempfile.gettempdir()) / f"prtkit_bench_demo_o6_r{rays}.prt"
+    if cache.is_file():
+        return load_prt(cache), f"demo scene, interreflected, order 6, {rays} rays (cached {cache})"
+    try:
+        from prtkit.bake import bake
+        from prtkit.scene import demo_scene
+    except ImportError as e:
+        return standin(), f"SYNTHETIC STAND-IN (baker not importable: {e})"
+    t = time.perf_counter()
+    prt = bake(demo_scene(), order=6, rays=rays, mode="interreflected", bounces=2)
+    save_prt(cache, prt)
+    return prt, f"demo scene, interreflected, order 6, {rays} rays (baked in {time.perf_counter() - t:.0f} s)"
+
+
+def standin(n: int = 40172, order: int = 6, seed: int = 0) -> PRTData:
+    """Transfer-like data: clamped-cosine lobes about random normals, a low-rank 'shadow' term, RGB tint."""
+    from prtkit.sh import band_of, clamped_cosine_zh, eval_sh
+
+    rng = np.random.default_rng(seed)
+    nrm = rng.normal(size=(n, 3))
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    zh = clamped_cosine_zh(order)
+    lobe = eval_sh(nrm, order) * (np.sqrt(4 * np.pi / (2 * band_of(order) + 1)) * zh[band_of(order)]) / np.pi
+    shadow = 0.2 * np.tanh(rng.normal(size=(n, 6)) @ rng.normal(size=(6, order ** 2)))
+    t = ((lobe + shadow)[:, None, :] * rng.uniform(0.6, 1.0, size=(n, 3, 1))).astype(np.float32)
+    return PRTData(transfer=t, order=order, sample_kind="points", positions=nrm.astype(np.float32),
+                   normals=nrm.astype(np.float32), albedo=np.ones((n, 3), np.float32))
+
+
+def sklearn_cpca(x: np.ndarray, k: int, nv: int, seed: int):
+    """Baseline: scikit-learn KMeans (k-means++, one init) then sklearn PCA per cluster; returns (time, sse)."""
+    from sklearn.cluster import KMeans
+    from sklearn.decomposition import PCA
+
+    t = time.perf_counter()
+    km = KMeans(n_clusters=k, n_init=1, random_state=seed).fit(x)
+    rec = np.empty_like(x)
+    for j in range(k):
+        idx = np.flatnonzero(km.labels_ == j)
+        if idx.size == 0:
+            continue
+        m = min(nv, idx.size, x.shape[1])
+        if m == 0 or idx.size < 2:
+            rec[idx] = x[idx].mean(axis=0)
+            continue
+        p = PCA(n_components=m).fit(x[idx])
+        rec[idx] = p.inverse_transform(p.transform(x[idx]))
+    el = time.perf_counter() - t
+    d = x.astype(np.float64) - rec.astype(np.float64)
+    return el, float(np.einsum("ij,ij->", d, d))
+
+
+@nb.njit(parallel=True, fastmath=True, cache=True)
+def _uncompressed_kernel(t, light, out):
+    n, c, n2 = t.shape
+    for p in nb.prange(n):
+        for k in range(3):
+            ch = k if c == 3 else 0
+            acc = np.float32(0.0)
+            for i in range(n2):
+                acc += t[p, ch, i] * light[i, k]
+            out[p, k] = acc
+
+
+@nb.njit(parallel=True, cache=True)
+def _parallel_sum(a):
+    s = 0.0
+    for i in nb.prange(a.size):
+        s += a[i]
+    return s
+
+
+def best_time(fn, repeat: int) -> float:
+    fn()
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def bandwidth() -> tuple[float, float]:
+    """Read bandwidth in bytes/s: numpy sum (one thread) and a numba parallel sum, of 1 GiB of float64."""
+    a = np.ones(1 << 27)
+    t_np = best_time(lambda: a.sum(), 3)
+    t_nb = best_time(lambda: _parallel_sum(a), 5)
+    return a.nbytes / t_np, a.nbytes / t_nb
+
+
+def replicate(prtc, times: int):
+    """A larger compressed set (same clusters, samples repeated) to measure relighting out of cache."""
+    from dataclasses import replace
+    return replace(prtc, cluster_ids=np.tile(prtc.cluster_ids, times), weights=np.tile(prtc.weights, (times, 1)),
+                   positions=np.tile(prtc.positions, (times, 1)), normals=np.tile(prtc.normals, (times, 1)),
+                   albedo=np.tile(prtc.albedo, (times, 1)), mesh_vertices=None, mesh_faces=None, mesh_uvs=None,
+                   sample_kind="points", object_ids=None)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="smaller table, fewer repeats")
+    ap.add_argument("--rays", type=int, default=512)
+    ap.add_argument("--prt", default=None, help="use this .prt instead of the demo bake")
+    ap.add_argument("--standin", action="store_true", help="use the synthetic stand-in, not the bake")
+    args = ap.parse_args()
+    os.environ.setdefault("PRTKIT_PROGRESS", "0")
+
+    if args.standin:
+        prt, source = standin(), "SYNTHETIC STAND-IN (--standin)"
+    else:
+        prt, source = load_data(args.rays, args.prt)
+    x = flatten_transfer(prt)
+    n, d = x.shape
+    print(f"# CPCA benchmark: {source}")
+    print(f"# {n} samples, {prt.n_channels} channels, order {prt.order} (D = {d}), "
+          f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+
+    # 1. compression against scikit-learn ---------------------------------------------------------------
+    energy = float(np.einsum("ij,ij->", x, x, dtype=np.float64))
+    print("\n## 1. Compression time and error, same K, N, seed (relative RMS = sqrt(SSE / sum |T|^2))")
+    print(f"{'K':>4}{'N':>4}  {'sklearn s':>10}{'rel.RMS':>10}  {'static s':>9}{'rel.RMS':>10}{'t ratio':>8}"
+          f"  {'iter s':>8}{'rel.RMS':>10}{'rounds':>7}")
+    compress(prt, clusters=4, vectors=2, show_progress=False)   # compile the kernels outside the timings
+    for k, nv in ((64, 8), (256, 4)) if args.quick else ((16, 8), (64, 8), (256, 4), (256, 12)):
+        t_sk, sse_sk = sklearn_cpca(x, k, nv, seed=0)
+        t = time.perf_counter()
+        st = compress(prt, clusters=k, vectors=nv, mode="static", seed=0, show_progress=False)
+        t_st = time.perf_counter() - t
+        e_st = compression_error(prt, st)
+        t = time.perf_counter()
+        it = compress(prt, clusters=k, vectors=nv, mode="iterative", seed=0, show_progress=False)
+        t_it = time.perf_counter() - t
+        e_it = compression_error(prt, it)
+        print(f"{k:>4}{nv:>4}  {t_sk:>10.2f}{np.sqrt(sse_sk / energy):>10.5f}  {t_st:>9.2f}"
+              f"{e_st['rel_rms']:>10.5f}{t_sk / t_st:>7.2f}x  {t_it:>8.2f}{e_it['rel_rms']:>10.5f}"
+              f"{it.metadata['compression']['iterations']:>7}")
+    print("(t ratio = sklearn time / prtkit static time; > 1 means prtkit is faster)")
+
+    # 2. relighting ---------------------------------------------------------------------------------------
+    bw_np, bw_nb = bandwidth()
+    bw = max(bw_np, bw_nb)
+    print(f"\n## 2. Relighting per frame (best of repeats); read bandwidth: numpy sum {bw_np / 1e9:.1f} GB/s, "
+          f"numba parallel sum {bw_nb / 1e9:.1f} GB/s (bound uses {bw / 1e9:.1f})")
+    rng = np.random.default_rng(0)
+    light = rng.normal(size=(prt.order ** 2, 3))
+    rep = 3 if args.quick else 20
+    tr = np.ascontiguousarray(prt.transfer)
+    l32 = light.astype(np.float32)
+    out_u = np.empty((n, 3), np.float32)
+    sub = "pki,ik->pk" if prt.n_channels == 3 else "pi,ik->pk"
+    t_einsum = best_time(lambda: np.einsum(sub, tr if prt.n_channels == 3 else tr[:, 0], l32), rep)
+    t_unc = best_time(lambda: _uncompressed_kernel(tr, l32, out_u), rep)
+    print(f"uncompressed ({n} samples, {tr.nbytes / 1e6:.1f} MB): numpy einsum {t_einsum * 1e3:.3f} ms, "
+          f"numba {t_unc * 1e3:.3f} ms")
+    print(f"{'case':<34}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
+          f"{'vs unc.':>8}")
+    for k, nv, wk in ((64, 8, "float32"), (64, 8, "int16"), (256, 4, "int16"), (64, 24, "float32")):
+        prtc = compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False)
+        for times in (1, 1 if args.quick else 50):
+            pc = prtc if times == 1 else replicate(prtc, times)
+            m = pc.n_samples
+            out = np.empty((m, 3), np.float32)
+            t = best_time(lambda: exit_radiance(pc, light, out=out), rep if times == 1 else max(3, rep // 4))
+            nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + pc.means.nbytes + pc.basis.nbytes
+            if not pc.albedo_applied:
+                nbytes += pc.albedo.nbytes
+            bound = nbytes / bw
+            unc = t_unc * times
+            print(f"{f'K={k} N={nv} {wk}':<34}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
+                  f"{t / bound:>8.2f}{unc / t:>7.1f}x")
+            if times > 1:
+                del pc, out
+    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables read once / bandwidth); "
+          "vs unc. = uncompressed numba time (scaled by the sample count) / compressed time)")
+
+    # 3. error and size table ---------------------------------------------------------------------------
+    ks = (1, 16, 64, 256)
+    ns = (4, 8, 12, 16, 24)
+    print(f"\n## 3. Error and size (float32 weights; bytes = means + basis + ids + weights; "
+          f"uncompressed {n * d * 4} bytes)")
+    modes = ("static",) if args.quick else ("static", "iterative")
+    t = time.perf_counter()
+    rows = sweep(x, ks, ns, modes=modes, seed=0)
+    print(f"{'K':>4}{'N':>4}{'bytes':>11}{'ratio':>8}" + "".join(f"{m + ' rel.RMS':>18}" for m in modes))
+    by = {(r["mode"], r["clusters"], r["vectors"]): r for r in rows}
+    for k in ks:
+        for nv in ns:
+            r = by[("static", k, nv)]
+            line = f"{k:>4}{nv:>4}{r['bytes']:>11}{r['ratio']:>8.2f}"
+            line += "".join(f"{by[(m, k, nv)]['rel_rms']:>18.5f}" for m in modes)
+            print(line)
+    print(f"(table computed in {time.perf_counter() - t:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Rebuild the pictures of docs/gallery.md from a fresh `prtkit demo` (about 1-2 minutes on 2 cores).
+set -euo pipefail
+cd "$(dirname "$0")"
+PRTKIT=${PRTKIT:-../../.venv/bin/prtkit}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$PRTKIT" demo -o "$work/demo"
+cp "$work/demo/side_by_side.png" demo_side_by_side.png
+cp "$work/demo/bounces.png" demo_bounces.png
+# The lighting turntable, small enough for a web page.
+"$PRTKIT" render "$work/demo/demo.prt" --light uffizi --rotate -60,0,0 --camera 25,18,0.5 --width 200 --height 160 \
+    --spp 4 --turntable 24 --fps 10 -o turntable.gif
+# The same bake under another probe, from another side, with a sun added.
+"$PRTKIT" render "$work/demo/demo.prt" --light grace --rotate 200,0,0 --camera -50,30,0.5 --width 480 \
+    --height 360 --spp 8 -o grace_probe.png
+"$PRTKIT" render "$work/demo/demo.prt" --light sun:-0.6,0.7,0.4:3,2.8,2.5+sky:0.05,0.07,0.12 --camera 25,25,0.5 \
+    --width 480 --height 360 --spp 8 --background black -o sun_and_sky.png
+ls -l ./*.png ./*.gif

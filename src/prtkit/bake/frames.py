@@ -1,0 +1,81 @@
+"""Turning transfer vectors projected in each sample's local frame into world-frame SH coefficients.
+
+With the shared pattern, the projection of a chunk is one GEMM in the local frame,
+T_local = V (m, R) @ Y(s_j) (R, n) / R; a local function f(s) becomes g(d) = f(F_p^T d) in the world, i.e. its
+coefficients are rotated by F_p (docs/conventions.md: rotating by R gives g(d) = f(R^T d)).
+
+The rotation uses `prtkit.sh.rotation.rotate_sh_batch` when that module is present. Without it, it is done
+exactly by quadrature: g_i = sum_k w_k Y_i(d_k) f(F_p^T d_k), with a rule exact to degree 2(order-1) (both
+factors are band-limited to order-1), at the price of K ~ order^2 SH evaluations per sample.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from ..sh import eval_sh, sphere_quadrature
+
+__all__ = ["rotate_local_to_world", "rotation_backend"]
+
+
+def _rotation_module():
+    try:
+        from ..sh import rotation  # landed by the SH area; optional here
+    except ImportError:
+        return None
+    return rotation if hasattr(rotation, "sh_rotation_matrix") else None
+
+
+def rotation_backend() -> str:
+    """'rotate_sh_batch' when prtkit.sh.rotation is available, else 'quadrature'."""
+    rot = _rotation_module()
+    return "rotate_sh_batch" if rot is not None and hasattr(rot, "rotate_sh_batch") else "quadrature"
+
+
+@lru_cache(maxsize=16)
+def _quadrature(order: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes (K, 3) and w_k Y(d_k) (K, n) of a rule exact to degree 2(order-1) (a pure function, cached)."""
+    d, w = sphere_quadrature(max(2 * (order - 1), 1))
+    return d, w[:, None] * eval_sh(d, order)
+
+
+def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int) -> np.ndarray:
+    """Rotate per-sample SH vectors from their local frames into the world frame.
+
+    Parameters
+    ----------
+    coeffs : (m, n) or (m, c, n) float array, n = order**2
+        Coefficients in each sample's local frame (z = normal).
+    frames : (m, 3, 3) float64
+        F_p, columns (tangent, bitangent, normal): local s -> world F_p s.
+    order : int
+
+    Returns
+    -------
+    ndarray of coeffs' shape, float64
+
+    Examples
+    --------
+    >>> from prtkit.sh import eval_sh
+    >>> F = np.array([[[1.0, 0, 0], [0, 0, 1], [0, -1, 0]]])      # local z -> world +Y
+    >>> c = eval_sh(np.array([[0.0, 0, 1]]), 3)                   # a delta-ish lobe about local z
+    >>> np.allclose(rotate_local_to_world(c, F, 3), eval_sh(np.array([[0.0, 1, 0]]), 3))
+    True
+    """
+    c = np.asarray(coeffs, dtype=np.float64)
+    squeeze = c.ndim == 2
+    if squeeze:
+        c = c[:, None, :]
+    m, ch, n = c.shape
+    rot = _rotation_module()
+    if rot is not None and hasattr(rot, "rotate_sh_batch"):
+        out = rot.rotate_sh_batch(c, frames)  # ZYZ factorisation, no per-sample matrix
+        return out[:, 0] if squeeze else out
+    dirs, wy = _quadrature(order)
+    local = np.einsum("pji,kj->pki", frames, dirs)  # F_p^T d_k, (m, K, 3)
+    y = eval_sh(local.reshape(-1, 3), order).reshape(m, -1, n)  # (m, K, n)
+    f = np.einsum("pkn,pcn->pck", y, c)  # f(F^T d_k)
+    out = f @ wy  # (m, c, n)
+    return out[:, 0] if squeeze else out

@@ -1,0 +1,46 @@
+"""numba kernels behind k-means: row-wise nearest center and per-cluster sums (parallel over samples)."""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+
+@nb.njit(fastmath=True, cache=True, nogil=True)
+def nearest_from_products(g, c2, x2, labels, dist2):
+    """labels[p] = argmin_k |c_k|^2 - 2 g[p, k]; dist2[p] = that + |x_p|^2 (clipped at 0).
+
+    g : (m, K) float32, the products x_p . c_k; c2 : (K,) float32; x2 : (m,) float32;
+    labels : (m,) int64 and dist2 : (m,) float64 are written.
+    """
+    m, k = g.shape
+    for p in range(m):  # serial: callers run one block per thread (the GIL is released)
+        best = np.inf
+        arg = 0
+        for j in range(k):
+            v = c2[j] - 2.0 * g[p, j]
+            if v < best:
+                best = v
+                arg = j
+        labels[p] = arg
+        d = best + x2[p]
+        dist2[p] = d if d > 0.0 else 0.0
+
+
+@nb.njit(parallel=True, cache=True, nogil=True)
+def cluster_sums(x, labels, k, n_chunks):
+    """(K, D) float64 sums of the samples of each cluster and (K,) int64 counts.
+
+    Each of n_chunks contiguous sample ranges accumulates into its own buffer (no races), then they are added.
+    """
+    n, d = x.shape
+    part = np.zeros((n_chunks, k, d))
+    cnt = np.zeros((n_chunks, k), dtype=np.int64)
+    step = (n + n_chunks - 1) // n_chunks
+    for c in nb.prange(n_chunks):
+        for p in range(c * step, min(n, (c + 1) * step)):
+            j = labels[p]
+            cnt[c, j] += 1
+            for i in range(d):
+                part[c, j, i] += x[p, i]
+    return part.sum(axis=0), cnt.sum(axis=0)

@@ -1,0 +1,75 @@
+"""Turning a fitted CPCA model into the stored form (.prtc): float32 or int16 weights, cluster ids.
+
+int16 weights follow D3DX's NormalizeData: per cluster and vector the scale s_ki = max_p |w_pi| is folded into
+the basis (b'_ki = s_ki b_ki) and the weight is stored as q = round(32767 w / s_ki), so q / 32767 lies in
+[-1, 1]. The rounding error of each weight is at most half a step, s_ki / (2 * 32767); with orthonormal b_ki
+the squared reconstruction error of sample p grows by at most sum_i (s_ki / 65534)^2.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..io.prtcfile import INT16_SCALE, PRTCData
+from ..io.prtfile import PRTData
+from .cpca import CPCAModel
+
+__all__ = ["encode", "int16_error_bound", "flatten_transfer"]
+
+
+def flatten_transfer(prt: PRTData) -> np.ndarray:
+    """(n, c * order**2) float32 view of the transfer: the vectors CPCA clusters (all channels together)."""
+    t = prt.transfer
+    return np.ascontiguousarray(t.reshape(t.shape[0], -1), dtype=np.float32)
+
+
+def int16_error_bound(weight_scale: np.ndarray, cluster_ids: np.ndarray) -> np.ndarray:
+    """Largest extra squared error per sample from int16 rounding: sum_i (s_{c_p,i} / 65534)^2, (n,) float64."""
+    half = weight_scale.astype(np.float64) / (2.0 * INT16_SCALE)
+    return np.einsum("ki,ki->k", half, half)[cluster_ids.astype(np.int64)]
+
+
+def encode(model: CPCAModel, x: np.ndarray, prt: PRTData, weights: str = "float32",
+           metadata: dict | None = None) -> PRTCData:
+    """Store `model` (fitted on x = flatten_transfer(prt)) as a PRTCData with the geometry of `prt`.
+
+    Parameters
+    ----------
+    model : CPCAModel
+    x : (n, D) float32
+    prt : PRTData
+        Source of order, channels and the geometry fields.
+    weights : {'float32', 'int16'}
+    metadata : dict, optional
+        Stored as metadata["compression"] beside prt.metadata.
+    """
+    k, nmax, d = model.basis.shape
+    c, n2 = prt.n_channels, prt.order ** 2
+    w = model.weights(x)
+    basis = model.basis.copy()
+    if weights == "int16":
+        scale = np.zeros((k, nmax))
+        np.maximum.at(scale, model.labels, np.abs(w))
+        scale[scale <= 0.0] = 1.0                      # unused or all-zero weights: nothing to normalise
+        basis *= scale[:, :, None]
+        q = np.rint(w / scale[model.labels] * INT16_SCALE)
+        wq = np.clip(q, -INT16_SCALE, INT16_SCALE).astype(np.int16)
+    elif weights == "float32":
+        scale = np.ones((k, nmax))
+        wq = w.astype(np.float32)
+    else:
+        raise ValueError(f"weights must be 'float32' or 'int16', got {weights!r}")
+    meta = dict(prt.metadata)
+    if metadata is not None:
+        meta["compression"] = metadata
+    return PRTCData(
+        means=model.means.reshape(k, c, n2).astype(np.float32),
+        basis=basis.reshape(k, nmax, c, n2).astype(np.float32),
+        n_vectors=model.n_vectors.astype(np.int32),
+        cluster_ids=model.labels.astype(np.uint8 if k <= 256 else np.uint16),
+        weights=wq, weight_scale=scale.astype(np.float32),
+        order=int(prt.order), sample_kind=prt.sample_kind, positions=prt.positions, normals=prt.normals,
+        albedo=prt.albedo, albedo_applied=bool(prt.albedo_applied), mesh_vertices=prt.mesh_vertices,
+        mesh_faces=prt.mesh_faces, mesh_uvs=prt.mesh_uvs, texel_resolution=prt.texel_resolution,
+        texel_coords=prt.texel_coords, object_ids=prt.object_ids, metadata=meta,
+    )

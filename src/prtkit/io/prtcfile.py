@@ -1,0 +1,326 @@
+"""The .prtc compressed-transfer file (docs/formats.md, ".prtc"; docs/compression.md).
+
+A .prtc holds clustered-PCA (CPCA) compressed transfer (Sloan, Hall, Hart, Snyder 2003): each sample p belongs to
+cluster c_p and is reconstructed as
+
+    T_p ~= M_{c_p} + sum_i w_{p,i} B_{c_p,i}                     (CPCA; the talk's "CPCA" slide)
+
+with per-cluster mean M (c, order**2) and basis vectors B (c, order**2). Like .prt it is a NumPy .npz archive
+with a JSON header array `header`; the geometry fields of the .prt are copied through unchanged.
+Format version: FORMAT_VERSION; loading checks version and shapes.
+"""
+
+from __future__ import annotations
+
+import json
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .._util import atomic_path
+from ..errors import PrtkitError
+from .prtfile import SAMPLE_KINDS, PRTData
+
+__all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "save_prtc", "load_prtc", "decompress"]
+
+FORMAT_VERSION = 1
+#: int16 weights q decode to q / INT16_SCALE in [-1, 1] (D3DX NormalizeData).
+INT16_SCALE = 32767.0
+
+
+@dataclass
+class PRTCData:
+    """CPCA-compressed transfer and the geometry it lives on.
+
+    Attributes
+    ----------
+    means : (K, c, order**2) float32
+        Cluster means M_k.
+    basis : (K, Nmax, c, order**2) float32
+        Basis vectors, as the renderer multiplies them with the decoded weights. For float32 weights these are
+        orthonormal (over the flattened c * order**2 axis); for int16 weights vector (k, i) is the orthonormal
+        one times weight_scale[k, i]. Vectors i >= n_vectors[k] are zero.
+    n_vectors : (K,) int32
+        PCA vectors used by each cluster (equal for all clusters unless allocated unevenly).
+    cluster_ids : (n,) uint8 if K <= 256 else uint16
+    weights : (n, Nmax) float32 or int16
+        Per-sample PCA weights; int16 q stands for q / 32767 (in [-1, 1]). Weights past n_vectors are zero.
+    weight_scale : (K, Nmax) float32
+        The factor folded into `basis` (max |w| over the cluster for int16 weights; 1 for float32).
+    order, sample_kind, positions, normals, albedo, albedo_applied, mesh_vertices, mesh_faces, mesh_uvs,
+    texel_resolution, texel_coords, object_ids :
+        Copied from the source PRTData (see prtkit.io.prtfile.PRTData).
+    metadata : dict
+        The source metadata plus metadata["compression"]: mode, clusters, vectors, weights, seed, errors, bytes.
+
+    Examples
+    --------
+    >>> prtc = load_prtc("bunny.prtc")                   # doctest: +SKIP
+    >>> prtc.n_clusters, prtc.max_vectors                # doctest: +SKIP
+    (64, 8)
+    """
+
+    means: np.ndarray
+    basis: np.ndarray
+    n_vectors: np.ndarray
+    cluster_ids: np.ndarray
+    weights: np.ndarray
+    weight_scale: np.ndarray
+    order: int
+    sample_kind: str
+    positions: np.ndarray
+    normals: np.ndarray
+    albedo: np.ndarray
+    albedo_applied: bool = True
+    mesh_vertices: np.ndarray | None = None
+    mesh_faces: np.ndarray | None = None
+    mesh_uvs: np.ndarray | None = None
+    texel_resolution: tuple[int, int] | None = None
+    texel_coords: np.ndarray | None = None
+    object_ids: np.ndarray | None = None
+    metadata: dict = field(default_factory=dict)
+
+    @property
+    def n_samples(self) -> int:
+        return int(self.cluster_ids.shape[0])
+
+    @property
+    def n_channels(self) -> int:
+        return int(self.means.shape[1])
+
+    @property
+    def n_clusters(self) -> int:
+        return int(self.means.shape[0])
+
+    @property
+    def max_vectors(self) -> int:
+        return int(self.basis.shape[1])
+
+    @property
+    def weight_kind(self) -> str:
+        """'int16' or 'float32'."""
+        return "int16" if self.weights.dtype == np.int16 else "float32"
+
+    def decoded_weights(self) -> np.ndarray:
+        """(n, Nmax) float32 weights as they multiply `basis` (int16 q -> q / 32767)."""
+        if self.weight_kind == "int16":
+            return self.weights.astype(np.float32) * np.float32(1.0 / INT16_SCALE)
+        return self.weights
+
+    def payload_bytes(self) -> int:
+        """Bytes a renderer keeps: means, used basis vectors, per sample the id and its cluster's weights.
+
+        Per sample: 1 byte id (2 if K > 256) plus n_vectors[c_p] weights of 4 (float32) or 2 (int16) bytes;
+        per cluster: the mean and n_vectors[k] basis vectors, float32. Padding to Nmax is not counted
+        (the file pads; a renderer sorts by cluster or uses equal N).
+        """
+        d = self.n_channels * self.order ** 2
+        counts = np.bincount(self.cluster_ids, minlength=self.n_clusters)
+        return payload_bytes(self.n_clusters, self.n_vectors, counts, d, self.weight_kind)
+
+    def validate(self, source: str = "PRTCData") -> "PRTCData":
+        """Check shapes, dtypes and finiteness; raise PrtkitError naming `source` on any problem."""
+        def bad(msg):
+            raise PrtkitError(f"{source}: {msg}")
+
+        if not isinstance(self.order, (int, np.integer)) or not 1 <= self.order <= 64:
+            bad(f"order must be an integer in 1..64, got {self.order!r}")
+        n2 = self.order ** 2
+        m = self.means
+        if m.ndim != 3 or m.shape[1] not in (1, 3) or m.shape[2] != n2 or m.shape[0] < 1:
+            bad(f"means must have shape (K >= 1, 1 or 3, {n2}), got {m.shape}")
+        k, c = m.shape[:2]
+        b = self.basis
+        if b.ndim != 4 or b.shape[0] != k or b.shape[2:] != (c, n2):
+            bad(f"basis must have shape ({k}, Nmax, {c}, {n2}), got {b.shape}")
+        nmax = b.shape[1]
+        if nmax > c * n2:
+            bad(f"basis has {nmax} vectors per cluster, more than the dimension {c * n2}")
+        nv = self.n_vectors
+        if nv.shape != (k,) or not np.issubdtype(nv.dtype, np.integer) or (k and (nv.min() < 0 or nv.max() > nmax)):
+            bad(f"n_vectors must be ({k},) integers in 0..{nmax}")
+        ids = self.cluster_ids
+        want_id = np.uint8 if k <= 256 else np.uint16
+        if ids.ndim != 1 or ids.dtype != want_id:
+            bad(f"cluster_ids must be a 1-D {np.dtype(want_id).name} array for {k} clusters, got "
+                f"{ids.dtype.name} {ids.shape}")
+        n = ids.shape[0]
+        if n and int(ids.max()) >= k:
+            bad(f"cluster_ids refer to cluster {int(ids.max())} but there are only {k}")
+        w = self.weights
+        if w.shape != (n, nmax) or w.dtype not in (np.float32, np.int16):
+            bad(f"weights must be ({n}, {nmax}) float32 or int16, got {w.dtype.name} {w.shape}")
+        if self.weight_scale.shape != (k, nmax):
+            bad(f"weight_scale must have shape ({k}, {nmax}), got {self.weight_scale.shape}")
+        if self.sample_kind not in SAMPLE_KINDS:
+            bad(f"sample_kind must be one of {SAMPLE_KINDS}, got {self.sample_kind!r}")
+        for name in ("positions", "normals", "albedo"):
+            a = getattr(self, name)
+            if a is None or a.shape != (n, 3):
+                bad(f"{name} must have shape ({n}, 3), got {None if a is None else a.shape}")
+        if self.mesh_vertices is not None:
+            v = self.mesh_vertices
+            if v.ndim != 2 or v.shape[1] != 3:
+                bad(f"mesh_vertices must have shape (V, 3), got {v.shape}")
+            f = self.mesh_faces
+            if f is None or f.ndim != 2 or f.shape[1] != 3:
+                bad("mesh_faces must have shape (F, 3)")
+            if f.size and (f.min() < 0 or f.max() >= len(v)):
+                bad("mesh_faces index outside mesh_vertices")
+            if self.sample_kind == "vertices" and len(v) != n:
+                bad(f"a vertex bake needs one sample per mesh vertex ({len(v)}), got {n}")
+        if self.sample_kind == "texels":
+            if self.texel_resolution is None or self.texel_coords is None or self.texel_coords.shape != (n, 2):
+                bad("a texel bake needs texel_resolution and texel_coords of shape (n, 2)")
+        for name in ("means", "basis", "weight_scale"):
+            if not np.all(np.isfinite(getattr(self, name))):
+                bad(f"{name} contains NaN or infinite values")
+        if w.dtype == np.float32 and not np.all(np.isfinite(w)):
+            bad("weights contain NaN or infinite values")
+        return self
+
+
+def payload_bytes(n_clusters: int, n_vectors, counts, dim: int, weight_kind: str) -> int:
+    """Renderer-side bytes of a CPCA model (see PRTCData.payload_bytes).
+
+    Parameters
+    ----------
+    n_clusters : int
+    n_vectors : (K,) int
+        Vectors per cluster.
+    counts : (K,) int
+        Samples per cluster.
+    dim : int
+        c * order**2.
+    weight_kind : {'float32', 'int16'}
+    """
+    n_vectors = np.asarray(n_vectors, dtype=np.int64)
+    counts = np.asarray(counts, dtype=np.int64)
+    id_bytes = 1 if n_clusters <= 256 else 2
+    wb = 2 if weight_kind == "int16" else 4
+    per_cluster = 4 * dim * (n_clusters + int(n_vectors.sum()))
+    per_sample = id_bytes * int(counts.sum()) + wb * int((counts * n_vectors).sum())
+    return per_cluster + per_sample
+
+
+_ARRAYS = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale", "positions", "normals",
+           "albedo", "mesh_vertices", "mesh_faces", "mesh_uvs", "texel_coords", "object_ids")
+_REQUIRED = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale")
+_DTYPES = {"n_vectors": np.int32, "mesh_faces": np.int32, "texel_coords": np.int32, "object_ids": np.int16}
+_KEEP_DTYPE = ("cluster_ids", "weights")
+
+
+def save_prtc(path, data: PRTCData) -> Path:
+    """Write `data` to `path` (.prtc) atomically: a failure never leaves a half-written file.
+
+    Examples
+    --------
+    >>> save_prtc("bunny.prtc", compress(load_prt("bunny.prt"), clusters=64, vectors=8))   # doctest: +SKIP
+    """
+    data.validate()
+    header = {
+        "format": "prtkit.prtc",
+        "version": FORMAT_VERSION,
+        "order": int(data.order),
+        "sample_kind": data.sample_kind,
+        "albedo_applied": bool(data.albedo_applied),
+        "texel_resolution": None if data.texel_resolution is None else [int(x) for x in data.texel_resolution],
+        "metadata": data.metadata,
+    }
+    arrays = {"header": np.frombuffer(json.dumps(header).encode("utf-8"), dtype=np.uint8)}
+    for name in _ARRAYS:
+        a = getattr(data, name)
+        if a is None:
+            continue
+        if name in _KEEP_DTYPE:
+            arrays[name] = np.ascontiguousarray(a)
+        else:
+            arrays[name] = np.ascontiguousarray(a, dtype=_DTYPES.get(name, np.float32))
+    path = Path(path)
+    with atomic_path(path, suffix=".npz") as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
+    return path
+
+
+def load_prtc(path) -> PRTCData:
+    """Read a .prtc file; raise PrtkitError naming the file if it is missing, corrupt or of another version."""
+    path = Path(path)
+    if not path.is_file():
+        raise PrtkitError(f"{path}: no such file")
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if "header" not in z.files:
+                raise PrtkitError(f"{path}: not a prtkit .prtc file (no header)")
+            header = json.loads(bytes(z["header"]).decode("utf-8"))
+            arrays = {name: z[name] for name in _ARRAYS if name in z.files}
+    except PrtkitError:
+        raise
+    except (OSError, ValueError, zipfile.BadZipFile, json.JSONDecodeError, EOFError, KeyError,
+            UnicodeDecodeError) as e:
+        raise PrtkitError(f"{path}: not a readable .prtc file ({type(e).__name__}: {e})") from None
+    if not isinstance(header, dict) or header.get("format") != "prtkit.prtc":
+        fmt = header.get("format") if isinstance(header, dict) else None
+        raise PrtkitError(f"{path}: not a prtkit .prtc file (format {fmt!r})")
+    if header.get("version") != FORMAT_VERSION:
+        raise PrtkitError(f"{path}: .prtc version {header.get('version')} is not supported "
+                          f"(this prtkit reads version {FORMAT_VERSION})")
+    missing = [name for name in _REQUIRED if name not in arrays]
+    if missing:
+        raise PrtkitError(f"{path}: .prtc file lacks the array(s) {', '.join(missing)}")
+    try:
+        res = header.get("texel_resolution")
+        data = PRTCData(
+            order=int(header["order"]), sample_kind=header["sample_kind"],
+            albedo_applied=bool(header.get("albedo_applied", True)),
+            texel_resolution=None if res is None else (int(res[0]), int(res[1])),
+            metadata=header.get("metadata", {}),
+            **{name: arrays.get(name) for name in _ARRAYS},
+        )
+    except (KeyError, TypeError, ValueError) as e:
+        raise PrtkitError(f"{path}: .prtc header is incomplete ({type(e).__name__}: {e})") from None
+    return data.validate(str(path))
+
+
+def decompress(prtc: PRTCData) -> PRTData:
+    """Reconstruct the transfer T_p = M_{c_p} + sum_i w_{p,i} B_{c_p,i} and return it as a PRTData.
+
+    Parameters
+    ----------
+    prtc : PRTCData
+
+    Returns
+    -------
+    PRTData
+        transfer (n, c, order**2) float32 and the geometry fields copied back; bounces is None.
+
+    Examples
+    --------
+    >>> prt = decompress(load_prtc("bunny.prtc"))        # doctest: +SKIP
+    """
+    prtc.validate()
+    k, c, n2 = prtc.means.shape
+    d = c * n2
+    ids = prtc.cluster_ids.astype(np.int64)
+    w = prtc.decoded_weights()
+    out = np.empty((prtc.n_samples, d), dtype=np.float32)
+    order = np.argsort(ids, kind="stable")
+    bounds = np.searchsorted(ids[order], np.arange(k + 1))
+    means = prtc.means.reshape(k, d).astype(np.float64)
+    basis = prtc.basis.reshape(k, prtc.max_vectors, d).astype(np.float64)
+    for j in range(k):  # grouped by cluster: one small GEMM each instead of an (n, Nmax, d) gather
+        idx = order[bounds[j]:bounds[j + 1]]
+        if idx.size == 0:
+            continue
+        nv = int(prtc.n_vectors[j])
+        out[idx] = means[j] + w[idx, :nv].astype(np.float64) @ basis[j, :nv]
+    meta = dict(prtc.metadata)
+    return PRTData(
+        transfer=out.reshape(-1, c, n2), order=int(prtc.order), sample_kind=prtc.sample_kind,
+        positions=prtc.positions, normals=prtc.normals, albedo=prtc.albedo, albedo_applied=prtc.albedo_applied,
+        bounces=None, mesh_vertices=prtc.mesh_vertices, mesh_faces=prtc.mesh_faces, mesh_uvs=prtc.mesh_uvs,
+        texel_resolution=prtc.texel_resolution, texel_coords=prtc.texel_coords, object_ids=prtc.object_ids,
+        metadata=meta,
+    )
