@@ -7,17 +7,19 @@ Compared, on the same image and order, best of `repeat` runs:
   per-pixel     prtkit's generic path: eval_sh (numba) at every pixel, then a matrix product (cube/angular use it)
   numpy         plain NumPy baseline: prtkit.sh.basis.eval_sh_numpy per pixel block, then a matrix product
   sphericart    sphericart's SH (l_max = order - 1, phase fixed to ours) per pixel block, then a matrix product
-All four compute the same sum; the script checks that they agree before printing figures.
+All four compute the same sum; the script checks that they agree before printing figures. Then the real cube map
+rnl_cross.dds (../shared/data) through prtkit's per-pixel path against the NumPy baseline.
 """
 
 from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 import numpy as np
 
-from prtkit.lighting import Probe, project_probe
+from prtkit.lighting import Probe, load_probe, project_probe
 from prtkit.lighting.envmap import equirect_directions, equirect_row_solid_angles
 from prtkit.lighting.probe import _project_pixels
 from prtkit.sh.basis import eval_sh_numpy
@@ -93,6 +95,24 @@ def main() -> None:
             diff = np.abs(c - ref).max() / scale
             assert diff < 1e-9, f"{k} disagrees with the NumPy baseline at order {order}: {diff:g}"
             print(f"{order:>5} {k:>11} {t:>9.3f} {mpx / t:>9.2f} {results['numpy'][0] / t:>8.1f}x {diff:>11.1e}")
+    cube_file = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "probes" / "rnl_cross.dds"
+    if cube_file.is_file():
+        cube = load_probe(cube_file)
+        cmpx = cube.n_pixels / 1e6
+        print(f"cube map {cube_file.name} (6 x 256^2 = {cmpx:.2f} Mpixel), per-pixel path, best of {args.repeat}")
+        for order in args.orders:
+            t_ours, c = best_time(lambda: project_probe(cube, order), args.repeat)
+
+            def numpy_cube():
+                acc = np.zeros((order * order, 3))
+                for d, dw, vals in cube.samples():
+                    acc += eval_sh_numpy(d, order).T @ (vals.astype(np.float64) * dw[:, None])
+                return acc
+
+            t_np, ref = best_time(numpy_cube, args.repeat)
+            assert np.abs(c - ref).max() < 1e-9 * np.abs(ref).max()
+            print(f"{order:>5} {'prtkit':>11} {t_ours:>9.3f} {cmpx / t_ours:>9.2f} {t_np / t_ours:>8.1f}x")
+            print(f"{order:>5} {'numpy':>11} {t_np:>9.3f} {cmpx / t_np:>9.2f} {1.0:>8.1f}x")
 
 
 if __name__ == "__main__":

@@ -9,8 +9,8 @@ trap 'rm -rf "$work"' EXIT
 cp "$work/demo/side_by_side.png" demo_side_by_side.png
 cp "$work/demo/bounces.png" demo_bounces.png
 # The lighting turntable, small enough for a web page.
-"$PRTKIT" render "$work/demo/demo.prt" --light uffizi --rotate -60,0,0 --camera 25,18,0.5 --width 200 --height 160 \
-    --spp 4 --turntable 24 --fps 10 -o turntable.gif
+"$PRTKIT" render "$work/demo/demo.prt" --light uffizi --rotate -60,0,0 --camera 25,18,0.5 --width 180 --height 144 \
+    --spp 4 --turntable 20 --fps 8 -o turntable.gif
 # The same bake under another probe, from another side, with a sun added.
 "$PRTKIT" render "$work/demo/demo.prt" --light grace --rotate 200,0,0 --camera -50,30,0.5 --width 480 \
     --height 360 --spp 8 -o grace_probe.png

@@ -38,7 +38,10 @@ def test_real_meshes_load_with_outward_normals(data_dir, name):
     for obj in scene.objects:
         assert np.all(np.isfinite(obj.normals))
         assert np.allclose(np.linalg.norm(obj.normals, axis=1), 1.0)
-        assert blocked_along_normal(obj) < 0.15
+        # the dragon's scales and teeth block ~17% of normal rays even when outward; inward would block ~100%
+        assert blocked_along_normal(obj) < 0.25
+        flipped = object_from_arrays("flipped", obj.vertices, obj.faces[:, ::-1], orient="keep")
+        assert blocked_along_normal(flipped) > 0.9
 
 
 def test_cornell_box_relative_indices_and_materials(data_dir):

@@ -134,3 +134,36 @@ def test_bad_light_arguments():
         spherical_light([0, 2, 0], -1.0, 1.0, 3)
     with pytest.raises(PrtkitError, match="position"):
         spherical_light([0, np.nan, 0], 1.0, 1.0, 3)
+
+
+def d3dx_cap_int(angle):
+    """DirectXSH.cpp ComputeCapInt (Maple-generated Y_l0 integrals of a unit cap), transcribed for l = 0..5."""
+    c, s = np.cos(angle), np.sin(angle)
+    sp = np.sqrt(np.pi)
+    return np.array([sp * (1 - c), np.sqrt(3) * sp * s * s / 2, -np.sqrt(5) * sp * c * (c * c - 1) / 2,
+                     np.sqrt(7) * sp * (-5 / 8 * c ** 4 + 3 / 4 * c ** 2 - 1 / 8),
+                     -3 / 8 * sp * c * (7 * c ** 4 - 10 * c ** 2 + 3),
+                     np.sqrt(11) * sp * (-21 / 16 * c ** 6 + 35 / 16 * c ** 4 - 15 / 16 * c ** 2 + 1 / 16)])
+
+
+# fExtraNormFac of DirectXSH.cpp: 2 sqrt(pi), 2/3 sqrt(3 pi), 2/5 sqrt(5 pi), 2/7 sqrt(7 pi), 2/3 sqrt(pi), ...
+D3DX_EXTRA = np.array([2 * np.sqrt(np.pi), 2 / 3 * np.sqrt(3 * np.pi), 2 / 5 * np.sqrt(5 * np.pi),
+                       2 / 7 * np.sqrt(7 * np.pi), 2 / 3 * np.sqrt(np.pi), 2 / 11 * np.sqrt(11 * np.pi)])
+
+
+@pytest.mark.parametrize("radius", [0.1, 0.7, 1.5, 2.4])
+def test_cone_and_hemisphere_match_d3dx_formulas(radius):
+    from prtkit.sh import eval_sh
+
+    a = np.array([0.5, 0.6, -0.62])
+    y = eval_sh(a, 6)
+    band = np.repeat(np.arange(6), 2 * np.arange(6) + 1)
+    want = (d3dx_cap_int(radius) * D3DX_EXTRA)[band] * y / np.sin(min(radius, np.pi / 2)) ** 2
+    assert np.allclose(cone_light(a, radius, 1.0, 6, normalization="d3dx")[:, 0], want, rtol=1e-10, atol=1e-12)
+    # XMSHEvalHemisphereLight: band 0 = avg 2 sqrt(pi), band 1 = (top - avg) 2 sqrt(pi/3), times 3/2 and the
+    # extra factors; higher bands zero
+    top, bottom = 0.8, 0.2
+    avg = (top + bottom) / 2
+    h = np.array([avg * 2 * np.sqrt(np.pi), (top - avg) * 2 * np.sqrt(np.pi / 3)]) * 1.5 * D3DX_EXTRA[:2]
+    want_h = np.concatenate([h[band[:4]] * y[:4], np.zeros(5)])
+    assert np.allclose(hemisphere_light(a, top, bottom, 3, normalization="d3dx")[:, 0], want_h, rtol=1e-12)

@@ -199,3 +199,14 @@ def test_lookups_return_the_pixel_at_its_centre():
     up[2] = 1.0
     img = Probe("cube", up).to_equirect(16, 8)
     assert img[0].min() == 1.0 and img[-1].max() == 0.0
+
+
+@pytest.mark.parametrize("shape,order", [((10, 13), 4), ((128, 256), 8), ((3, 1), 2)])
+def test_separable_equirect_sum_equals_per_pixel_sum(shape, order):
+    """The equirect fast path reorders the same quadrature sum: it must equal the pixel-by-pixel one."""
+    from prtkit.lighting.probe import _project_pixels
+
+    img = np.random.default_rng(4).random(shape + (3,)).astype(np.float32) * 10
+    p = Probe("equirect", img)
+    fast, slow = project_probe(p, order), _project_pixels(p, order)
+    assert np.abs(fast - slow).max() < 1e-12 * np.abs(slow).max()

@@ -175,3 +175,37 @@ def test_antialiasing_gives_fractional_coverage_only_at_the_silhouette(closed_fo
     # Coverage area ~ the projected (tessellated) disc: within 2% of the analytic pi r^2 in pixels.
     r_px = 32 / np.tan(np.radians(20)) * np.tan(np.arcsin(1 / 4.0))
     assert abs(view.alpha.sum() / (np.pi * r_px ** 2) - 1) < 0.02
+
+
+def test_a_real_texel_bake_renders_without_seams():
+    """prtkit's own texel bake of a box with one UV chart per face. A convex box shadows nothing, so under an
+    order-2 light each face has one exit radiance, which the vertex bake of the same box gives too. Any texel
+    from outside a face's chart (the background, a gutter, another face, a flipped v) would show."""
+    bake = pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
+    from prtkit.lighting import directional_light
+    from prtkit.scene import Scene, object_from_arrays
+    from prtkit.scene.shapes import box_mesh, plane_mesh
+
+    v, f, _ = box_mesh((1.0, 1.0, 1.0), 1)
+    _, _, puv = plane_mesh((1.0, 1.0), 1)                     # box faces are plane grids in this vertex order
+    margin = 0.08
+    uvs = np.concatenate([(np.array([k % 3, k // 3]) + margin + (1 - 2 * margin) * puv) / [3, 2]
+                          for k in range(6)])
+    albedo = np.array([0.7, 0.5, 0.3])
+    scene = Scene([object_from_arrays("box", v, f, uvs=uvs, albedo=albedo, orient="keep")])
+    texels = bake.bake(scene, order=2, rays=256, mode="shadowed", texels=(48, 32), progress=False)
+    verts = bake.bake(scene, order=2, rays=256, mode="shadowed", progress=False)
+    assert texels.sample_kind == "texels" and verts.sample_kind == "vertices"
+    light = directional_light([0.3, 0.8, 0.5], [1.0, 1.0, 1.0], 2)
+    light[0] += np.sqrt(4 * np.pi) * 0.3                       # plus a constant sky of radiance 0.3
+    cam = orbit(35, 30, bounds=[[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]], width=100, height=100)
+    view_t, view_v = View(texels, cam, spp=1), View(verts, cam, spp=1)
+    assert np.array_equal(view_t.alpha, view_v.alpha)
+    red = lambda d: np.full((len(d), 3), 7.0, np.float32)
+    img_t = view_t.shade(exit_radiance(texels, light), red).reshape(-1, 3)
+    img_v = view_v.shade(exit_radiance(verts, light), red).reshape(-1, 3)
+    covered = view_t.alpha.ravel() == 1
+    assert covered.sum() > 2500
+    faces_seen = np.unique(np.round(img_v[covered], 2), axis=0)
+    assert len(faces_seen) == 3                                # three faces, three different radiances
+    np.testing.assert_allclose(img_t[covered], img_v[covered], atol=3e-3)

@@ -20,7 +20,6 @@ def test_lambertian_band_factors_are_ramamoorthi_hanrahan():
 
 
 def test_project_zonal_against_scipy_quad():
-    h = lambda t: np.exp(3 * t) * (t > 0.2)                      # kink-free panels are not needed for quad
     z = project_zonal(lambda t: np.exp(3 * t), 8)
     for l in range(8):
         ref = 2 * np.pi * quad(lambda t: np.exp(3 * t) * np.sqrt((2 * l + 1) / (4 * np.pi))
@@ -29,7 +28,6 @@ def test_project_zonal_against_scipy_quad():
     assert np.abs(project_zonal(lambda t: np.maximum(t, 0.0), 10) - clamped_cosine_zh(10)).max() < 1e-14
     two = project_zonal(lambda t: np.stack([t, 2 * t], axis=1), 3)
     assert two.shape == (3, 2) and np.allclose(two[:, 1], 2 * two[:, 0])
-    assert h(np.array([0.5])) > 0
 
 
 def test_zh_to_sh_equals_projection_of_the_tilted_function():
@@ -54,7 +52,8 @@ def test_convolution_is_the_kernel_integral():
 
 
 def test_irradiance_of_a_directional_lobe_matches_the_cosine_integral():
-    # radiance f = band-limited function; irradiance E(n) = int max(n.w, 0) f(w) dw truncates only f
+    # E(n) = int max(n.w, 0) f(w) dw is exact for band-limited f (Funk-Hecke); the tolerance is for the
+    # product-grid quadrature of the kinked integrand
     order = 3
     f = np.random.default_rng(1).normal(size=(9, 3))
     d, w = sphere_quadrature(200)
@@ -101,3 +100,14 @@ def test_dot_add_scale():
         sh_scale(a, [1, 2])
     with pytest.raises(PrtkitError, match="square"):
         sh_product(np.ones(5), np.ones(4))
+
+
+def test_layouts_of_convolve_and_irradiance():
+    a = lambertian_band_factors(2)[[0, 1, 1, 1]]
+    one = np.ones((4, 1))                                    # single-channel lighting, SH axis first
+    assert np.allclose(irradiance_from_radiance(one)[:, 0], a)
+    transfer = np.ones((5, 3, 4))                            # transfer layout, SH axis last
+    assert np.allclose(irradiance_from_radiance(transfer), a)
+    assert np.allclose(convolve(np.ones((4, 4)), clamped_cosine_zh(2), axis=1), a[None, :])
+    with pytest.raises(PrtkitError, match="order"):
+        convolve(np.ones(9), clamped_cosine_zh(2))

@@ -97,6 +97,8 @@ return v.readLinear({W}, {H});"""}]
         ref, ref_alpha = _cpu_image(prt, rad, cam)
         err, n_pix = _rel_mad(rgb, alpha, ref, ref_alpha)
         assert n_pix > 0.1 * W * H, f"{set_id}: the bunny covers too few pixels ({n_pix})"
+        print(f"page vs CPU renderer, {set_id}, {'rotated' if rot_arg is not None else 'identity'}: "
+              f"{100 * err:.3f}% over {n_pix} pixels")
         assert err < 0.02, f"{set_id}, rotation {rot.tolist()}: {100 * err:.2f}% mean abs. difference"
 
     # rotating the light really changes the picture (so the comparison above can fail)
@@ -110,6 +112,7 @@ return v.readLinear({W}, {H});"""}]
     rgb, alpha = decode_linear(res[len(cases) + 2])
     ref, ref_alpha = _cpu_image(prt, cpca_radiance(prtc, L, rotation=R_drag), cam)    # after the loop: compressed
     err, _ = _rel_mad(rgb, alpha, ref, ref_alpha)
+    print(f"page vs CPU renderer after a shift-drag: {100 * err:.3f}%")
     assert err < 0.02, f"after shift-drag: {100 * err:.2f}%"
 
 

@@ -68,6 +68,8 @@ class Viewer {
   stats: Stats = { frameMs: 0, lightChangeMs: 0, vertices: 0, triangles: 0, bytesReceived: 0, gpuBytes: 0, set: '', probe: '' };
   errors: string[] = [];
   private dirty = false;
+  private meanRadiance = 1;
+  private exposureSet = params.has('exposure');
 
   constructor(canvas: HTMLCanvasElement, base: URL) {
     this.loader = new Loader(base);
@@ -131,9 +133,14 @@ class Viewer {
     this.probes = m.probes.slice();
     this.fillSelect('probe', this.probes.map((p) => [p.id, p.label]), m.defaultProbe);
     this.fillSelect('set', m.sets.map((s) => [s.id, s.label]), m.defaultSet);
+    this.bindUi();
+    if (params.has('exposure')) {
+      const slider = $<HTMLInputElement>('exposure');
+      slider.value = params.get('exposure')!;
+      slider.dispatchEvent(new Event('input'));
+    }
     await this.setProbe(params.get('probe') ?? m.defaultProbe);
     await this.setSet(params.get('set') ?? m.defaultSet);
-    this.bindUi();
     this.requestRender();
   }
 
@@ -265,6 +272,16 @@ class Viewer {
     if (order > 1) this.sunDir0.set(-lum(3), -lum(1), lum(2));
     if (this.sunDir0.lengthSq() < 1e-12) this.sunDir0.set(0, 1, 0);
     this.sunDir0.normalize();
+    // mean radiance of the probe (L00 Y00, luminance): sets the sun's scale and the first exposure
+    this.meanRadiance = Math.max(1e-6, lum(0) * 0.28209479177387814);
+    if (!this.exposureSet) {
+      this.exposureSet = true;
+      const ev = Math.max(-8, Math.min(8, Math.round(10 * Math.log2(0.5 / this.meanRadiance)) / 10));
+      const slider = $<HTMLInputElement>('exposure');
+      slider.value = String(ev);
+      slider.dispatchEvent(new Event('input'));
+    }
+    this.updateSun();
     this.stats.probe = id;
     $<HTMLSelectElement>('probe').value = id;
     this.lightChanged();
@@ -347,7 +364,9 @@ class Viewer {
   }
 
   updateSun() {
-    this.sun.intensity = this.sunMesh.visible ? Number($<HTMLInputElement>('sunIntensity').value) : 0;
+    // slider = sun irradiance in units of the sky's mean irradiance (pi x mean radiance)
+    const k = Number($<HTMLInputElement>('sunIntensity').value) * Math.PI * this.meanRadiance;
+    this.sun.intensity = this.sunMesh?.visible ? k : 0;
     this.requestRender();
   }
 
@@ -475,6 +494,7 @@ class Viewer {
 
   frame() {
     this.dirty = false;
+    if (!this.manifest || !this.active) return;
     this.stats.frameMs = this.renderOnce();
     this.stats.bytesReceived = this.loader.bytes;
     const s = this.stats;

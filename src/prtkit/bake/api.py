@@ -80,8 +80,10 @@ def _as_scene(scene) -> Scene:
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, (str, os.PathLike)):
-        from ..scene import load_scene
+        from ..scene import demo_scene, load_scene
 
+        if str(scene) == "demo" and not Path(scene).exists():
+            return demo_scene()
         return load_scene(Path(scene))
     raise PrtkitError(f"scene must be a Scene or a path, got {type(scene).__name__}")
 
@@ -196,7 +198,7 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
         hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     rays_cast = 0
     timings: dict = {}
-    clock = [time.perf_counter()]
+    clock = [t_start]
 
     def lap(name: str) -> None:
         now = time.perf_counter()
@@ -324,7 +326,7 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
     Parameters
     ----------
     scene : Scene or path
-        A `Scene`, or a scene/mesh file for `prtkit.scene.load_scene`.
+        A `Scene`, a scene/mesh file for `prtkit.scene.load_scene`, or "demo" (`demo_scene()`).
     order : int
         SH order (bands), 1..16; transfer has order**2 coefficients.
     rays : int

@@ -99,7 +99,7 @@ def sample_frames(normals: np.ndarray, index=None, seed: int = 0, stream: int = 
     Examples
     --------
     >>> F = sample_frames(np.array([[0.0, 1.0, 0.0]]), seed=1)
-    >>> np.allclose(F[0] @ F[0].T, np.eye(3)), np.allclose(F[0][:, 2], [0, 1, 0]), round(np.linalg.det(F[0]), 6)
+    >>> np.allclose(F[0] @ F[0].T, np.eye(3)), np.allclose(F[0][:, 2], [0, 1, 0]), round(float(np.linalg.det(F[0])), 6)
     (True, True, 1.0)
     """
     n = np.ascontiguousarray(normals, dtype=np.float64)
@@ -110,35 +110,26 @@ def sample_frames(normals: np.ndarray, index=None, seed: int = 0, stream: int = 
 
 
 @njit(cache=True, nogil=True)
-def _rays_kernel(pos, offset_dirs, frames, pattern, offset, n_first, o_first, d_first, o_rest, d_rest):
-    m = pos.shape[0]
-    r = pattern.shape[0]
-    n_rest = r - n_first
-    for p in range(m):
-        ox = pos[p, 0] + offset * offset_dirs[p, 0]
-        oy = pos[p, 1] + offset * offset_dirs[p, 1]
-        oz = pos[p, 2] + offset * offset_dirs[p, 2]
-        for j in range(r):
+def _rays_block(pos, offset_dirs, frames, pattern, offset, j0, j1, o, d):
+    """Rays of pattern directions j0..j1 for every sample, sample-major, into o, d (m * (j1 - j0), 3)."""
+    w = j1 - j0
+    for p in range(pos.shape[0]):
+        ox = np.float32(pos[p, 0] + offset * offset_dirs[p, 0])
+        oy = np.float32(pos[p, 1] + offset * offset_dirs[p, 1])
+        oz = np.float32(pos[p, 2] + offset * offset_dirs[p, 2])
+        f00, f01, f02 = frames[p, 0, 0], frames[p, 0, 1], frames[p, 0, 2]
+        f10, f11, f12 = frames[p, 1, 0], frames[p, 1, 1], frames[p, 1, 2]
+        f20, f21, f22 = frames[p, 2, 0], frames[p, 2, 1], frames[p, 2, 2]
+        base = p * w
+        for j in range(j0, j1):
             sx, sy, sz = pattern[j, 0], pattern[j, 1], pattern[j, 2]
-            dx = frames[p, 0, 0] * sx + frames[p, 0, 1] * sy + frames[p, 0, 2] * sz
-            dy = frames[p, 1, 0] * sx + frames[p, 1, 1] * sy + frames[p, 1, 2] * sz
-            dz = frames[p, 2, 0] * sx + frames[p, 2, 1] * sy + frames[p, 2, 2] * sz
-            if j < n_first:
-                k = p * n_first + j
-                o_first[k, 0] = ox
-                o_first[k, 1] = oy
-                o_first[k, 2] = oz
-                d_first[k, 0] = dx
-                d_first[k, 1] = dy
-                d_first[k, 2] = dz
-            else:
-                k = p * n_rest + (j - n_first)
-                o_rest[k, 0] = ox
-                o_rest[k, 1] = oy
-                o_rest[k, 2] = oz
-                d_rest[k, 0] = dx
-                d_rest[k, 1] = dy
-                d_rest[k, 2] = dz
+            k = base + j - j0
+            o[k, 0] = ox
+            o[k, 1] = oy
+            o[k, 2] = oz
+            d[k, 0] = f00 * sx + f01 * sy + f02 * sz
+            d[k, 1] = f10 * sx + f11 * sy + f12 * sz
+            d[k, 2] = f20 * sx + f21 * sy + f22 * sz
 
 
 def generate_rays(positions, offset_dirs, frames, pattern, offset: float, n_first: int):
@@ -157,6 +148,11 @@ def generate_rays(positions, offset_dirs, frames, pattern, offset: float, n_firs
     d1 = np.empty((m * n_first, 3), np.float32)
     o2 = np.empty((m * (r - n_first), 3), np.float32)
     d2 = np.empty((m * (r - n_first), 3), np.float32)
-    _rays_kernel(np.ascontiguousarray(positions, np.float64), np.ascontiguousarray(offset_dirs, np.float64),
-                 frames, np.ascontiguousarray(pattern, np.float64), float(offset), int(n_first), o1, d1, o2, d2)
+    pos = np.ascontiguousarray(positions, np.float64)
+    off = np.ascontiguousarray(offset_dirs, np.float64)
+    pat = np.ascontiguousarray(pattern, np.float64)
+    if n_first:
+        _rays_block(pos, off, frames, pat, float(offset), 0, int(n_first), o1, d1)
+    if r > n_first:
+        _rays_block(pos, off, frames, pat, float(offset), int(n_first), r, o2, d2)
     return o1, d1, o2, d2

@@ -95,8 +95,8 @@ def rasterize_uv(uvs: np.ndarray, faces: np.ndarray, resolution: tuple[int, int]
     --------
     >>> uv = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
     >>> coords, tri, bary, n_inner = rasterize_uv(uv, np.array([[0, 1, 2]]), (4, 4))
-    >>> n_inner, len(coords)          # 6 centres inside the lower-left half, the 4 on the diagonal are gutter
-    (6, 10)
+    >>> n_inner, len(coords)   # 10 centres on or below the diagonal; 5 within 1.5 texels above it
+    (10, 15)
     """
     w, h = int(resolution[0]), int(resolution[1])
     xy = np.stack([uvs[:, 0] * w, (1.0 - uvs[:, 1]) * h], axis=-1).astype(np.float64)

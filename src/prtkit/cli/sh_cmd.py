@@ -30,10 +30,10 @@ def _resolve_probe(probe: str) -> Path:
 
 @click.group()
 def sh() -> None:
-    """Spherical-harmonic lighting: project probes, preview coefficients."""
+    """Spherical-harmonic lighting: project probes, make analytic lights, preview coefficients."""
 
 
-@sh.command("project")
+@sh.command("project", short_help="Project a light probe onto SH coefficients (JSON).")
 @click.argument("probe")
 @click.option("--order", "-n", type=click.IntRange(1, MAX_ORDER), default=3, show_default=True,
               help="Number of SH bands (order 3 = 9 coefficients).")
@@ -103,7 +103,7 @@ def _label(text: str, width: int, height: int = 18) -> np.ndarray:
     return srgb_to_linear(np.asarray(strip, dtype=np.float32) / 255.0)
 
 
-@sh.command("preview")
+@sh.command("preview", short_help="Picture: probe, its SH reconstruction and irradiance.")
 @click.argument("coeffs_file", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--probe", default=None, help="Source probe to show beside the reconstruction "
               "(default: the file's 'source', when it exists).")
@@ -152,7 +152,7 @@ def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, e
     click.echo(f"wrote {output} ({', '.join(labels)}; exposure {exposure:.4g})")
 
 
-@sh.command("light")
+@sh.command("light", short_help="SH coefficients of an analytic light (JSON).")
 @click.argument("kind", type=click.Choice(("directional", "cone", "hemisphere", "spherical")))
 @click.option("--order", "-n", type=click.IntRange(1, MAX_ORDER), default=3, show_default=True)
 @click.option("--direction", type=float, nargs=3, default=(0.0, 1.0, 0.0), show_default=True,

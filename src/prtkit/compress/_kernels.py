@@ -44,3 +44,31 @@ def cluster_sums(x, labels, k, n_chunks):
             for i in range(d):
                 part[c, j, i] += x[p, i]
     return part.sum(axis=0), cnt.sum(axis=0)
+
+
+@nb.njit(fastmath=True, cache=True, nogil=True)
+def best_subspace_from_products(p, n1, const, bmu, nvec, x2, labels, err):
+    """E step of iterative CPCA for one block of samples (serial; callers run blocks on threads).
+
+    p : (m, K * n1) float32, per cluster k the products [x.m_k, B_k x] (n1 = Nmax + 1 columns);
+    const : (K,) float32 = |m_k|^2 - |B_k m_k|^2; bmu : (K, Nmax) float32 = B_k m_k; nvec : (K,) int;
+    x2 : (m,) float32. Writes labels (m,) int64 = argmin_k err_k and err (m,) float64, where
+    err_k = |x - m_k|^2 - |B_k (x - m_k)|^2 = x2 - 2 x.m_k - |B_k x|^2 + 2 (B_k x).(B_k m_k) + const_k.
+    """
+    m = p.shape[0]
+    k_count = const.shape[0]
+    for s in range(m):
+        best = np.inf
+        arg = 0
+        for k in range(k_count):
+            base = k * n1
+            e = const[k] - 2.0 * p[s, base]
+            for i in range(nvec[k]):
+                v = p[s, base + 1 + i]
+                e += v * (2.0 * bmu[k, i] - v)
+            if e < best:
+                best = e
+                arg = k
+        labels[s] = arg
+        d = best + x2[s]
+        err[s] = d if d > 0.0 else 0.0

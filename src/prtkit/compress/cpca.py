@@ -19,10 +19,12 @@ from dataclasses import dataclass, field
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import scipy.linalg
 from threadpoolctl import threadpool_limits
 
 from .._util import n_threads
 from ..errors import PrtkitError
+from ._kernels import best_subspace_from_products
 from .kmeans import kmeans
 
 __all__ = ["CPCAModel", "fit_subspaces", "allocate_vectors", "assign_subspaces", "static_cpca",
@@ -151,10 +153,13 @@ def fit_subspaces(x: np.ndarray, labels: np.ndarray, k: int, vectors: int, uneve
         means[j] = mu
         trace[j] = float(np.einsum("ij,ij->", y, y))
         m = y.shape[0]
-        if m <= 1:
+        if m <= 1 or r == 0:
             return
-        if m >= d:  # eigen-decomposition of the D x D scatter Y^T Y (eq. of PCA)
-            lam, v = np.linalg.eigh(y.T @ y)
+        if m >= d:  # eigen-decomposition of the D x D scatter Y^T Y (eq. of PCA); only the r largest
+            if 0 < r < d // 2:
+                lam, v = scipy.linalg.eigh(y.T @ y, subset_by_index=[d - r, d - 1], driver="evr")
+            else:
+                lam, v = np.linalg.eigh(y.T @ y)
             lam, v = lam[::-1], v[:, ::-1].T
         else:       # fewer samples than dimensions: the SVD of Y is cheaper and exact
             _, s, v = np.linalg.svd(y, full_matrices=False)
@@ -186,12 +191,12 @@ def fit_subspaces(x: np.ndarray, labels: np.ndarray, k: int, vectors: int, uneve
                      eigvals=eig, residual=resid)
 
 
-def assign_subspaces(x: np.ndarray, model: CPCAModel, block_floats: int = 1 << 23):
+def assign_subspaces(x: np.ndarray, model: CPCAModel, block_floats: int = 1 << 20):
     """Assign every sample to the cluster whose affine subspace reconstructs it best (the E step).
 
     err_k(x) = |x - m_k|^2 - |B_k (x - m_k)|^2, expanded so that one BLAS product per block gives
-    x.m_k and B_k x for all k at once. Data and means are first shifted by the global mean to keep the
-    float32 cancellation small.
+    x.m_k and B_k x for all k at once; a numba pass takes the minimum. Blocks run on threads with one BLAS
+    thread each. Data and means are first shifted by the global mean to keep the float32 cancellation small.
 
     Returns
     -------
@@ -204,27 +209,23 @@ def assign_subspaces(x: np.ndarray, model: CPCAModel, block_floats: int = 1 << 2
     mu = model.means - g
     a = np.concatenate([mu[:, None, :], model.basis], axis=1).reshape(k * (nmax + 1), d)
     at = np.ascontiguousarray(a.T, dtype=np.float32)
-    mu2 = np.einsum("ij,ij->i", mu, mu)
     bmu = np.einsum("knd,kd->kn", model.basis, mu)                 # B_k m_k
-    const = (mu2 - np.einsum("kn,kn->k", bmu, bmu)).astype(np.float32)
-    bmu32 = bmu.astype(np.float32)
+    const = (np.einsum("ij,ij->i", mu, mu) - np.einsum("kn,kn->k", bmu, bmu)).astype(np.float32)
+    bmu32 = np.ascontiguousarray(bmu, dtype=np.float32)
+    nvec = model.n_vectors.astype(np.int64)
     labels = np.empty(n, dtype=np.int64)
     err = np.empty(n, dtype=np.float64)
-    block = max(16, block_floats // (k * (nmax + 1)))
+    block = max(16, min(4096, block_floats // (k * (nmax + 1))))
     gf = g.astype(np.float32)
-    for s in range(0, n, block):
+
+    def one(s):
         e = min(n, s + block)
         xs = x[s:e] - gf
         x2 = np.einsum("ij,ij->i", xs, xs)
-        p = (xs @ at).reshape(e - s, k, nmax + 1)
-        # |x-m|^2 - |Bx - Bm|^2 = x2 - 2 x.m + m2 - |Bx|^2 + 2 Bx.Bm - |Bm|^2
-        bx = p[:, :, 1:]
-        e_k = const[None, :] - 2.0 * p[:, :, 0] - np.einsum("pkn,pkn->pk", bx, bx) \
-            + 2.0 * np.einsum("pkn,kn->pk", bx, bmu32)
-        lab = np.argmin(e_k, axis=1)
-        labels[s:e] = lab
-        err[s:e] = e_k[np.arange(e - s), lab] + x2
-    np.maximum(err, 0.0, out=err)
+        best_subspace_from_products(xs @ at, nmax + 1, const, bmu32, nvec, x2, labels[s:e], err[s:e])
+
+    with threadpool_limits(1, user_api="blas"), ThreadPoolExecutor(n_threads()) as pool:
+        list(pool.map(one, range(0, n, block)))
     return labels, err
 
 

@@ -147,9 +147,9 @@ def _read_rgbe(path: Path) -> np.ndarray:
 
     data = path.read_bytes()
     # Radiance headers name the pixel order; the standard is "-Y H +X W" (rows top to bottom).
-    m = re.search(rb"\n\n([-+][XY]) (\d+) ([-+][XY]) (\d+)\n", data[:4096])
+    m = re.search(rb"\n\r?\n([-+][XY]) +(\d+) +([-+][XY]) +(\d+)\r?\n", data[:65536])
     if m is None:
-        raise PrtkitError(f"{path}: corrupt Radiance header (no resolution line)")
+        raise PrtkitError(f"{path}: corrupt Radiance header (no resolution line after the header)")
     if (m.group(1), m.group(3)) != (b"-Y", b"+X"):
         raise PrtkitError(f"{path}: Radiance pixel order '{m.group(0).strip().decode()}' is not supported "
                           "(only the standard '-Y H +X W')")

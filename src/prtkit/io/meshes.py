@@ -226,7 +226,7 @@ def load_mesh_file(path) -> list[MeshPart]:
         if len(loaded.faces):
             parts.append(_part_from_trimesh(path.stem, loaded, np.eye(4)))
     else:
-        raise PrtkitError(f"{path}: holds no triangle mesh (got {type(loaded).__name__}, e.g. a point cloud)")
+        raise PrtkitError(f"{path}: the mesh is empty (no triangles; trimesh read a {type(loaded).__name__})")
     if not parts:
         raise PrtkitError(f"{path}: the mesh is empty (no triangles)")
     return parts

@@ -28,12 +28,14 @@ __all__ = ["to_rh2001", "from_rh2001", "rh2001_signs"]
 
 def rh2001_signs(order: int) -> np.ndarray:
     """(order**2,) float64: +1 where m >= 0, -1 where m < 0 (the prtkit <-> R&H coefficient map)."""
-    m = np.concatenate([np.arange(-l, l + 1) for l in range(order)])
-    return np.where(m < 0, -1.0, 1.0)
+    return to_rh2001(np.ones(order * order))
 
 
 def to_rh2001(coeffs) -> np.ndarray:
     """prtkit lighting coefficients (order**2, ...) to R&H 2001's convention (no CS phase, their frame).
+
+    The mirror x -> -x (prtkit.sh.conventions.reflect_sh) followed by the removal of the Condon-Shortley phase
+    (to_no_condon_shortley); together they negate the m < 0 coefficients.
 
     Parameters
     ----------
@@ -48,13 +50,21 @@ def to_rh2001(coeffs) -> np.ndarray:
     >>> to_rh2001(np.arange(4.0)).tolist()
     [0.0, -1.0, 2.0, 3.0]
     """
+    from ..sh.conventions import reflect_sh, to_no_condon_shortley
+
     c = np.asarray(coeffs, dtype=np.float64)
     order = int(round(np.sqrt(c.shape[0]))) if c.ndim >= 1 else 0
-    if c.ndim < 1 or order * order != c.shape[0] or order == 0:
+    if c.ndim < 1 or order == 0 or order * order != c.shape[0]:
         raise PrtkitError(f"coefficients must have shape (order**2, ...), got {c.shape}")
-    return c * rh2001_signs(order).reshape((-1,) + (1,) * (c.ndim - 1))
+    return to_no_condon_shortley(reflect_sh(c, "x"))
 
 
 def from_rh2001(coeffs) -> np.ndarray:
     """R&H 2001 coefficients (their table's order L00, L1-1, L10, L11, L2-2, ...) to prtkit's convention."""
-    return to_rh2001(coeffs)  # the sign map is an involution
+    from ..sh.conventions import from_no_condon_shortley, reflect_sh
+
+    c = np.asarray(coeffs, dtype=np.float64)
+    order = int(round(np.sqrt(c.shape[0]))) if c.ndim >= 1 else 0
+    if c.ndim < 1 or order == 0 or order * order != c.shape[0]:
+        raise PrtkitError(f"coefficients must have shape (order**2, ...), got {c.shape}")
+    return reflect_sh(from_no_condon_shortley(c), "x")

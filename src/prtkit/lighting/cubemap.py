@@ -40,7 +40,7 @@ def _d3d_face_direction(face: int, s: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.stack(comps, axis=-1)
 
 
-def cube_directions(size: int, faces: range | None = None) -> np.ndarray:
+def cube_directions(size: int, faces: range | None = None, rows: slice | None = None) -> np.ndarray:
     """Unit world directions of every texel centre of a cube map with S x S faces.
 
     Parameters
@@ -49,10 +49,12 @@ def cube_directions(size: int, faces: range | None = None) -> np.ndarray:
         Face edge S in texels.
     faces : range, optional
         Face indices (D3D order); default all six.
+    rows : slice, optional
+        Only these texel rows of each face (for chunked processing).
 
     Returns
     -------
-    (f, S, S, 3) float64 unit vectors in prtkit's world frame (D3D direction with x mirrored).
+    (f, s, S, 3) float64 unit vectors in prtkit's world frame (D3D direction with x mirrored); s = rows selected.
 
     Examples
     --------
@@ -62,8 +64,8 @@ def cube_directions(size: int, faces: range | None = None) -> np.ndarray:
     """
     faces = range(6) if faces is None else faces
     c = 2.0 * (np.arange(size) + 0.5) / size - 1.0
-    t, s = np.meshgrid(c, c, indexing="ij")  # rows are t, columns are s
-    out = np.empty((len(faces), size, size, 3))
+    t, s = np.meshgrid(c if rows is None else c[rows], c, indexing="ij")  # rows are t, columns are s
+    out = np.empty((len(faces),) + s.shape + (3,))
     for i, f in enumerate(faces):
         d = _d3d_face_direction(f, s, t)
         d[..., 0] = -d[..., 0]  # D3D (left-handed) -> prtkit world (right-handed)

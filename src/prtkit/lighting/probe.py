@@ -2,8 +2,9 @@
 
 Projection is the quadrature L_lm = sum_p L(d_p) Y_lm(d_p) dw_p over the probe's pixels, with dw_p the exact
 solid angle of pixel p (envmap.py, cubemap.py, angular.py); it integrates every pixel as a constant over its
-area, so a band-limited light is recovered up to the per-pixel midpoint error. Work is done in chunks of
-pixels: memory stays at chunk * order**2 numbers whatever the probe size.
+area, so a band-limited light is recovered up to the per-pixel midpoint error. Equirect maps use a separable
+form of the same sum (rows share elevation, columns azimuth: O(pixels * order)); cube and angular maps go pixel
+by pixel. Work is done in blocks of pixels: memory stays at block * order**2 numbers whatever the probe size.
 """
 
 from __future__ import annotations
@@ -42,6 +43,14 @@ class Probe:
         equirect: (H, W, 3); cube: (6, S, S, 3) in D3D face order; angular: (N, N, 3).
     source : str
         Where it came from (a path, or a description).
+    meta : dict
+        Format details (DDS pixel format, which cross layout).
+
+    Examples
+    --------
+    >>> p = Probe("equirect", np.ones((64, 128, 3), np.float32), "white")
+    >>> np.round(project_probe(p, 1)[0], 4).tolist()       # 4 pi * Y00 = 2 sqrt(pi)
+    [3.5449, 3.5449, 3.5449]
     """
 
     layout: str
@@ -70,13 +79,13 @@ class Probe:
                 yield d, dw, px[rows].reshape(-1, 3)
         elif self.layout == "cube":
             size = px.shape[1]
-            dw_face = cube_texel_solid_angles(size).ravel()
+            dw_face = cube_texel_solid_angles(size)
+            step = max(1, chunk // size)
             for f in range(6):
-                d = cube_directions(size, range(f, f + 1)).reshape(-1, 3)
-                vals = px[f].reshape(-1, 3)
-                for s0 in range(0, len(d), chunk):
-                    sl = slice(s0, s0 + chunk)
-                    yield d[sl], dw_face[sl], vals[sl]
+                for r0 in range(0, size, step):
+                    rows = slice(r0, min(size, r0 + step))
+                    d = cube_directions(size, range(f, f + 1), rows).reshape(-1, 3)
+                    yield d, dw_face[rows].ravel(), px[f, rows].reshape(-1, 3)
         elif self.layout == "angular":
             d, w, inside = angular_directions(px.shape[0])
             d, w, vals = d[inside], w[inside], px[inside]

@@ -67,19 +67,23 @@ class Camera:
         (row k // W, column k % W), row 0 at the top.
         """
         W, H = self.width, self.height
-        rows, cols = np.divmod(np.arange(W * H), W)
+        rows, cols = np.divmod(np.arange(W * H, dtype=np.int32), W)
         if offsets is None:
-            sx = sy = 0.5
+            sx = sy = np.float32(0.5)
         else:
-            sx, sy = offsets[:, 0], offsets[:, 1]
+            sx, sy = offsets[:, 0].astype(np.float32), offsets[:, 1].astype(np.float32)
         t = np.tan(np.radians(self.fov) / 2.0)
-        x = (2.0 * (cols + sx) / W - 1.0) * t * (W / H)
-        y = (1.0 - 2.0 * (rows + sy) / H) * t
-        u, v, w = self.basis()
-        d = x[:, None] * u + y[:, None] * v - w
-        d /= np.linalg.norm(d, axis=1, keepdims=True)
-        o = np.broadcast_to(self.eye, d.shape)
-        return np.ascontiguousarray(o, dtype=np.float32), np.ascontiguousarray(d, dtype=np.float32)
+        # float32 throughout: rays are cast in float32 anyway, and this runs once per pixel per sample.
+        x = (cols + sx) * np.float32(2.0 * t / H) - np.float32(t * W / H)
+        y = np.float32(t) - (rows + sy) * np.float32(2.0 * t / H)
+        u, v, w = (a.astype(np.float32) for a in self.basis())
+        d = np.empty((W * H, 3), dtype=np.float32)
+        for k in range(3):
+            d[:, k] = x * u[k] + y * v[k] - w[k]
+        d /= np.sqrt(np.einsum("ij,ij->i", d, d))[:, None]
+        o = np.empty_like(d)
+        o[:] = self.eye.astype(np.float32)
+        return o, d
 
     def project(self, points) -> np.ndarray:
         """(n, 2) float64 continuous pixel coordinates (column, row) of world points (row 0 at top)."""

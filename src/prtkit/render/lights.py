@@ -102,9 +102,9 @@ def parse_light(spec: str, order: int) -> Light:
 
     Examples
     --------
-    >>> light = parse_light("sun:0,1,0:3,3,3+sky:0.1,0.1,0.2", order=3)     # doctest: +SKIP
-    >>> light.coeffs.shape
-    (9, 3)
+    >>> light = parse_light("sun:0,1,0:3,3,3+sky:0.1,0.1,0.2", order=3)
+    >>> light.coeffs.shape, light.environment is None
+    ((9, 3), True)
     """
     if not isinstance(spec, str) or not spec.strip():
         raise PrtkitError("no light given (a probe, a coefficient .json, sun:dx,dy,dz or sky:r,g,b)")

@@ -92,6 +92,9 @@ class View:
         if prt.mesh_vertices is None or prt.mesh_faces is None or len(prt.mesh_faces) == 0:
             raise PrtkitError(f"this bake ({prt.sample_kind}) carries no mesh to render; "
                               "bake vertices or texels of a mesh to get images")
+        if prt.sample_kind not in ("vertices", "texels"):
+            raise PrtkitError(f"cannot render a {prt.sample_kind!r} bake: only vertices and texels map onto the "
+                              "mesh (relight points with exit_radiance)")
         spp = int(spp)
         if not 1 <= spp <= 1024:
             raise PrtkitError(f"samples per pixel must be 1..1024, got {spp}")
@@ -101,6 +104,11 @@ class View:
         rng = np.random.default_rng(seed)
         caster = RayCaster(prt.mesh_vertices, prt.mesh_faces)
         faces = np.asarray(prt.mesh_faces, dtype=np.int64)
+        texel_index = None
+        if prt.sample_kind == "texels":
+            if prt.mesh_uvs is None or prt.texel_resolution is None or prt.texel_coords is None:
+                raise PrtkitError("a texel bake needs mesh_uvs, texel_resolution and texel_coords to render")
+            texel_index, _ = texel_index_map(prt.texel_coords, prt.texel_resolution)
 
         rows, cols, vals = [], [], []
         miss_pix = []
@@ -122,12 +130,9 @@ class View:
             miss_pix.append(miss)
             w_bary = np.stack([1.0 - u[hit] - v[hit], u[hit], v[hit]], axis=1)
             if prt.sample_kind == "texels":
-                idx, w = self._texel_weights(prt, faces[tri[hit]], w_bary)
-            elif prt.sample_kind == "vertices":
-                idx, w = faces[tri[hit]], w_bary
+                idx, w = _texel_weights(prt, texel_index, faces[tri[hit]], w_bary)
             else:
-                raise PrtkitError(f"cannot render a {prt.sample_kind!r} bake: only vertices and texels map "
-                                  "onto the mesh")
+                idx, w = faces[tri[hit]], w_bary
             rows.append(np.repeat(pix, idx.shape[1]))
             cols.append(idx.ravel())
             vals.append(w.ravel() / spp)
@@ -140,25 +145,6 @@ class View:
         self.miss_pixels = np.flatnonzero(misses)
         self.miss_weights = (misses[self.miss_pixels] / spp).astype(np.float32)
         self.miss_directions = camera.rays()[1][self.miss_pixels]
-
-    @staticmethod
-    def _texel_weights(prt, tri_vertices, w_bary):
-        """Bilinear texel weights (k, 4) and sample indices (k, 4) at the UV of each hit."""
-        if prt.mesh_uvs is None or prt.texel_resolution is None or prt.texel_coords is None:
-            raise PrtkitError("a texel bake needs mesh_uvs, texel_resolution and texel_coords to render")
-        index, _ = texel_index_map(prt.texel_coords, prt.texel_resolution)
-        Wt, Ht = int(prt.texel_resolution[0]), int(prt.texel_resolution[1])
-        uv = np.einsum("kj,kjc->kc", w_bary, np.asarray(prt.mesh_uvs, dtype=np.float64)[tri_vertices])
-        # Texel (c, r) is centred at u = (c + 0.5) / W, v = 1 - (r + 0.5) / H.
-        x = np.clip(uv[:, 0] * Wt - 0.5, 0.0, Wt - 1.0)
-        y = np.clip((1.0 - uv[:, 1]) * Ht - 0.5, 0.0, Ht - 1.0)
-        x0 = np.minimum(np.floor(x).astype(np.int64), max(Wt - 2, 0))
-        y0 = np.minimum(np.floor(y).astype(np.int64), max(Ht - 2, 0))
-        fx, fy = x - x0, y - y0
-        x1, y1 = np.minimum(x0 + 1, Wt - 1), np.minimum(y0 + 1, Ht - 1)
-        idx = np.stack([index[y0, x0], index[y0, x1], index[y1, x0], index[y1, x1]], axis=1)
-        w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], axis=1)
-        return idx, w
 
     def shade(self, radiance, background=None) -> np.ndarray:
         """(H, W, 3) float32 linear image from per-sample exit radiance (n, 3) and an environment callable.
@@ -175,9 +161,28 @@ class View:
         return img.reshape(self.camera.height, self.camera.width, 3)
 
 
+def _texel_weights(prt, index, tri_vertices, w_bary):
+    """Bilinear texel weights (k, 4) and sample indices (k, 4) at the UV of each hit."""
+    Wt, Ht = int(prt.texel_resolution[0]), int(prt.texel_resolution[1])
+    uv = np.einsum("kj,kjc->kc", w_bary, np.asarray(prt.mesh_uvs, dtype=np.float64)[tri_vertices])
+    # Texel (c, r) is centred at u = (c + 0.5) / W, v = 1 - (r + 0.5) / H.
+    x = np.clip(uv[:, 0] * Wt - 0.5, 0.0, Wt - 1.0)
+    y = np.clip((1.0 - uv[:, 1]) * Ht - 0.5, 0.0, Ht - 1.0)
+    x0 = np.minimum(np.floor(x).astype(np.int64), max(Wt - 2, 0))
+    y0 = np.minimum(np.floor(y).astype(np.int64), max(Ht - 2, 0))
+    fx, fy = x - x0, y - y0
+    x1, y1 = np.minimum(x0 + 1, Wt - 1), np.minimum(y0 + 1, Ht - 1)
+    idx = np.stack([index[y0, x0], index[y0, x1], index[y1, x0], index[y1, x1]], axis=1)
+    w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], axis=1)
+    return idx, w
+
+
 def _stratified(j: int, spp: int, n_pix: int, rng) -> np.ndarray:
-    """(n_pix, 2) sub-pixel offsets for ray j of `spp`: one jittered cell of a k x k grid (k^2 >= spp)."""
-    k = int(np.ceil(np.sqrt(spp)))
+    """(n_pix, 2) sub-pixel offsets for ray j of `spp`: one jittered cell of a k x k grid when spp = k^2,
+    else uniform over the pixel (a partial grid would leave part of the pixel unsampled)."""
+    k = int(round(np.sqrt(spp)))
+    if k * k != spp:
+        return rng.random((n_pix, 2))
     cx, cy = j % k, (j // k) % k
     return (np.array([cx, cy], dtype=np.float64) + rng.random((n_pix, 2))) / k
 

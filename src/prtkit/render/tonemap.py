@@ -22,7 +22,7 @@ def srgb_encode(x) -> np.ndarray:
 
     Examples
     --------
-    >>> srgb_encode([0.0, 0.5, 1.0]).round(4).tolist()
+    >>> [round(float(v), 4) for v in srgb_encode([0.0, 0.5, 1.0])]
     [0.0, 0.7354, 1.0]
     """
     return linear_to_srgb(np.asarray(x, dtype=np.float32))

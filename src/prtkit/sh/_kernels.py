@@ -54,157 +54,187 @@ def legendre_tables(order: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
 # Basis evaluation
 # ----------------------------------------------------------------------------------------------------------------
 
-@nb.njit(cache=True, parallel=True, fastmath=False, boundscheck=False)
-def _eval_sh_kernel(d, order, pmm, sq, a, ab, out):
-    """out[i] = Y(d[i] / |d[i]|); returns the number of zero-length or non-finite directions (left as NaN)."""
-    n = d.shape[0]
-    bad = 0
-    for i in nb.prange(n):
-        x = np.float64(d[i, 0])
-        y = np.float64(d[i, 1])
-        z = np.float64(d[i, 2])
-        r2 = x * x + y * y + z * z
-        if not (r2 > 0.0 and r2 < np.inf):
-            bad += 1
-            for k in range(order * order):
-                out[i, k] = np.nan
-            continue
-        inv = 1.0 / np.sqrt(r2)
-        x *= inv
-        y *= inv
-        z *= inv
-        c = 1.0
-        s = 0.0
-        for m in range(order):
-            if m > 0:
-                c, s = x * c - y * s, x * s + y * c
-            p2 = pmm[m]
-            l = m
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _eval_sh_row(d, i, order, pmm, sq, a, ab, out):
+    """out[i] = Y(d[i] / |d[i]|); returns 1 for a zero-length or non-finite direction (row left as NaN)."""
+    x = np.float64(d[i, 0])
+    y = np.float64(d[i, 1])
+    z = np.float64(d[i, 2])
+    r2 = x * x + y * y + z * z
+    if not (r2 > 0.0 and r2 < np.inf):
+        for k in range(order * order):
+            out[i, k] = np.nan
+        return 1
+    inv = 1.0 / np.sqrt(r2)
+    x *= inv
+    y *= inv
+    z *= inv
+    c = 1.0
+    s = 0.0
+    for m in range(order):
+        if m > 0:
+            c, s = x * c - y * s, x * s + y * c
+        p2 = pmm[m]
+        l = m
+        base = l * l + l
+        if m == 0:
+            out[i, base] = p2
+        else:
+            out[i, base + m] = p2 * c
+            out[i, base - m] = p2 * s
+        if m + 1 < order:
+            p1 = sq[m] * z * p2
+            l = m + 1
             base = l * l + l
             if m == 0:
-                out[i, base] = p2
+                out[i, base] = p1
             else:
-                out[i, base + m] = p2 * c
-                out[i, base - m] = p2 * s
-            if m + 1 < order:
-                p1 = sq[m] * z * p2
-                l = m + 1
+                out[i, base + m] = p1 * c
+                out[i, base - m] = p1 * s
+            for l in range(m + 2, order):
+                p = a[l, m] * z * p1 - ab[l, m] * p2
+                p2 = p1
+                p1 = p
                 base = l * l + l
                 if m == 0:
-                    out[i, base] = p1
+                    out[i, base] = p
                 else:
-                    out[i, base + m] = p1 * c
-                    out[i, base - m] = p1 * s
-                for l in range(m + 2, order):
-                    p = a[l, m] * z * p1 - ab[l, m] * p2
-                    p2 = p1
-                    p1 = p
-                    base = l * l + l
-                    if m == 0:
-                        out[i, base] = p
-                    else:
-                        out[i, base + m] = p * c
-                        out[i, base - m] = p * s
+                    out[i, base + m] = p * c
+                    out[i, base - m] = p * s
+    return 0
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _eval_sh_par(d, order, pmm, sq, a, ab, out):
+    bad = 0
+    for i in nb.prange(d.shape[0]):
+        bad += _eval_sh_row(d, i, order, pmm, sq, a, ab, out)
     return bad
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _eval_sh_ser(d, order, pmm, sq, a, ab, out):
+    bad = 0
+    for i in range(d.shape[0]):
+        bad += _eval_sh_row(d, i, order, pmm, sq, a, ab, out)
+    return bad
+
+
+#: Below this many output values a kernel runs on the calling thread (a parallel launch costs more).
+PARALLEL_MIN = 1 << 15
 
 
 def eval_sh_into(d: np.ndarray, order: int, out: np.ndarray) -> int:
     """Fill out (n, order**2) with Y at the normalised rows of d (n, 3); return the count of bad rows."""
     pmm, sq, a, ab = legendre_tables(order)
-    return _eval_sh_kernel(d, order, pmm, sq, a, ab, out)
+    kernel = _eval_sh_par if d.shape[0] * order * order >= PARALLEL_MIN else _eval_sh_ser
+    return kernel(d, order, pmm, sq, a, ab, out)
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False)
-def _eval_sh_grad_kernel(d, order, pmm, sq, a, ab, out, grad):
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _eval_sh_grad_row(d, i, order, pmm, sq, a, ab, out, grad):
     """Values and gradients of Y(d/|d|) (tangent to the sphere, scaled by 1/|d|); returns the bad-row count.
 
     F(x, y, z) = sqrt(2) P~_lm(z) C_m(x, y) is differentiated as a polynomial (dC_m/dx = m C_(m-1),
     dC_m/dy = -m S_(m-1), dS_m/dx = m S_(m-1), dS_m/dy = m C_(m-1)), then projected: grad = (I - u u^T) dF / |d|.
     """
-    n = d.shape[0]
     nc = order * order
+    x = np.float64(d[i, 0])
+    y = np.float64(d[i, 1])
+    z = np.float64(d[i, 2])
+    r2 = x * x + y * y + z * z
+    if not (r2 > 0.0 and r2 < np.inf):
+        for k in range(nc):
+            out[i, k] = np.nan
+            grad[i, k, 0] = np.nan
+            grad[i, k, 1] = np.nan
+            grad[i, k, 2] = np.nan
+        return 1
+    inv = 1.0 / np.sqrt(r2)
+    x *= inv
+    y *= inv
+    z *= inv
+    c = 1.0
+    s = 0.0
+    cp = 0.0   # C_(m-1), S_(m-1)
+    sp = 0.0
+    for m in range(order):
+        if m > 0:
+            cp, sp = c, s
+            c, s = x * c - y * s, x * s + y * c
+        p2 = pmm[m]
+        dp2 = 0.0
+        p1 = 0.0
+        dp1 = 0.0
+        for l in range(m, order):
+            if l == m:
+                p = p2
+                dp = 0.0
+            elif l == m + 1:
+                p = sq[m] * z * p2
+                dp = sq[m] * p2
+                p1 = p
+                dp1 = dp
+            else:
+                p = a[l, m] * z * p1 - ab[l, m] * p2
+                dp = a[l, m] * (p1 + z * dp1) - ab[l, m] * dp2
+                p2 = p1
+                dp2 = dp1
+                p1 = p
+                dp1 = dp
+            base = l * l + l
+            if m == 0:
+                out[i, base] = p
+                gx = 0.0
+                gy = 0.0
+                gz = dp
+                t = gz * z
+                grad[i, base, 0] = (gx - t * x) * inv
+                grad[i, base, 1] = (gy - t * y) * inv
+                grad[i, base, 2] = (gz - t * z) * inv
+            else:
+                k = base + m
+                out[i, k] = p * c
+                gx = p * m * cp
+                gy = -p * m * sp
+                gz = dp * c
+                t = gx * x + gy * y + gz * z
+                grad[i, k, 0] = (gx - t * x) * inv
+                grad[i, k, 1] = (gy - t * y) * inv
+                grad[i, k, 2] = (gz - t * z) * inv
+                k = base - m
+                out[i, k] = p * s
+                gx = p * m * sp
+                gy = p * m * cp
+                gz = dp * s
+                t = gx * x + gy * y + gz * z
+                grad[i, k, 0] = (gx - t * x) * inv
+                grad[i, k, 1] = (gy - t * y) * inv
+                grad[i, k, 2] = (gz - t * z) * inv
+    return 0
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _eval_sh_grad_par(d, order, pmm, sq, a, ab, out, grad):
     bad = 0
-    for i in nb.prange(n):
-        x = np.float64(d[i, 0])
-        y = np.float64(d[i, 1])
-        z = np.float64(d[i, 2])
-        r2 = x * x + y * y + z * z
-        if not (r2 > 0.0 and r2 < np.inf):
-            bad += 1
-            for k in range(nc):
-                out[i, k] = np.nan
-                grad[i, k, 0] = np.nan
-                grad[i, k, 1] = np.nan
-                grad[i, k, 2] = np.nan
-            continue
-        inv = 1.0 / np.sqrt(r2)
-        x *= inv
-        y *= inv
-        z *= inv
-        c = 1.0
-        s = 0.0
-        cp = 0.0   # C_(m-1), S_(m-1)
-        sp = 0.0
-        for m in range(order):
-            if m > 0:
-                cp, sp = c, s
-                c, s = x * c - y * s, x * s + y * c
-            p2 = pmm[m]
-            dp2 = 0.0
-            p1 = 0.0
-            dp1 = 0.0
-            for l in range(m, order):
-                if l == m:
-                    p = p2
-                    dp = 0.0
-                elif l == m + 1:
-                    p = sq[m] * z * p2
-                    dp = sq[m] * p2
-                    p1 = p
-                    dp1 = dp
-                else:
-                    p = a[l, m] * z * p1 - ab[l, m] * p2
-                    dp = a[l, m] * (p1 + z * dp1) - ab[l, m] * dp2
-                    p2 = p1
-                    dp2 = dp1
-                    p1 = p
-                    dp1 = dp
-                base = l * l + l
-                if m == 0:
-                    out[i, base] = p
-                    gx = 0.0
-                    gy = 0.0
-                    gz = dp
-                    t = gz * z
-                    grad[i, base, 0] = (gx - t * x) * inv
-                    grad[i, base, 1] = (gy - t * y) * inv
-                    grad[i, base, 2] = (gz - t * z) * inv
-                else:
-                    k = base + m
-                    out[i, k] = p * c
-                    gx = p * m * cp
-                    gy = -p * m * sp
-                    gz = dp * c
-                    t = gx * x + gy * y + gz * z
-                    grad[i, k, 0] = (gx - t * x) * inv
-                    grad[i, k, 1] = (gy - t * y) * inv
-                    grad[i, k, 2] = (gz - t * z) * inv
-                    k = base - m
-                    out[i, k] = p * s
-                    gx = p * m * sp
-                    gy = p * m * cp
-                    gz = dp * s
-                    t = gx * x + gy * y + gz * z
-                    grad[i, k, 0] = (gx - t * x) * inv
-                    grad[i, k, 1] = (gy - t * y) * inv
-                    grad[i, k, 2] = (gz - t * z) * inv
+    for i in nb.prange(d.shape[0]):
+        bad += _eval_sh_grad_row(d, i, order, pmm, sq, a, ab, out, grad)
+    return bad
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _eval_sh_grad_ser(d, order, pmm, sq, a, ab, out, grad):
+    bad = 0
+    for i in range(d.shape[0]):
+        bad += _eval_sh_grad_row(d, i, order, pmm, sq, a, ab, out, grad)
     return bad
 
 
 def eval_sh_grad_into(d: np.ndarray, order: int, out: np.ndarray, grad: np.ndarray) -> int:
     """Fill out (n, order**2) and grad (n, order**2, 3); return the count of bad rows."""
     pmm, sq, a, ab = legendre_tables(order)
-    return _eval_sh_grad_kernel(d, order, pmm, sq, a, ab, out, grad)
+    kernel = _eval_sh_grad_par if 4 * d.shape[0] * order * order >= PARALLEL_MIN else _eval_sh_grad_ser
+    return kernel(d, order, pmm, sq, a, ab, out, grad)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -323,49 +353,71 @@ def ir_band_blocks(R: np.ndarray, order: int) -> np.ndarray:
     return blk
 
 
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _dense_one(R, order, off, u, v, w, blk, out_k):
+    """Dense block-diagonal (n, n) matrix of one rotation into out_k (zeroed), using blk as scratch."""
+    _ir_blocks_one(R, order, off, u, v, w, blk)
+    for l in range(order):
+        wl = 2 * l + 1
+        o = off[l]
+        s = l * l
+        for i in range(wl):
+            for j in range(wl):
+                out_k[s + i, s + j] = blk[o + i * wl + j]
+
+
 @nb.njit(cache=True, parallel=True, boundscheck=False)
-def _rotation_matrices_kernel(Rs, order, off, u, v, w, out):
-    """Dense block-diagonal (n, n) matrices of every rotation Rs[k] into out[k] (out zero-filled by caller)."""
-    m = Rs.shape[0]
-    nb_ = off[order]
-    for k in nb.prange(m):
-        blk = np.empty(nb_)
-        _ir_blocks_one(Rs[k], order, off, u, v, w, blk)
-        for l in range(order):
-            wl = 2 * l + 1
-            o = off[l]
-            s = l * l
-            for i in range(wl):
-                for j in range(wl):
-                    out[k, s + i, s + j] = blk[o + i * wl + j]
+def _rotation_matrices_par(Rs, order, off, u, v, w, out):
+    for k in nb.prange(Rs.shape[0]):
+        blk = np.empty(off[order])
+        _dense_one(Rs[k], order, off, u, v, w, blk, out[k])
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _rotation_matrices_ser(Rs, order, off, u, v, w, out):
+    blk = np.empty(off[order])
+    for k in range(Rs.shape[0]):
+        _dense_one(Rs[k], order, off, u, v, w, blk, out[k])
 
 
 def rotation_matrices_into(Rs: np.ndarray, order: int, out: np.ndarray) -> None:
     """Dense SH rotation matrices out (m, n, n) float64 (zeroed) for rotations Rs (m, 3, 3) float64."""
     off = _block_offsets(order)
     u, v, w = ir_uvw(order)
-    _rotation_matrices_kernel(Rs, order, off, u, v, w, out)
+    kernel = _rotation_matrices_par if Rs.shape[0] * off[order] >= PARALLEL_MIN else _rotation_matrices_ser
+    kernel(Rs, order, off, u, v, w, out)
+
+
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _apply_blocks_one(blk, off, order, x, r, out):
+    for l in range(order):
+        wl = 2 * l + 1
+        o = off[l]
+        s = l * l
+        for i in range(wl):
+            acc = 0.0
+            for j in range(wl):
+                acc += blk[o + i * wl + j] * x[r, s + j]
+            out[r, s + i] = acc
 
 
 @nb.njit(cache=True, parallel=True, boundscheck=False)
-def _apply_blocks_kernel(blk, off, order, x, out):
-    """out[r] = D x[r] for rows x (k, n), D given as packed blocks."""
-    rows = x.shape[0]
-    for r in nb.prange(rows):
-        for l in range(order):
-            wl = 2 * l + 1
-            o = off[l]
-            s = l * l
-            for i in range(wl):
-                acc = 0.0
-                for j in range(wl):
-                    acc += blk[o + i * wl + j] * x[r, s + j]
-                out[r, s + i] = acc
+def _apply_blocks_par(blk, off, order, x, out):
+    for r in nb.prange(x.shape[0]):
+        _apply_blocks_one(blk, off, order, x, r, out)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _apply_blocks_ser(blk, off, order, x, out):
+    for r in range(x.shape[0]):
+        _apply_blocks_one(blk, off, order, x, r, out)
 
 
 def apply_blocks_into(blk: np.ndarray, order: int, x: np.ndarray, out: np.ndarray) -> None:
     """Rotate every row of x (k, order**2) float64 by the packed blocks blk into out."""
-    _apply_blocks_kernel(blk, _block_offsets(order), order, x, out)
+    off = _block_offsets(order)
+    kernel = _apply_blocks_par if x.shape[0] * off[order] >= PARALLEL_MIN else _apply_blocks_ser
+    kernel(blk, off, order, x, out)
 
 
 @nb.njit(cache=True, inline="always")
@@ -453,38 +505,47 @@ def _zyz_phasors(R):
     return a_c, a_s, b_c, b_s, g_c, g_s
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False)
-def _rotate_zyz_kernel(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks):
-    """out[k, r] = D(Rs[k]) x[k, r] through R = Rz(alpha) Ry(beta) Rz(gamma) and Ry(b) = X Rz(b) X^T.
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi):
+    """out[k, r] = D(Rs[k]) x[k, r] for k in [lo, hi), via R = Rz(alpha) Ry(beta) Rz(gamma), Ry(b) = X Rz(b) X^T.
 
-    X = Rx(-90 deg); (ps, pn, pp, pv) is D(X) and (ms, mn, mp, mv) is D(X^T) in strided-row form. Scratch buffers are allocated
-    once per chunk of rotations, not per rotation.
+    X = Rx(-90 deg); (ps, pn, pp, pv) is D(X) and (ms, mn, mp, mv) is D(X^T) in strided-row form. Scratch
+    buffers are allocated once per chunk of rotations, not per rotation.
     """
-    m = Rs.shape[0]
     rows = x.shape[1]
     n = order * order
+    csa = np.empty(order)
+    sna = np.empty(order)
+    csb = np.empty(order)
+    snb = np.empty(order)
+    csg = np.empty(order)
+    sng = np.empty(order)
+    t1 = np.empty(n)
+    t2 = np.empty(n)
+    for k in range(lo, hi):
+        a_c, a_s, b_c, b_s, g_c, g_s = _zyz_phasors(Rs[k])
+        _cos_sin_multiples(a_c, a_s, order, csa, sna)
+        _cos_sin_multiples(b_c, b_s, order, csb, snb)
+        _cos_sin_multiples(g_c, g_s, order, csg, sng)
+        for r in range(rows):
+            _rotate_z_row(x[k, r], order, csg, sng, t1)
+            _apply_strided_row(ms, mn, mp, mv, t1, t2)
+            _rotate_z_row(t2, order, csb, snb, t1)
+            _apply_strided_row(ps, pn, pp, pv, t1, t2)
+            _rotate_z_row(t2, order, csa, sna, out[k, r])
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _rotate_zyz_par(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks):
+    m = Rs.shape[0]
     for ch in nb.prange(nchunks):
-        lo = ch * m // nchunks
-        hi = (ch + 1) * m // nchunks
-        csa = np.empty(order)
-        sna = np.empty(order)
-        csb = np.empty(order)
-        snb = np.empty(order)
-        csg = np.empty(order)
-        sng = np.empty(order)
-        t1 = np.empty(n)
-        t2 = np.empty(n)
-        for k in range(lo, hi):
-            a_c, a_s, b_c, b_s, g_c, g_s = _zyz_phasors(Rs[k])
-            _cos_sin_multiples(a_c, a_s, order, csa, sna)
-            _cos_sin_multiples(b_c, b_s, order, csb, snb)
-            _cos_sin_multiples(g_c, g_s, order, csg, sng)
-            for r in range(rows):
-                _rotate_z_row(x[k, r], order, csg, sng, t1)
-                _apply_strided_row(ms, mn, mp, mv, t1, t2)
-                _rotate_z_row(t2, order, csb, snb, t1)
-                _apply_strided_row(ps, pn, pp, pv, t1, t2)
-                _rotate_z_row(t2, order, csa, sna, out[k, r])
+        _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out,
+                          ch * m // nchunks, (ch + 1) * m // nchunks)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _rotate_zyz_ser(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out):
+    _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, 0, Rs.shape[0])
 
 
 def _blocks_to_strided(blk: np.ndarray, order: int):
@@ -525,40 +586,54 @@ def _x90_strided(order: int):
 def rotate_zyz_into(Rs: np.ndarray, x: np.ndarray, order: int, out: np.ndarray) -> None:
     """out[k] = rows of x[k] (m, rows, n) float64 rotated by Rs[k] (m, 3, 3) float64."""
     (ps, pn, pp, pv), (ms, mn, mp, mv) = _x90_strided(order)
+    if x.shape[0] * x.shape[1] * order * order < PARALLEL_MIN:
+        _rotate_zyz_ser(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out)
+        return
     nchunks = max(1, min(Rs.shape[0], 8 * nb.get_num_threads()))
-    _rotate_zyz_kernel(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks)
+    _rotate_zyz_par(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks)
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False)
-def _check_rotations_kernel(Rs, tol, status):
+@nb.njit(cache=True, inline="always")
+def _check_one(Rs, k, tol, status):
     """status[k] = 0 (rotation), 1 (non-finite), 2 (not orthonormal within tol), 3 (det < 0: a reflection)."""
-    m = Rs.shape[0]
-    for k in nb.prange(m):
-        R = Rs[k]
-        st = 0
+    R = Rs[k]
+    st = 0
+    for i in range(3):
+        for j in range(3):
+            if not np.isfinite(R[i, j]):
+                st = 1
+    if st == 0:
         for i in range(3):
             for j in range(3):
-                if not np.isfinite(R[i, j]):
-                    st = 1
+                g = R[0, i] * R[0, j] + R[1, i] * R[1, j] + R[2, i] * R[2, j]
+                if abs(g - (1.0 if i == j else 0.0)) > tol:
+                    st = 2
         if st == 0:
-            for i in range(3):
-                for j in range(3):
-                    g = R[0, i] * R[0, j] + R[1, i] * R[1, j] + R[2, i] * R[2, j]
-                    if abs(g - (1.0 if i == j else 0.0)) > tol:
-                        st = 2
-            if st == 0:
-                det = (R[0, 0] * (R[1, 1] * R[2, 2] - R[1, 2] * R[2, 1])
-                       - R[0, 1] * (R[1, 0] * R[2, 2] - R[1, 2] * R[2, 0])
-                       + R[0, 2] * (R[1, 0] * R[2, 1] - R[1, 1] * R[2, 0]))
-                if det < 0.0:
-                    st = 3
-        status[k] = st
+            det = (R[0, 0] * (R[1, 1] * R[2, 2] - R[1, 2] * R[2, 1])
+                   - R[0, 1] * (R[1, 0] * R[2, 2] - R[1, 2] * R[2, 0])
+                   + R[0, 2] * (R[1, 0] * R[2, 1] - R[1, 1] * R[2, 0]))
+            if det < 0.0:
+                st = 3
+    status[k] = st
+
+
+@nb.njit(cache=True, parallel=True)
+def _check_rotations_par(Rs, tol, status):
+    for k in nb.prange(Rs.shape[0]):
+        _check_one(Rs, k, tol, status)
+
+
+@nb.njit(cache=True)
+def _check_rotations_ser(Rs, tol, status):
+    for k in range(Rs.shape[0]):
+        _check_one(Rs, k, tol, status)
 
 
 def check_rotations(Rs: np.ndarray, tol: float) -> np.ndarray:
-    """(m,) int8 status per rotation of Rs (m, 3, 3) float64; see _check_rotations_kernel."""
+    """(m,) int8 status per rotation of Rs (m, 3, 3) float64; see _check_one."""
     status = np.empty(Rs.shape[0], dtype=np.int8)
-    _check_rotations_kernel(Rs, tol, status)
+    kernel = _check_rotations_par if Rs.shape[0] >= 4096 else _check_rotations_ser
+    kernel(Rs, tol, status)
     return status
 
 
@@ -568,14 +643,12 @@ def check_rotations(Rs: np.ndarray, tol: float) -> np.ndarray:
 
 @nb.njit(cache=True, boundscheck=False)
 def triple_product_into(ti, tj, tk, tv, f, g, out):
-    """out[k, c] = sum over table entries of G_ijk f[i, c] g[j, c]; f, g (n, c) or (n, 1) broadcast; out zeroed."""
+    """out[k, c] += G_ijk f[i, c] g[j, c] over the table entries; f, g, out (n, c) float64."""
     nc = out.shape[1]
-    cf = f.shape[1] > 1
-    cg = g.shape[1] > 1
     for e in range(tv.shape[0]):
         i = ti[e]
         j = tj[e]
         k = tk[e]
         v = tv[e]
         for c in range(nc):
-            out[k, c] += v * f[i, c if cf else 0] * g[j, c if cg else 0]
+            out[k, c] += v * f[i, c] * g[j, c]

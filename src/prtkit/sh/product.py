@@ -129,9 +129,14 @@ def sh_product(f, g, order_out: int | None = None) -> np.ndarray:
     scalar = f.ndim == 1 and g.ndim == 1
     f2 = f.reshape(f.shape[0], -1)
     g2 = g.reshape(g.shape[0], -1)
-    if f2.shape[1] != g2.shape[1] and 1 not in (f2.shape[1], g2.shape[1]):
+    nc = max(f2.shape[1], g2.shape[1])
+    if min(f2.shape[1], g2.shape[1]) not in (1, nc):
         raise PrtkitError(f"f and g have different channel counts: {f.shape} and {g.shape}")
-    out = np.zeros((oo * oo, max(f2.shape[1], g2.shape[1])))
+    if f2.shape[1] != nc:
+        f2 = np.repeat(f2, nc, axis=1)
+    if g2.shape[1] != nc:
+        g2 = np.repeat(g2, nc, axis=1)
+    out = np.zeros((oo * oo, nc))
     _kernels.triple_product_into(t.i, t.j, t.k, t.value, np.ascontiguousarray(f2), np.ascontiguousarray(g2), out)
     return out[:, 0] if scalar else out
 

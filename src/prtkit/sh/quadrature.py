@@ -36,8 +36,8 @@ def sphere_quadrature(degree: int) -> tuple[np.ndarray, np.ndarray]:
     >>> round(float(w.sum()), 12) == round(4 * np.pi, 12)
     True
     """
-    if degree < 0:
-        raise PrtkitError(f"degree must be >= 0, got {degree}")
+    if isinstance(degree, bool) or not isinstance(degree, (int, np.integer)) or degree < 0:
+        raise PrtkitError(f"degree must be an integer >= 0, got {degree!r}")
     n = degree // 2 + 1
     z, wz = np.polynomial.legendre.leggauss(n)
     n_phi = max(2 * n, degree + 1)

@@ -134,37 +134,74 @@ def lambertian_band_factors(order: int) -> np.ndarray:
     return np.sqrt(4.0 * np.pi / (2 * l + 1)) * clamped_cosine_zh(order)
 
 
-def convolve(coeffs, zh) -> np.ndarray:
-    """Convolve SH coefficients with a zonal kernel (Funk-Hecke).
+def _sh_axis_of(c: np.ndarray, axis) -> int:
+    """The SH axis of coefficients: `axis` if given; else 0 for lighting (n, c) with c <= 4 channels and a
+    square n > 1, else the last axis (transfer (..., n), or (n,))."""
+    if axis is not None:
+        if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)) or not -c.ndim <= axis < c.ndim:
+            raise PrtkitError(f"axis {axis!r} is out of range for coefficients of shape {c.shape}")
+        return int(axis) % c.ndim
+    if c.ndim == 0:
+        raise PrtkitError("coefficients must have at least one axis")
+    n0 = c.shape[0]
+    if c.ndim >= 2 and c.shape[-1] <= 4 and n0 > 1 and int(round(np.sqrt(n0))) ** 2 == n0:
+        return 0
+    return c.ndim - 1
+
+
+def convolve(coeffs, zh, axis: int | None = None) -> np.ndarray:
+    """Convolve SH coefficients with a zonal kernel (Funk-Hecke, docs/conventions.md, sec. 5).
+
+    (h * f)_lm = sqrt(4 pi / (2l+1)) h_l f_lm.
 
     Parameters
     ----------
-    coeffs : (..., order**2) or (order**2, c) array
-        SH coefficients; the SH axis is the one of length order**2 (the last axis, or the first when the last
-        is a colour axis of length 1..4 and the first is a square number).
-    zh : (order,) array
+    coeffs : array_like
+        SH coefficients: lighting (order**2, c) with c <= 4 (SH axis first), or (..., order**2) (SH axis last).
+    zh : (order,) array_like
         ZH coefficients of the kernel.
+    axis : int, optional
+        The SH axis, to override the layout rule above.
 
     Returns
     -------
     ndarray of coeffs' shape, float64.
+
+    Examples
+    --------
+    >>> convolve(np.ones(4), clamped_cosine_zh(2)).round(6).tolist()   # A_0 = pi, A_1 = 2 pi / 3
+    [3.141593, 2.094395, 2.094395, 2.094395]
     """
     c = np.asarray(coeffs, dtype=np.float64)
-    zh = np.asarray(zh, dtype=np.float64)
-    order = zh.shape[0]
+    z = np.asarray(zh, dtype=np.float64)
+    if z.ndim != 1 or z.shape[0] < 1:
+        raise PrtkitError(f"zh must have shape (order,), got {z.shape}")
+    order = z.shape[0]
     n = order * order
-    scale = (np.sqrt(4.0 * np.pi / (2 * np.arange(order) + 1)) * zh)[band_of(order)]
-    if c.shape[-1] == n:
-        return c * scale
-    if c.ndim >= 2 and c.shape[0] == n:
-        return c * scale.reshape((n,) + (1,) * (c.ndim - 1))
-    raise PrtkitError(f"coefficients of shape {c.shape} do not match a kernel of order {order}")
+    ax = _sh_axis_of(c, axis)
+    if c.shape[ax] != n:
+        raise PrtkitError(f"coefficients of shape {c.shape} do not match a kernel of order {order}")
+    scale = (np.sqrt(4.0 * np.pi / (2 * np.arange(order) + 1)) * z)[band_of(order)]
+    shape = [1] * c.ndim
+    shape[ax] = n
+    return c * scale.reshape(shape)
 
 
-def irradiance_from_radiance(coeffs) -> np.ndarray:
-    """Irradiance E(n) SH coefficients from radiance coefficients: E_lm = A_l L_lm (RH 2001)."""
+def irradiance_from_radiance(coeffs, axis: int | None = None) -> np.ndarray:
+    """Irradiance E(n) SH coefficients from radiance coefficients: E_lm = A_l L_lm (RH 2001; sec. 5).
+
+    Same layouts and `axis` rule as `convolve`; any order.
+
+    Examples
+    --------
+    >>> L = np.zeros((9, 3)); L[0] = np.sqrt(4 * np.pi)            # constant radiance 1
+    >>> float((irradiance_from_radiance(L)[0, 0] / np.sqrt(4 * np.pi)).round(12))   # E = pi everywhere
+    3.14159265359
+    """
     c = np.asarray(coeffs, dtype=np.float64)
-    n = c.shape[0] if (c.ndim >= 2 and int(round(np.sqrt(c.shape[0]))) ** 2 == c.shape[0]
-                       and not int(round(np.sqrt(c.shape[-1]))) ** 2 == c.shape[-1]) else c.shape[-1]
-    order = int(round(np.sqrt(n)))
-    return convolve(c, clamped_cosine_zh(order))
+    ax = _sh_axis_of(c, axis)
+    order = int(round(np.sqrt(c.shape[ax])))
+    if order < 1 or order * order != c.shape[ax]:
+        raise PrtkitError(f"coefficients of shape {c.shape} have {c.shape[ax]} entries on the SH axis, "
+                          "not a square number")
+    return convolve(c, clamped_cosine_zh(order), axis=ax)

@@ -123,7 +123,8 @@ def _bounds(v: np.ndarray) -> dict:
 def _total_label(prt: PRTData) -> str:
     mode = str(prt.metadata.get("mode", "")).lower()
     if prt.bounces is not None and prt.bounces.shape[0] > 1:
-        return f"interreflected ({prt.bounces.shape[0] - 1} bounces)"
+        k = prt.bounces.shape[0] - 1
+        return f"interreflected ({k} bounce{'s' if k != 1 else ''})"
     return {"unshadowed": "unshadowed (baked)", "shadowed": "shadowed",
             "interreflected": "interreflected"}.get(mode, "transfer (as baked)")
 
