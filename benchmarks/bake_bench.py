@@ -78,12 +78,17 @@ def case_bunny() -> dict:
         t0, c0 = time.perf_counter(), time.process_time()
         parallel_chunks(cast, len(batches), 1, n_threads())
         t_embree, c_embree = time.perf_counter() - t0, time.process_time() - c0
+    # the bake again, right after the baseline, so that a change of load between the two is averaged out
+    t0, c0 = time.perf_counter(), time.process_time()
+    bake(scene, order=order, rays=rays, bounces=bounces, progress=False)
+    t_bake = 0.5 * (t_bake + time.perf_counter() - t0)
+    c_bake = 0.5 * (c_bake + time.process_time() - c0)
     n_rays = sum(len(b[0]) + len(b[2]) for b in batches)
     assert n_rays == m["rays_cast"], (n_rays, m["rays_cast"])
     t_direct = m["timings_s"]["direct"]
     return {
         "case": "bunny", "vertices": prt.n_samples, "order": order, "rays": rays, "bounce_rays": rb,
-        "bounces": bounces, "bake_s": round(t_bake, 2), "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
+        "bounces": bounces, "bake_s (mean of the runs before and after the baseline)": round(t_bake, 2), "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
         "rays_per_s_M": round(m["rays_cast"] / t_bake / 1e6, 2),
         "shadowed_pass_rays_per_s_M": round(m["rays_cast"] / t_direct / 1e6, 2),
         "vertex_samples_per_s": round(prt.n_samples / t_bake), "embree_alone_s": round(t_embree, 2),
@@ -126,9 +131,12 @@ def case_million() -> dict:
             "bounces_MB": round(prt.bounces.nbytes / 1e6)}
 
 
-def _random_baker(caster, pos, nrm, order, rays, seed, offset):
+def _random_baker(caster, pos, nrm, order, rays, seed, offset, cosine=False):
     """A plain random baker: R independent uniform sphere directions per sample,
-    t = (4 pi / R) sum Y(d) V(d) max(n.d, 0) / pi (the estimator of PIFu's prt_util / GAMES202)."""
+    t = (4 pi / R) sum Y(d) V(d) max(n.d, 0) / pi (the estimator of PIFu's prt_util / GAMES202).
+
+    cosine=True: independent cosine-weighted directions instead, t = 1/R sum Y V (prtkit's estimator without
+    the stratification), to separate what importance sampling and stratification each gain."""
     from prtkit.sh import eval_sh
 
     rng = np.random.default_rng(seed)
@@ -138,10 +146,13 @@ def _random_baker(caster, pos, nrm, order, rays, seed, offset):
         p, n = pos[a:a + step], nrm[a:a + step]
         d = rng.normal(size=(len(p), rays, 3))
         d /= np.linalg.norm(d, axis=-1, keepdims=True)
+        if cosine:  # a uniform sphere point plus the normal is cosine-distributed about the normal
+            d = d + n[:, None, :]
+            d /= np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-12)
         cos = np.einsum("prk,pk->pr", d, n)
         o = np.repeat(p + offset * n, rays, axis=0)
         vis = ~caster.occluded(o, d.reshape(-1, 3)).reshape(len(p), rays)
-        w = vis * np.maximum(cos, 0) * (4.0 / rays)  # 4 pi / R / pi
+        w = vis * (np.full_like(cos, 1.0 / rays) if cosine else np.maximum(cos, 0) * (4.0 / rays))
         out[a:a + step] = np.einsum("pr,pri->pi", w, eval_sh(d, order))
     return out
 
@@ -165,7 +176,7 @@ def case_error() -> dict:
     caster = RayCaster(bunny.vertices, bunny.faces)
     offset = OFFSET_FRACTION * scene.diagonal()
     budgets = [16, 64, 256, 1024, 4096]
-    res = {"stratified": [], "random": [], "stratified_s": [], "random_s": []}
+    res = {"stratified": [], "random": [], "random_cosine": [], "stratified_s": [], "random_s": []}
     for r in budgets:
         t0 = time.perf_counter()
         s = bake_points(scene, pos, nrm, rays=r, seed=1, **kw).transfer[:, 0, :]
@@ -173,7 +184,8 @@ def case_error() -> dict:
         t0 = time.perf_counter()
         q = _random_baker(caster, pos, nrm, order, r, 1, offset)
         res["random_s"].append(round(time.perf_counter() - t0, 2))
-        for name, x in (("stratified", s), ("random", q)):
+        qc = _random_baker(caster, pos, nrm, order, r, 2, offset, cosine=True)
+        for name, x in (("stratified", s), ("random", q), ("random_cosine", qc)):
             res[name].append(float(np.sqrt(np.mean(np.sum((x - ref) ** 2, axis=1))) / scale))
     # rays a random baker needs to match the stratified error at 1024 rays (log-log interpolation)
     target = res["stratified"][budgets.index(1024)]
@@ -181,6 +193,9 @@ def case_error() -> dict:
     slope_random = float(np.polyfit(lr, le, 1)[0])
     slope_strat = float(np.polyfit(lr, np.log(res["stratified"]), 1)[0])
     rays_random = float(np.exp(lr[-1] + (np.log(target) - le[-1]) / slope_random))
+    lc = np.log(res["random_cosine"])
+    slope_cos = float(np.polyfit(lr, lc, 1)[0])
+    rays_cos = float(np.exp(lr[-1] + (np.log(target) - lc[-1]) / slope_cos))
     OUT.mkdir(exist_ok=True)
     import matplotlib
 
@@ -189,6 +204,7 @@ def case_error() -> dict:
 
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.loglog(budgets, res["random"], "o-", label=f"plain random (slope {slope_random:.2f})")
+    ax.loglog(budgets, res["random_cosine"], "^-", label=f"random cosine-weighted (slope {slope_cos:.2f})")
     ax.loglog(budgets, res["stratified"], "s-", label=f"prtkit stratified (slope {slope_strat:.2f})")
     ax.loglog(budgets, res["random"][0] * (np.array(budgets) / budgets[0]) ** -0.5, "k:", label="1/sqrt(R)")
     ax.set_xlabel("rays per sample")
@@ -198,11 +214,14 @@ def case_error() -> dict:
     fig.tight_layout()
     fig.savefig(OUT / "bake_error_vs_rays.png", dpi=120)
     return {"case": "error", "budgets": budgets, "rel_rms_error": {k: [round(x, 5) for x in res[k]] for k in
-                                                                     ("stratified", "random")},
+                                                                     ("stratified", "random", "random_cosine")},
             "time_s": {"stratified": res["stratified_s"], "random": res["random_s"]},
-            "slopes": {"stratified": round(slope_strat, 3), "random": round(slope_random, 3)},
+            "slopes": {"stratified": round(slope_strat, 3), "random": round(slope_random, 3),
+                       "random_cosine": round(slope_cos, 3)},
             "random_rays_for_stratified_1024_error": round(rays_random),
-            "ray_saving_factor": round(rays_random / 1024, 1), "plot": str(OUT / "bake_error_vs_rays.png")}
+            "ray_saving_factor": round(rays_random / 1024, 1),
+            "random_cosine_rays_for_stratified_1024_error": round(rays_cos),
+            "ray_saving_factor_vs_random_cosine": round(rays_cos / 1024, 1), "plot": str(OUT / "bake_error_vs_rays.png")}
 
 
 def case_bounce() -> dict:

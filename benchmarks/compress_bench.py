@@ -7,11 +7,11 @@ prtkit.bake, cached in $TMPDIR/prtkit_bench_demo_o6_r{R}.prt; a synthetic stand-
 low-rank term, same size) if the baker is not available (the output says which).
 
 Printed figures (all measured in this run, on this machine):
-1. compression time and relative RMS error: prtkit static / iterative against scikit-learn KMeans + PCA per
-   cluster, same K, N and seed (errors computed here from each reconstruction, in float64);
-2. relighting time per frame: compressed exit_radiance (float32 / int16 weights) against the uncompressed
+1. relighting time per frame: compressed exit_radiance (float32 / int16 weights) against the uncompressed
    dot products (numpy einsum and a numba kernel), and against the memory-bandwidth bound of reading the
    compressed per-sample data once (bandwidth measured here with a large parallel sum);
+2. compression time and relative RMS error: prtkit static / iterative against scikit-learn KMeans + PCA per
+   cluster, same K, N and seed (errors computed here from each reconstruction, in float64);
 3. the error and size table for K in {1, 16, 64, 256}, N in {4, 8, 12, 16, 24}.
 """
 
@@ -153,9 +153,53 @@ def main():
     print(f"# {n} samples, {prt.n_channels} channels, order {prt.order} (D = {d}), "
           f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
 
-    # 1. compression against scikit-learn ---------------------------------------------------------------
+    # 1. relighting, first: scikit-learn's OpenMP threads (section 2) keep spinning for a while after use
+    bw_np, bw_nb = bandwidth()
+    bw = max(bw_np, bw_nb)
+    print(f"\n## 1. Relighting per frame (best of repeats); read bandwidth: numpy sum {bw_np / 1e9:.1f} GB/s, "
+          f"numba parallel sum {bw_nb / 1e9:.1f} GB/s (bound uses {bw / 1e9:.1f})")
+    compress(prt, clusters=4, vectors=2, show_progress=False)   # compile the kernels outside the timings
+    rng = np.random.default_rng(0)
+    light = rng.normal(size=(prt.order ** 2, 3))
+    rep = 3 if args.quick else 20
+    tr = np.ascontiguousarray(prt.transfer)
+    l32 = light.astype(np.float32)
+    out_u = np.empty((n, 3), np.float32)
+    sub = "pki,ik->pk" if prt.n_channels == 3 else "pi,ik->pk"
+    t_einsum = best_time(lambda: np.einsum(sub, tr if prt.n_channels == 3 else tr[:, 0], l32), rep)
+    t_unc = best_time(lambda: _uncompressed_kernel(tr, l32, out_u), rep)
+    big = 1 if args.quick else 25
+    tr_big = np.tile(tr, (big, 1, 1))
+    out_big = np.empty((n * big, 3), np.float32)
+    t_unc_big = best_time(lambda: _uncompressed_kernel(tr_big, l32, out_big), max(3, rep // 4))
+    print(f"uncompressed ({n} samples, {tr.nbytes / 1e6:.1f} MB): numpy einsum {t_einsum * 1e3:.3f} ms, "
+          f"numba {t_unc * 1e3:.3f} ms; x{big} ({tr_big.nbytes / 1e6:.0f} MB): numba {t_unc_big * 1e3:.2f} ms "
+          f"({t_unc_big / (tr_big.nbytes / bw):.2f} x its own bandwidth bound)")
+    del tr_big, out_big
+    print(f"{'case':<34}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
+          f"{'vs unc.':>8}")
+    for k, nv, wk in ((64, 8, "float32"), (64, 8, "int16"), (256, 4, "int16"), (64, 24, "float32")):
+        prtc = compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False)
+        for times in (1,) if big == 1 else (1, big):
+            pc = prtc if times == 1 else replicate(prtc, times)
+            m = pc.n_samples
+            out = np.empty((m, 3), np.float32)
+            t = best_time(lambda: exit_radiance(pc, light, out=out), rep if times == 1 else max(3, rep // 4))
+            nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + pc.means.nbytes + pc.basis.nbytes
+            if not pc.albedo_applied:
+                nbytes += pc.albedo.nbytes
+            bound = nbytes / bw
+            unc = t_unc if times == 1 else t_unc_big
+            print(f"{f'K={k} N={nv} {wk}':<34}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
+                  f"{t / bound:>8.2f}{unc / t:>7.1f}x")
+            if times > 1:
+                del pc, out
+    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables read once / bandwidth); "
+          "vs unc. = uncompressed numba time at the same sample count / compressed time)")
+
+    # 2. compression against scikit-learn ---------------------------------------------------------------
     energy = float(np.einsum("ij,ij->", x, x, dtype=np.float64))
-    print("\n## 1. Compression time and error, same K, N, seed (relative RMS = sqrt(SSE / sum |T|^2))")
+    print("\n## 2. Compression time and error, same K, N, seed (relative RMS = sqrt(SSE / sum |T|^2))")
     print(f"{'K':>4}{'N':>4}  {'sklearn s':>10}{'rel.RMS':>10}  {'static s':>9}{'rel.RMS':>10}{'t ratio':>8}"
           f"  {'iter s':>8}{'rel.RMS':>10}{'rounds':>7}")
     compress(prt, clusters=4, vectors=2, show_progress=False)   # compile the kernels outside the timings
@@ -173,43 +217,6 @@ def main():
               f"{e_st['rel_rms']:>10.5f}{t_sk / t_st:>7.2f}x  {t_it:>8.2f}{e_it['rel_rms']:>10.5f}"
               f"{it.metadata['compression']['iterations']:>7}")
     print("(t ratio = sklearn time / prtkit static time; > 1 means prtkit is faster)")
-
-    # 2. relighting ---------------------------------------------------------------------------------------
-    bw_np, bw_nb = bandwidth()
-    bw = max(bw_np, bw_nb)
-    print(f"\n## 2. Relighting per frame (best of repeats); read bandwidth: numpy sum {bw_np / 1e9:.1f} GB/s, "
-          f"numba parallel sum {bw_nb / 1e9:.1f} GB/s (bound uses {bw / 1e9:.1f})")
-    rng = np.random.default_rng(0)
-    light = rng.normal(size=(prt.order ** 2, 3))
-    rep = 3 if args.quick else 20
-    tr = np.ascontiguousarray(prt.transfer)
-    l32 = light.astype(np.float32)
-    out_u = np.empty((n, 3), np.float32)
-    sub = "pki,ik->pk" if prt.n_channels == 3 else "pi,ik->pk"
-    t_einsum = best_time(lambda: np.einsum(sub, tr if prt.n_channels == 3 else tr[:, 0], l32), rep)
-    t_unc = best_time(lambda: _uncompressed_kernel(tr, l32, out_u), rep)
-    print(f"uncompressed ({n} samples, {tr.nbytes / 1e6:.1f} MB): numpy einsum {t_einsum * 1e3:.3f} ms, "
-          f"numba {t_unc * 1e3:.3f} ms")
-    print(f"{'case':<34}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
-          f"{'vs unc.':>8}")
-    for k, nv, wk in ((64, 8, "float32"), (64, 8, "int16"), (256, 4, "int16"), (64, 24, "float32")):
-        prtc = compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False)
-        for times in (1, 1 if args.quick else 50):
-            pc = prtc if times == 1 else replicate(prtc, times)
-            m = pc.n_samples
-            out = np.empty((m, 3), np.float32)
-            t = best_time(lambda: exit_radiance(pc, light, out=out), rep if times == 1 else max(3, rep // 4))
-            nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + pc.means.nbytes + pc.basis.nbytes
-            if not pc.albedo_applied:
-                nbytes += pc.albedo.nbytes
-            bound = nbytes / bw
-            unc = t_unc * times
-            print(f"{f'K={k} N={nv} {wk}':<34}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
-                  f"{t / bound:>8.2f}{unc / t:>7.1f}x")
-            if times > 1:
-                del pc, out
-    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables read once / bandwidth); "
-          "vs unc. = uncompressed numba time (scaled by the sample count) / compressed time)")
 
     # 3. error and size table ---------------------------------------------------------------------------
     ks = (1, 16, 64, 256)

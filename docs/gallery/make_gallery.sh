@@ -16,4 +16,9 @@ cp "$work/demo/bounces.png" demo_bounces.png
     --height 360 --spp 8 -o grace_probe.png
 "$PRTKIT" render "$work/demo/demo.prt" --light sun:-0.6,0.7,0.4:3,2.8,2.5+sky:0.05,0.07,0.12 --camera 25,25,0.5 \
     --width 480 --height 360 --spp 8 --background black -o sun_and_sky.png
+# A texel bake: Spot (Keenan Crane's cow, CC0) with its texture as albedo, 256x256 texels, one bounce.
+"$PRTKIT" bake ../../../shared/data/meshes/spot_triangulated.obj --texels 256x256 --rays 512 --bounces 1 \
+    -o "$work/spot.prt"
+"$PRTKIT" render "$work/spot.prt" --light uffizi --rotate 90,0,0 --camera 150,15 --width 480 --height 360 \
+    --spp 8 -o spot_texels.png
 ls -l ./*.png ./*.gif

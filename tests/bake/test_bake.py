@@ -124,6 +124,16 @@ def test_white_furnace(a):
     assert abs(float(np.mean(prt.transfer[:, 0, :] @ L)) - a / (1 - a)) < tol * a / (1 - a) * 2 / (1 - a)
 
 
+def test_white_furnace_from_a_scene_file(tmp_path):
+    p = tmp_path / "room.toml"
+    p.write_text('[[objects]]\nname = "room"\nshape = "box"\nsize = 2.0\ndivisions = 3\ninward = true\n'
+                 'albedo = 0.6\nrole = "blocker"\n')
+    scene = load_scene(p)
+    prt = bake_points(scene, [[0.1, 0.2, -0.3]], [[0.0, 1.0, 0.0]], albedo=(0.6, 0.6, 0.6), order=2, rays=64,
+                      bounces=2, direct="unshadowed", progress=False)
+    assert abs(prt.transfer[0, 0, 0] / Y00 - 0.6 * (1 - 0.6 ** 3) / 0.4) < 1e-4
+
+
 def plane_with_ball(div=16):
     """A plane whose vertices sit exactly on texel centres of a (div+1)^2 layout, a ball above it."""
     v, f, _ = plane_mesh((2.0, 2.0), div)

@@ -176,8 +176,11 @@ def test_corrupt_and_missing_files(tmp_path):
         load_scene(_write(tmp_path / "k.toml", '[[objects]]\nshape = "plane"\ncolour = 1\n'))
     with pytest.raises(PrtkitError, match="albedo"):
         load_scene(_write(tmp_path / "a.toml", '[[objects]]\nshape = "plane"\nalbedo = 1.5\n'))
+    blockers_only = load_scene(_write(tmp_path / "r.toml", '[[objects]]\nshape = "plane"\nrole = "blocker"\n'))
+    from prtkit.bake import bake  # a scene of blockers is fine for bake_points, but bake has nothing to bake
+
     with pytest.raises(PrtkitError, match="no receiver"):
-        load_scene(_write(tmp_path / "r.toml", '[[objects]]\nshape = "plane"\nrole = "blocker"\n'))
+        bake(blockers_only, progress=False)
     with pytest.raises(PrtkitError, match="not a valid TOML"):
         load_scene(_write(tmp_path / "t.toml", "[[objects]\n"))
 

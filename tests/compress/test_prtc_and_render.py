@@ -51,11 +51,16 @@ def test_exit_radiance_monochrome_and_albedo_applied():
     assert exit_radiance(prtc, light, out=out) is out and np.array_equal(out, e)
 
 
-def test_exit_radiance_identity_rotation(smooth_prt):
-    pytest.importorskip("prtkit.sh.rotation", reason="the SH helper's rotation has not landed")
+def test_exit_radiance_rotation(smooth_prt):
+    rotation = pytest.importorskip("prtkit.sh.rotation", reason="the SH helper's rotation has not landed")
     prtc = compress(smooth_prt, clusters=4, vectors=3, show_progress=False)
     light = np.random.default_rng(2).normal(size=(16, 3))
     assert np.allclose(exit_radiance(prtc, light, rotation=np.eye(3)), exit_radiance(prtc, light), atol=1e-5)
+    R = rotation.euler_to_matrix(30.0, -20.0, 10.0)
+    e = exit_radiance(prtc, light, rotation=R)
+    ref = reference_radiance(decompress(prtc), rotation.rotate_sh(light, R))
+    assert np.abs(e - ref).max() <= 2e-6 * np.abs(ref).max()
+    assert np.abs(e - exit_radiance(prtc, light)).max() > 1e-3 * np.abs(ref).max()   # it did rotate
 
 
 def test_int16_error_within_bound(smooth_prt):

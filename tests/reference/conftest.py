@@ -40,6 +40,11 @@ def envmap_bitmap(coeffs, width=512, height=257) -> np.ndarray:
     return img.astype(np.float32)
 
 
+def diffuse(albedo) -> dict:
+    """A Mitsuba diffuse BSDF of RGB reflectance `albedo` (one-sided, as prtkit's surfaces)."""
+    return {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(a) for a in albedo]}}
+
+
 def load_scene(meshes, coeffs, max_depth, tmp_path, rr_depth=None):
     """A Mitsuba scene of flat-shaded diffuse meshes [(vertices, faces, albedo rgb)] under an SH envmap."""
     import trimesh
@@ -51,7 +56,7 @@ def load_scene(meshes, coeffs, max_depth, tmp_path, rr_depth=None):
         path = tmp_path / f"mesh{k}.ply"
         trimesh.Trimesh(np.asarray(v, np.float64), np.asarray(f), process=False).export(path)
         d[f"mesh{k}"] = {"type": "ply", "filename": str(path), "face_normals": True,
-                         "bsdf": {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(a) for a in albedo]}}}
+                         "bsdf": diffuse(albedo)}
     return mi.load_dict(d)
 
 
@@ -63,7 +68,7 @@ def load_mesh_scene(meshes, coeffs):
     d = {"type": "scene", "env": {"type": "envmap", "bitmap": mi.Bitmap(envmap_bitmap(coeffs))}}
     for k, (path, albedo) in enumerate(meshes):
         d[f"mesh{k}"] = {"type": "ply", "filename": str(path), "face_normals": False,
-                         "bsdf": {"type": "diffuse", "reflectance": {"type": "rgb", "value": [float(a) for a in albedo]}}}
+                         "bsdf": diffuse(albedo)}
     return mi.load_dict(d)
 
 
@@ -116,6 +121,7 @@ def rel_rms(a, b) -> float:
 
 @pytest.fixture(scope="session")
 def mitsuba_ref():
-    return types.SimpleNamespace(mi=mi, envmap_bitmap=envmap_bitmap, mitsuba_envmap_directions=mitsuba_envmap_directions,
-                                 load_scene=load_scene, load_mesh_scene=load_mesh_scene, exit_radiance=exit_radiance, rel_rms=rel_rms,
+    return types.SimpleNamespace(mi=mi, envmap_bitmap=envmap_bitmap,
+                                 mitsuba_envmap_directions=mitsuba_envmap_directions, load_scene=load_scene,
+                                 load_mesh_scene=load_mesh_scene, exit_radiance=exit_radiance, rel_rms=rel_rms,
                                  stratified_cosine=stratified_cosine, frame=frame)

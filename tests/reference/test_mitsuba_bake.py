@@ -5,7 +5,7 @@ ground plane of another colour. The environment is an order-3 SH light (positive
 Mitsuba envmap, so an order-3 bake sees exactly the light Mitsuba sees. Mitsuba's exit radiance is
 rho * mean(L_in) over 32 x 32 stratified cosine-weighted rays per point (conftest.exit_radiance), with
 path max_depth 1 (direct, shadowed), 2 (direct + one bounce) and 64 with no Russian roulette (all bounces).
-prtkit bakes the same points with 1024 rays (bake_points; 8 bounces stand for "all").
+prtkit bakes the same points with 1024 rays in every pass (bake_points; 8 bounces stand for "all").
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def test_bake_matches_mitsuba_per_bounce(name, setups, mitsuba_ref, tmp_path):
     s = setups[name]
     light = project_function(sky, ORDER)
     prt = bake.bake_points(s["scene"], s["points"], s["normals"], albedo=s["albedo"], order=ORDER, rays=RAYS,
-                           mode="interreflected", bounces=ALL_BOUNCES, seed=3, progress=False)
+                           mode="interreflected", bounces=ALL_BOUNCES, bounce_rays=RAYS, seed=3, progress=False)
     ours = {"direct": exit_radiance(prt, light, bounce=0),
             "one bounce": exit_radiance(prt, light, bounce=0) + exit_radiance(prt, light, bounce=1),
             "all": exit_radiance(prt, light)}

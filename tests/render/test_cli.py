@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 from PIL import Image
@@ -148,3 +146,12 @@ def test_render_accepts_a_prtc_and_matches_the_prt(prt_file, tmp_path, capsys):
     code, _, err = run(["render", tmp_path / "ball.prtc", "--light", "sky:1,1,1", "--bounce", "0", "-o",
                         tmp_path / "x.png"], capsys)
     assert code == 2 and "per-bounce" in err
+
+
+def test_a_points_bake_is_relit_but_not_rendered(tmp_path, closed_form, capsys):
+    prt = closed_form.sphere_prt(order=2, subdivisions=1)
+    prt.sample_kind = "points"
+    save_prt(tmp_path / "pts.prt", prt)
+    code, _, err = run(["render", tmp_path / "pts.prt", "--light", "sky:1,1,1", "-o", tmp_path / "x.png"], capsys)
+    assert code == 2 and "cannot render a 'points' bake" in err and not (tmp_path / "x.png").exists()
+    assert run(["info", tmp_path / "pts.prt"], capsys)[0] == 0

@@ -25,7 +25,8 @@ def test_demo_writes_every_promised_file(tmp_path, monkeypatch, capsys):
     single = np.asarray(Image.open(out / "shadowed.png"))
     assert side.shape[1] == 3 * single.shape[1] and side.shape[0] > single.shape[0]
     # Shadows and bounces do something: the three pictures differ, and light adds up (interreflected >= shadowed).
-    imgs = [np.asarray(Image.open(out / f"{k}.png")).astype(float) for k in ("unshadowed", "shadowed", "interreflected")]
+    imgs = [np.asarray(Image.open(out / f"{k}.png")).astype(float)
+            for k in ("unshadowed", "shadowed", "interreflected")]
     assert np.abs(imgs[0] - imgs[1]).mean() > 0.5 and imgs[2].mean() > imgs[1].mean()
     gif = Image.open(out / "turntable.gif")
     assert gif.n_frames == 4

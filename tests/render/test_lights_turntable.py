@@ -56,3 +56,26 @@ def test_turntable_frames_turn_the_light_and_write_gif_and_webp(closed_form, tmp
         assert im.n_frames == 4 and im.size == (32, 32)
     with pytest.raises(PrtkitError, match=".gif or .webp"):
         save_animation(tmp_path / "t.mp4", frames)
+
+
+def test_turntable_frame_zero_is_the_still_render_background_included(closed_form):
+    """Frame k turns light and background by yaw(360 k / N) after `rotation`: frame 0 is the still picture."""
+    from prtkit.lighting.envmap import equirect_directions
+    from prtkit.lighting.probe import Probe
+    from prtkit.render.background import probe_environment, rotated
+    from prtkit.render.relight import exit_radiance, rotation_matrix
+    from prtkit.render.tonemap import to_uint8, tonemap
+
+    dirs = equirect_directions(64, 32)
+    probe = Probe("equirect", (1.0 + 0.9 * dirs[..., :1] * np.array([1.0, 0.2, 0.1])).astype(np.float32))
+    env = probe_environment(probe)
+    prt = closed_form.sphere_prt(order=3, subdivisions=2, radius=0.3)
+    light = project_probe(probe, 3)
+    view = View(prt, orbit(0, 0, distance=3, target=(0, 0, 0), fov=60, width=40, height=30), spp=1)
+    R = rotation_matrix((50.0, 20.0, 0.0))
+    frames = turntable_frames(prt, view, light, 4, environment=env, rotation=R, exposure=-1.0)
+    still = to_uint8(tonemap(view.shade(exit_radiance(prt, light, rotation=R), rotated(env, R)), -1.0))
+    np.testing.assert_array_equal(frames[0], still)
+    R1 = rotation_matrix((90.0, 0.0, 0.0)) @ R
+    one = to_uint8(tonemap(view.shade(exit_radiance(prt, light, rotation=R1), rotated(env, R1)), -1.0))
+    np.testing.assert_array_equal(frames[1], one)

@@ -126,3 +126,25 @@ def test_bad_light_is_a_prtkit_error(bad, match):
 def test_bad_rotation_is_a_prtkit_error():
     with pytest.raises(PrtkitError, match="rotation"):
         exit_radiance(random_prt(), light(4), rotation=np.diag([1.0, 1.0, -1.0]))
+
+
+def test_turning_the_light_equals_rebaking_the_turned_object(data_dir):
+    """Light turned by R on the bake == the original light on a re-bake of the object turned by R^T (same vertex
+    order), within the bakes' Monte Carlo noise. A wrong rotation direction would be far off."""
+    bake = pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
+    import trimesh
+
+    from prtkit.scene import Scene, object_from_arrays
+
+    mesh = trimesh.load(data_dir / "meshes" / "bunny.ply", process=False)
+    v, f = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    R = rotation_about([0.2, 1.0, 0.3], 75.0)
+    L = project_function(lambda d: np.stack([1.0 + 0.9 * d[:, 0], 1.0 + 0.8 * d[:, 1], 1.0 - 0.7 * d[:, 2]], 1), 3)
+    kw = dict(order=3, rays=512, mode="shadowed", progress=False)
+    a = bake.bake(Scene([object_from_arrays("b", v, f, albedo=0.8)]), **kw)
+    b = bake.bake(Scene([object_from_arrays("b", v @ R, f, albedo=0.8)]), **kw)        # rows: R^T v
+    turned_light = exit_radiance(a, L, rotation=R)
+    turned_object = exit_radiance(b, L)
+    err = np.linalg.norm(turned_light - turned_object) / np.linalg.norm(turned_object)
+    wrong = np.linalg.norm(exit_radiance(a, L, rotation=R.T) - turned_object) / np.linalg.norm(turned_object)
+    assert err < 0.02 and wrong > 5 * err, (err, wrong)

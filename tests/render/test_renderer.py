@@ -83,7 +83,8 @@ def test_background_shows_the_probe_in_the_camera_ray_direction(closed_form):
     # The object sits off to the side; the camera looks roughly towards the spot, not straight at it.
     prt = closed_form.sphere_prt(order=1, subdivisions=1, radius=0.1, center=(5, -5, 5))
     cam = look_at((0, 0, 0), spot + np.array([0.1, -0.05, 0.05]), fov=60, width=120, height=90)
-    img = View(prt, cam, spp=1).shade(np.zeros((prt.n_samples, 3)), probe_environment(Probe('equirect', probe.astype(np.float32))))
+    env = probe_environment(Probe("equirect", probe.astype(np.float32)))
+    img = View(prt, cam, spp=1).shade(np.zeros((prt.n_samples, 3)), env)
     lum = img[..., 0]
     rows, cols = np.nonzero(lum > 0.5 * lum.max())
     w = lum[rows, cols]
@@ -96,8 +97,7 @@ def test_background_shows_the_probe_in_the_camera_ray_direction(closed_form):
     # Turning the lighting by R moves the spot to R spot.
     R = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])       # 90 degrees about +Y
     cam2 = look_at((0, 0, 0), R @ spot, fov=60, width=120, height=90)
-    img2 = View(prt, cam2, spp=1).shade(np.zeros((prt.n_samples, 3)),
-                                        rotated(probe_environment(Probe("equirect", probe.astype(np.float32))), R))
+    img2 = View(prt, cam2, spp=1).shade(np.zeros((prt.n_samples, 3)), rotated(env, R))
     r2, c2 = np.unravel_index(np.argmax(img2[..., 0]), img2.shape[:2])
     assert abs(r2 + 0.5 - 45) <= 1 and abs(c2 + 0.5 - 60) <= 1 and img2[..., 0].max() > 0.95
 

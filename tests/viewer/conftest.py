@@ -108,13 +108,14 @@ def make_bunny_prt(mesh_path: Path):
 
 @pytest.fixture(scope="session")
 def bunny(data_dir, tmp_path_factory):
-    """(prt_path, PRTData, PRTCData): the fixture bake and its CPCA compression (16 clusters, 4 vectors)."""
+    """(prt_path, PRTData, PRTCData): the fixture bake and its CPCA compression (16 clusters, 4 vectors,
+    int16 weights: the page binds them as normalised shorts)."""
     from prtkit.compress import compress
     from prtkit.io.prtfile import save_prt
 
     prt = make_bunny_prt(data_dir / "meshes" / "bunny.ply")
     path = save_prt(tmp_path_factory.mktemp("bake") / "bunny.prt", prt)
-    prtc = compress(prt, clusters=16, vectors=4, mode="static", show_progress=False)
+    prtc = compress(prt, clusters=16, vectors=4, mode="static", weights="int16", show_progress=False)
     return path, prt, prtc
 
 
@@ -199,3 +200,26 @@ def decode_linear():
 def node_script(browser_tools):
     """node_script(name, *args) -> CompletedProcess of `node tests/viewer/<name> args...`."""
     return lambda name, *args: run_node(HERE / name, *args)
+
+
+@pytest.fixture(scope="session")
+def spot_texels(data_dir):
+    """(PRTData, PRTCData): a real shadowed texel bake (prtkit.bake) of Spot at 64 x 64 texels, order 3."""
+    from prtkit.bake import bake
+    from prtkit.compress import compress
+
+    prt = bake(data_dir / "meshes" / "spot_triangulated.obj", order=3, rays=64, mode="shadowed",
+               texels=(64, 64), progress=False)
+    return prt, compress(prt, clusters=16, vectors=4, mode="static", weights="int16", show_progress=False)
+
+
+@pytest.fixture(scope="session")
+def texel_viewer_url(spot_texels, probes):
+    from prtkit.viewer import build_payload, make_server
+
+    prt, prtc = spot_texels
+    srv = make_server(build_payload(prt, name="spot.prt", probes=probes, compressed_form=prtc,
+                                    show_progress=False))
+    yield _serve(srv)
+    srv.shutdown()
+    srv.server_close()

@@ -242,3 +242,54 @@ def test_static_export_page_glb_and_light_probe(drive, static_site, bunny, data_
     A = np.repeat(lambertian_band_factors(3), [1, 3, 5])
     ref = eval_sh(normals, 3) @ (A[:, None] * light)       # E(n) = sum A_l L_lm Y_lm(n)
     np.testing.assert_allclose(irr, ref, rtol=1e-4, atol=1e-4 * np.abs(ref).max())
+
+
+def test_texel_bake_matches_cpu_renderer(drive, texel_viewer_url, spot_texels, probes, page_errors,
+                                         decode_linear):
+    """A real texel bake (Spot, 64 x 64, shadowed) is shaded per pixel, bilinear over the layout, uncompressed
+    and compressed (int16 weights), within 2% of the CPU renderer."""
+    from prtkit.compress import exit_radiance as cpca_radiance
+    from prtkit.render.relight import exit_radiance
+
+    prt, prtc = spot_texels
+    cam = _camera(prt)
+    L = np.asarray(probes[0]["sh"])
+    R = _yaw(-60.0)
+    cases = [("total", np.eye(3)), ("compressed", R)]
+    out = drive({"url": texel_viewer_url, "steps": [_read_step(s, rot, cam) for s, rot in cases]})
+    assert page_errors(out) == []
+    for (set_id, rot), res in zip(cases, out["results"]):
+        rgb, alpha = decode_linear(res)
+        rad = cpca_radiance(prtc, L, rotation=rot) if set_id == "compressed" else exit_radiance(prt, L, rotation=rot)
+        ref, ref_alpha = _cpu_image(prt, rad, cam)
+        err, n_pix = _rel_mad(rgb, alpha, ref, ref_alpha)
+        print(f"page vs CPU renderer, texel bake, {set_id}: {100 * err:.3f}% over {n_pix} pixels")
+        assert n_pix > 0.1 * W * H and err < 0.02, (set_id, err, n_pix)
+
+
+def test_background_turns_with_the_light(drive, viewer_url, bunny, probes, page_errors, decode_linear):
+    """The probe behind the model is the rotated environment g(d) = f(R^T d), as prtkit.render draws it."""
+    from prtkit.lighting.envmap import sample_equirect
+    from prtkit.render.background import rotated
+
+    _, prt, _ = bunny
+    cam = _camera(prt)
+    R = _yaw(75.0) @ np.array([[1, 0, 0], [0, np.cos(0.5), -np.sin(0.5)], [0, np.sin(0.5), np.cos(0.5)]])
+    bg = np.asarray(probes[0]["background"], np.float32)
+    step = _read_step("total", R, cam)
+    step["eval"] = step["eval"].replace("v.bgMesh.visible = false;", "v.bgMesh.visible = true;")
+    out = drive({"url": viewer_url, "steps": [step]})
+    assert page_errors(out) == []
+    rgb, alpha = decode_linear(out["results"][0])
+    ref, ref_alpha = _cpu_image(prt, np.zeros((len(prt.mesh_vertices), 3)), cam)
+    from prtkit.render.renderer import View
+
+    ref = View(prt, cam, spp=1).shade(np.zeros((len(prt.mesh_vertices), 3), np.float32),
+                                      background=rotated(lambda d: sample_equirect(bg, d), R))
+    mask = (alpha < 0.5) & (ref_alpha < 0.5)
+    err = np.abs(rgb[mask] - ref[mask]).mean() / np.abs(ref[mask]).mean()
+    unrotated = View(prt, cam, spp=1).shade(np.zeros((len(prt.mesh_vertices), 3), np.float32),
+                                            background=lambda d: sample_equirect(bg, d))
+    err_unrotated = np.abs(rgb[mask] - unrotated[mask]).mean() / np.abs(ref[mask]).mean()
+    print(f"background vs CPU renderer: {100 * err:.3f}% (unrotated would be {100 * err_unrotated:.1f}%)")
+    assert mask.sum() > 0.5 * W * H and err < 0.02 and err_unrotated > 0.1

@@ -49,7 +49,7 @@ def test_glb_passes_khronos_validator(node_script, bunny, tmp_path):
     from prtkit.export import write_glb
 
     _, prt, prtc = bunny
-    cases = {"float32": prtc, "int16": compress(prt, clusters=8, vectors=6, weights="int16", show_progress=False)}
+    cases = {"int16": prtc, "float32": compress(prt, clusters=8, vectors=6, weights="float32", show_progress=False)}
     for name, c in cases.items():
         path = write_glb(tmp_path / f"{name}.glb", c, extras={"prtkit": {"test": name}})
         r = node_script("validate_gltf.mjs", path)

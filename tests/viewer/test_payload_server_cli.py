@@ -69,7 +69,7 @@ def test_payload_refuses_what_the_page_cannot_draw(bunny, probes):
     from prtkit.viewer import build_payload
 
     _, prt, prtc = bunny
-    with pytest.raises(PrtkitError, match="vertex bakes"):
+    with pytest.raises(PrtkitError, match="points do not map onto the mesh"):
         build_payload(replace(prt, sample_kind="points"), name="p.prt", probes=probes, compress=False)
     with pytest.raises(PrtkitError, match="no mesh"):
         build_payload(replace(prt, mesh_faces=None, mesh_vertices=None), name="m.prt", probes=probes)

@@ -21,7 +21,10 @@ export interface Manifest {
   format: 'prtkit.view'; version: number; name: string; order: number; albedoApplied: boolean;
   nVertices: number; nFaces: number;
   bounds: { min: number[]; max: number[]; center: number[]; radius: number };
-  geometry: { positions: ArrayRef; normals: ArrayRef; albedo: ArrayRef; indices: ArrayRef };
+  geometry: { positions: ArrayRef; normals: ArrayRef; albedo: ArrayRef; indices: ArrayRef; uvs?: ArrayRef };
+  sampleKind: 'vertices' | 'texels'; nSamples: number;
+  /** Texel bakes: layout size, (H, W) sample index per texel, (n, 4) per-sample albedo. */
+  texels: { resolution: [number, number]; index: ArrayRef; albedo: ArrayRef } | null;
   sets: TransferSet[]; defaultSet: string;
   probes: Probe[]; defaultProbe: string;
   server?: { probeApi: string };

@@ -6,8 +6,9 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { HDRLoader } from 'three/addons/loaders/HDRLoader.js';
 import { Loader, type CompressedSet, type FullSet, type Manifest, type Probe, type TransferSet } from './data';
 import {
-  TEX_WIDTH, backgroundMaterial, compressedMaterial, fillClusterConstants, fillLightWeights,
-  fullTransferMaterial, makeDataTexture, outputMaterial,
+  TEX_WIDTH, backgroundMaterial, compressedMaterial, compressedTexelMaterial, fillClusterConstants,
+  fillLightWeights, fullTransferMaterial, fullTransferTexelMaterial, makeDataTexture, makeIndexTexture,
+  outputMaterial,
 } from './prtMaterials';
 import { axisAngle, evalSH, mat3Mul, projectEquirect, rotateSH, shRotationBlocks } from './sh';
 
@@ -58,6 +59,8 @@ class Viewer {
   outputScene = new THREE.Scene();
   outputCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
   sets = new Map<string, ActiveSet>();
+  texelIndex: THREE.DataTexture | null = null;
+  sampleAlbedo: THREE.DataTexture | null = null;
   active: ActiveSet | null = null;
   probes: Probe[] = [];
   probe!: Probe;
@@ -106,6 +109,13 @@ class Viewer {
     this.geometry.setAttribute('albedo', new THREE.BufferAttribute(alb as Float32Array, 3));
     this.geometry.setAttribute('color', new THREE.BufferAttribute(alb as Float32Array, 3));
     this.geometry.setIndex(new THREE.BufferAttribute(idx as Uint32Array, 1));
+    if (m.sampleKind === 'texels' && m.texels && g.uvs) {
+      const [uvs, index, salb] = await Promise.all([g.uvs, m.texels.index, m.texels.albedo].map((r) => this.loader.array(r)));
+      this.geometry.setAttribute('uv', new THREE.BufferAttribute(uvs as Float32Array, 2));
+      const [W, H] = m.texels.resolution;
+      this.texelIndex = makeIndexTexture(index as Float32Array, W, H);
+      this.sampleAlbedo = makeDataTexture(m.nSamples, salb as Float32Array);
+    }
     this.geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(...m.bounds.center), m.bounds.radius);
     this.stats.vertices = m.nVertices;
     this.stats.triangles = m.nFaces;
@@ -196,12 +206,15 @@ class Viewer {
 
   async buildSet(def: TransferSet): Promise<ActiveSet> {
     const order = this.manifest.order;
-    const n = this.manifest.nVertices;
+    const texels = this.manifest.sampleKind === 'texels' ? this.manifest.texels : null;
+    const n = texels ? this.manifest.nSamples : this.manifest.nVertices;
     if (def.kind === 'full') {
       const d = def as FullSet;
       const data = await this.loader.array(d.transfer) as Float32Array;
       const tex = makeDataTexture(n * d.texelsPerVertex, data);
-      const material = fullTransferMaterial(d.texelsPerVertex, tex);
+      const material = texels
+        ? fullTransferTexelMaterial(d.texelsPerVertex, tex, this.texelIndex!, this.sampleAlbedo!, texels.resolution[0], texels.resolution[1])
+        : fullTransferMaterial(d.texelsPerVertex, tex);
       const uLW = material.uniforms.uLW.value as THREE.Vector4[];
       return {
         def, material, attributes: {}, gpuBytes: (tex.image.data as Float32Array).byteLength,
@@ -214,6 +227,31 @@ class Viewer {
       d.weightScale ? this.loader.array(d.weightScale) : Promise.resolve(null),
     ]);
     const A = d.weightAttributes, NW = 4 * A, N = d.vectors, K = d.clusters;
+    if (texels) {
+      // per sample (1 + A) texels: [id, 0, 0, 0], then the weights (int16 q decoded to q / 32767, as GL does)
+      const rec = new Float32Array(n * (1 + A) * 4);
+      const int16 = weights instanceof Int16Array;
+      for (let s = 0; s < n; s++) {
+        const o = s * (1 + A) * 4;
+        rec[o] = ids[s];
+        for (let j = 0; j < NW; j++) {
+          const w = weights[s * NW + j];
+          rec[o + 4 + j] = int16 ? Math.max(w / 32767, -1) : w;
+        }
+      }
+      const records = makeDataTexture(n * (1 + A), rec);
+      const tex = makeDataTexture(K * (1 + NW));
+      const material = compressedTexelMaterial(A, records, tex, this.texelIndex!, this.sampleAlbedo!,
+        texels.resolution[0], texels.resolution[1]);
+      const constants = tex.image.data as Float32Array;
+      return {
+        def, material, attributes: {}, gpuBytes: constants.byteLength + (records.image.data as Float32Array).byteLength,
+        update: (light) => {
+          fillClusterConstants(constants, basis as Float32Array, scale as Float32Array | null, K, N, NW, d.channels, light, order);
+          tex.needsUpdate = true;
+        },
+      };
+    }
     const attributes: Record<string, THREE.BufferAttribute> = {};
     const idF = new Float32Array(n);
     for (let i = 0; i < n; i++) idF[i] = ids[i];
@@ -500,7 +538,8 @@ class Viewer {
     const s = this.stats;
     $('info').textContent =
       `frame ${s.frameMs.toFixed(1)} ms · light change ${s.lightChangeMs.toFixed(2)} ms\n` +
-      `${s.vertices.toLocaleString()} vertices · ${s.triangles.toLocaleString()} triangles · order ${this.manifest.order}\n` +
+      `${s.vertices.toLocaleString()} vertices · ${s.triangles.toLocaleString()} triangles · order ${this.manifest.order}` +
+      (this.manifest.texels ? ` · ${this.manifest.nSamples.toLocaleString()} texel samples (${this.manifest.texels.resolution.join('x')})` : '') + '\n' +
       `received ${fmtBytes(s.bytesReceived)} · transfer on GPU ${fmtBytes(s.gpuBytes)}`;
   }
 

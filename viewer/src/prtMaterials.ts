@@ -204,3 +204,108 @@ void main() {
     depthWrite: false,
   });
 }
+
+// ---- texel bakes: the same sums per pixel, bilinear over the UV layout as prtkit.render does ----------------
+
+/** Single-channel float texture of the (H, W) sample index of every texel (gutters filled). */
+export function makeIndexTexture(index: Float32Array, width: number, height: number): THREE.DataTexture {
+  const tex = new THREE.DataTexture(index, width, height, THREE.RedFormat, THREE.FloatType);
+  tex.minFilter = tex.magFilter = THREE.NearestFilter;
+  tex.generateMipmaps = false;
+  tex.needsUpdate = true;
+  return tex;
+}
+
+const TEXEL_VERTEX = /* glsl */ `
+out vec2 vUv;
+void main() {
+  vUv = uv;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+
+/**
+ * Fragment code of a texel bake: texel (c, r) is centred at u = (c + 0.5) / W, v = 1 - (r + 0.5) / H; the pixel
+ * blends its four nearest texels' exit radiance bilinearly (the CPU renderer's rule). `radiance` defines
+ * `vec3 sampleRadiance(int s)`.
+ */
+function texelFragment(width: number, height: number, radiance: string, uniforms: string): string {
+  return /* glsl */ `
+precision highp float;
+precision highp sampler2D;
+uniform highp sampler2D uIndex;
+uniform highp sampler2D uSampleAlbedo;
+uniform float uAlbedoMul;
+${uniforms}
+in vec2 vUv;
+layout(location = 0) out highp vec4 fragColor;
+${FETCH}
+${radiance}
+vec3 radianceOf(int s) { return sampleRadiance(s) * mix(vec3(1.0), fetchTexel(uSampleAlbedo, s).rgb, uAlbedoMul); }
+int indexAt(int x, int y) { return int(texelFetch(uIndex, ivec2(x, y), 0).r + 0.5); }
+void main() {
+  const int W = ${width}, H = ${height};
+  float x = clamp(vUv.x * float(W) - 0.5, 0.0, float(W - 1));
+  float y = clamp((1.0 - vUv.y) * float(H) - 0.5, 0.0, float(H - 1));
+  int x0 = min(int(floor(x)), max(W - 2, 0)), y0 = min(int(floor(y)), max(H - 2, 0));
+  float fx = x - float(x0), fy = y - float(y0);
+  int x1 = min(x0 + 1, W - 1), y1 = min(y0 + 1, H - 1);
+  vec3 c = (1.0 - fx) * (1.0 - fy) * radianceOf(indexAt(x0, y0)) + fx * (1.0 - fy) * radianceOf(indexAt(x1, y0))
+         + (1.0 - fx) * fy * radianceOf(indexAt(x0, y1)) + fx * fy * radianceOf(indexAt(x1, y1));
+  fragColor = vec4(c, 1.0);
+}`;
+}
+
+/** Texel bake, uncompressed: per sample S RGBA texels of transfer, light weights as in fullTransferMaterial. */
+export function fullTransferTexelMaterial(texelsPerVertex: number, transfer: THREE.DataTexture,
+                                          index: THREE.DataTexture, albedo: THREE.DataTexture,
+                                          width: number, height: number): THREE.ShaderMaterial {
+  const S = texelsPerVertex;
+  return new THREE.ShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    uniforms: {
+      uTransfer: { value: transfer }, uIndex: { value: index }, uSampleAlbedo: { value: albedo },
+      uLW: { value: new Array(3 * S).fill(0).map(() => new THREE.Vector4()) }, uAlbedoMul: { value: 0 },
+    },
+    vertexShader: TEXEL_VERTEX,
+    fragmentShader: texelFragment(width, height, /* glsl */ `
+#define S ${S}
+vec3 sampleRadiance(int s) {
+  vec3 c = vec3(0.0);
+  for (int j = 0; j < S; j++) {
+    vec4 T = fetchTexel(uTransfer, s * S + j);
+    c += vec3(dot(T, uLW[j]), dot(T, uLW[S + j]), dot(T, uLW[2 * S + j]));
+  }
+  return c;
+}`, `uniform highp sampler2D uTransfer;\nuniform vec4 uLW[3 * ${S}];`),
+  });
+}
+
+/**
+ * Texel bake, compressed: per sample (1 + A) texels [cluster id, 0, 0, 0], then the weights by four; the
+ * per-cluster constants as in compressedMaterial.
+ */
+export function compressedTexelMaterial(nAttr: number, records: THREE.DataTexture, constants: THREE.DataTexture,
+                                        index: THREE.DataTexture, albedo: THREE.DataTexture,
+                                        width: number, height: number): THREE.ShaderMaterial {
+  const A = nAttr, NW = 4 * nAttr;
+  return new THREE.ShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    uniforms: {
+      uRecords: { value: records }, uConst: { value: constants }, uIndex: { value: index },
+      uSampleAlbedo: { value: albedo }, uAlbedoMul: { value: 0 },
+    },
+    vertexShader: TEXEL_VERTEX,
+    fragmentShader: texelFragment(width, height, /* glsl */ `
+vec3 sampleRadiance(int s) {
+  int r = s * ${1 + A};
+  int base = int(fetchTexel(uRecords, r).x + 0.5) * ${1 + NW};
+  vec3 c = fetchTexel(uConst, base).rgb;
+  for (int a = 0; a < ${A}; a++) {
+    vec4 w = fetchTexel(uRecords, r + 1 + a);
+    c += w.x * fetchTexel(uConst, base + 1 + 4 * a).rgb + w.y * fetchTexel(uConst, base + 2 + 4 * a).rgb
+       + w.z * fetchTexel(uConst, base + 3 + 4 * a).rgb + w.w * fetchTexel(uConst, base + 4 + 4 * a).rgb;
+  }
+  return c;
+}`, `uniform highp sampler2D uRecords;\nuniform highp sampler2D uConst;`),
+  });
+}

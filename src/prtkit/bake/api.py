@@ -71,6 +71,8 @@ def _check_args(order, rays, mode, bounces, tolerance, seed, bounce_rays, bounce
             raise PrtkitError(f"{name} must be a distance >= 0, got {val!r}")
     if tmin is not None and tmax is not None and tmax <= tmin:
         raise PrtkitError(f"tmax ({tmax}) must be larger than tmin ({tmin})")
+    if tolerance is not None and mode != "interreflected":
+        raise PrtkitError(f"tolerance applies to mode interreflected only (mode is {mode})")
     if direct not in ("shadowed", "unshadowed"):
         raise PrtkitError(f"direct must be shadowed or unshadowed, got {direct!r}")
     return order, rays, bounces, seed, bounce_rays, bounce_order
@@ -88,20 +90,29 @@ def _as_scene(scene) -> Scene:
     raise PrtkitError(f"scene must be a Scene or a path, got {type(scene).__name__}")
 
 
-def _offset_directions(positions: np.ndarray, normals: np.ndarray) -> np.ndarray:
+def _offset_directions(positions: np.ndarray, normals: np.ndarray, diag: float) -> np.ndarray:
     """(V, 3) float64 directions to move ray origins along: the normalised sum of the normals of all vertices
-    sharing the exact position (a crease or a seam between objects has several copies with sharp normals).
+    at the same position, to 1e-7 of the scene's diagonal (a crease or a seam between objects has several
+    copies with sharp normals, whose coordinates may differ in the last bits).
 
     A corner vertex of a box moved only along its own face normal stays on the two other walls' planes, and
     rays into those walls start on them and slip through; the mean normal moves it off all three. Where the
     mean is degenerate or leans more than ~78 degrees from the vertex's own normal, the own normal is used.
     """
-    _, inv = np.unique(positions, axis=0, return_inverse=True)
-    inv = inv.ravel()
-    acc = np.zeros((inv.max() + 1, 3))
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    pairs = cKDTree(positions).query_pairs(1e-7 * diag, output_type="ndarray")
+    if len(pairs) == 0:
+        return normals
+    n = len(positions)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    acc = np.zeros((label.max() + 1, 3))
     for c in range(3):
-        acc[:, c] = np.bincount(inv, weights=normals[:, c], minlength=len(acc))
-    o = acc[inv]
+        acc[:, c] = np.bincount(label, weights=normals[:, c], minlength=len(acc))
+    o = acc[label]
     length = np.linalg.norm(o, axis=1)
     o = o / np.where(length > 0, length, 1.0)[:, None]
     bad = (length < 1e-9) | (np.einsum("ij,ij->i", o, normals) < 0.2)
@@ -125,7 +136,7 @@ class _World:
         self.normals = np.concatenate([o.normals for o in objs])
         self.albedo = np.concatenate([o.albedo for o in objs])
         self.active = np.concatenate([o.active for o in objs])
-        self.offset_dirs = _offset_directions(self.positions, self.normals)
+        self.offset_dirs = _offset_directions(self.positions, self.normals, scene.diagonal() or 1.0)
         self.faces = np.concatenate([o.faces + offs[i] for i, o in enumerate(objs)]).astype(np.int32)
         fn, _ = face_normals(self.positions, self.faces)
         self.face_normals = fn.astype(np.float32)

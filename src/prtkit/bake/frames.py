@@ -71,7 +71,13 @@ def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int) ->
     m, ch, n = c.shape
     rot = _rotation_module()
     if rot is not None and hasattr(rot, "rotate_sh_batch"):
-        out = rot.rotate_sh_batch(c, frames)  # ZYZ factorisation, no per-sample matrix
+        # ZYZ factorisation, no per-sample matrix. Called from the ray-casting worker threads, so it is fed in
+        # batches small enough (<= 16384 values) that the SH kernels stay on the calling thread instead of
+        # launching numba's parallel pool from two threads at once.
+        step = max(1, 16384 // (ch * n))
+        out = np.empty((m, ch, n))
+        for a in range(0, m, step):
+            out[a:a + step] = rot.rotate_sh_batch(c[a:a + step], frames[a:a + step])
         return out[:, 0] if squeeze else out
     dirs, wy = _quadrature(order)
     local = np.einsum("pji,kj->pki", frames, dirs)  # F_p^T d_k, (m, K, 3)

@@ -99,8 +99,10 @@ def sample_frames(normals: np.ndarray, index=None, seed: int = 0, stream: int = 
     Examples
     --------
     >>> F = sample_frames(np.array([[0.0, 1.0, 0.0]]), seed=1)
-    >>> np.allclose(F[0] @ F[0].T, np.eye(3)), np.allclose(F[0][:, 2], [0, 1, 0]), round(float(np.linalg.det(F[0])), 6)
-    (True, True, 1.0)
+    >>> bool(np.allclose(F[0] @ F[0].T, np.eye(3))), bool(np.allclose(F[0][:, 2], [0, 1, 0]))
+    (True, True)
+    >>> round(float(np.linalg.det(F[0])), 6)
+    1.0
     """
     n = np.ascontiguousarray(normals, dtype=np.float64)
     out = np.empty((len(n), 3, 3))

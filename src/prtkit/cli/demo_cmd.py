@@ -114,8 +114,8 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
     with _timed(times, "turntable"):
         tcam = orbit(25.0, 18.0, bounds=bounds, width=s.frame_size, height=s.frame_size)
         tview = View(prt, tcam, spp=s.spp)
-        frames = turntable_frames(prt, tview, light, s.frames, environment=rotated(probe_environment(probe), R),
-                                  rotation=R, exposure=stops, curve="filmic", show_progress=True)
+        frames = turntable_frames(prt, tview, light, s.frames, environment=probe_environment(probe), rotation=R,
+                                  exposure=stops, curve="filmic", show_progress=True)   # turns light and probe
         save_animation(out_dir / "turntable.gif", frames, fps=12)
     times["total"] = time.perf_counter() - t_start
 

@@ -8,7 +8,6 @@ from pathlib import Path
 import click
 import numpy as np
 
-from ..errors import PrtkitError
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
 
@@ -133,9 +132,10 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     view = View(data, cam, spp=spp, show_progress=True)
     if turntable:
         if stops is None:  # the brightest of 8 frames sets the exposure, so no frame burns out
-            probes = [radiance_of(data, light.coeffs, rotation=rotation_matrix((a, 0, 0)) @ (np.eye(3) if R is None
-                                  else R), intensity=intensity, bounce=k) for a in np.linspace(0, 360, 8, False)]
-            stops = min(auto_exposure(view.shade(r), view.alpha) for r in probes)
+            R0 = np.eye(3) if R is None else R
+            yaws = [rotation_matrix((a, 0.0, 0.0)) @ R0 for a in np.linspace(0.0, 360.0, 8, endpoint=False)]
+            stops = min(auto_exposure(view.shade(radiance_of(data, light.coeffs, rotation=Rk, intensity=intensity,
+                                                             bounce=k)), view.alpha) for Rk in yaws)
         frames = turntable_frames(data, view, light.coeffs, turntable, environment=env, rotation=R,
                                   intensity=intensity, bounce=k, exposure=stops, curve=curve, show_progress=True)
         save_animation(output, frames, fps)

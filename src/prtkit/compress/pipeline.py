@@ -150,6 +150,7 @@ def _run(prt, x, k, nv, mode, weights, uneven, seed, max_iter, tol, labels, show
     if labels is None:
         bar = progress(300, f"k-means K={k}", "it", disable=disable)
         labels = kmeans(x, k, seed=seed, on_iter=lambda i, e: bar.update(1)).labels
+        bar.total = bar.n   # converged before the 300-round cap
         bar.close()
     model = fit_subspaces(x, labels, k, nv, uneven=uneven)
     model.history = [model.sse]
@@ -162,6 +163,7 @@ def _run(prt, x, k, nv, mode, weights, uneven, seed, max_iter, tol, labels, show
             bar.set_postfix(sse=f"{sse:.4g}")
 
         model = iterative_cpca(x, model, nv, uneven=uneven, max_iter=max_iter, tol=tol, on_iter=step)
+        bar.total = bar.n
         bar.close()
     meta = {"mode": mode, "clusters": int(k), "vectors": int(nv), "uneven": bool(uneven),
             "n_vectors_total": int(model.n_vectors.sum()), "weights": weights, "seed": int(seed),

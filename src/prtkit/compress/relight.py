@@ -35,14 +35,14 @@ def cluster_projections(prtc: PRTCData, light: np.ndarray) -> np.ndarray:
 
 
 @nb.njit(parallel=True, fastmath=True, cache=True, nogil=True)
-def _shade(ids, w, nvec, proj, albedo, apply_albedo, out):
-    n = ids.shape[0]
+def _shade(ids, w, proj, albedo, apply_albedo, out):
+    n, nmax = w.shape
     for p in nb.prange(n):
         k = ids[p]
         r = proj[k, 0, 0]
         g = proj[k, 0, 1]
         b = proj[k, 0, 2]
-        for i in range(nvec[k]):
+        for i in range(nmax):  # weights and basis past n_vectors[k] are zero: a fixed trip count is exact
             wi = np.float32(w[p, i])
             r += wi * proj[k, i + 1, 0]
             g += wi * proj[k, i + 1, 1]
@@ -94,6 +94,5 @@ def exit_radiance(prtc: PRTCData, light, rotation=None, out: np.ndarray | None =
     elif out.shape != (n, 3) or out.dtype != np.float32:
         raise PrtkitError(f"out must be a ({n}, 3) float32 array")
     albedo = np.ascontiguousarray(prtc.albedo, dtype=np.float32)
-    _shade(prtc.cluster_ids, prtc.weights, prtc.n_vectors.astype(np.int32), proj, albedo,
-           not prtc.albedo_applied, out)
+    _shade(prtc.cluster_ids, prtc.weights, proj, albedo, not prtc.albedo_applied, out)
     return out

@@ -14,7 +14,8 @@ from PIL import Image
 from .._util import atomic_path, progress
 from ..errors import PrtkitError
 from .background import rotated
-from .relight import exit_radiance, rotation_matrix
+from .relight import rotation_matrix
+from .source import radiance_of
 from .tonemap import to_uint8, tonemap
 
 __all__ = ["ANIMATION_SUFFIXES", "turntable_frames", "save_animation"]
@@ -34,8 +35,6 @@ def turntable_frames(prt, view, light, n_frames: int = 36, environment=None, rot
     rotation, intensity, bounce : as in `exit_radiance`
     exposure, curve : tone mapping (fixed over the frames, so brightness changes are the light's)
     """
-    from .source import radiance_of  # PRTData or PRTCData
-
     n_frames = int(n_frames)
     if not 1 <= n_frames <= 3600:
         raise PrtkitError(f"turntable frames must be 1..3600, got {n_frames}")

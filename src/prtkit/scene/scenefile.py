@@ -10,7 +10,7 @@ optional albedo overriding the mesh's material, an orientation policy and a tran
     mesh = "bun_zipper.ply"
     role = "receiver"            # receiver (baked) | blocker (shadows and bounces only)
     albedo = [0.8, 0.8, 0.8]     # linear RGB, or one number; default: the mesh's material, else 0.8
-    orient = "auto"              # auto | keep | flip
+    orient = "auto"              # auto | keep | flip (default: auto for meshes, keep for shapes)
     scale = 1.0                  # number or [sx, sy, sz]
     rotate = [0, 0, 0]           # degrees about x, then y, then z
     translate = [0, 0, 0]
@@ -142,7 +142,8 @@ def _objects_from_entry(spec: dict, base: Path, where: str) -> list[SceneObject]
         raise PrtkitError(f"{where}: unknown key(s) {', '.join(sorted(unknown))} "
                           f"(known: {', '.join(sorted(_OBJECT_KEYS))})")
     role = spec.get("role", "receiver")
-    orient = spec.get("orient", "auto")
+    # built-in shapes wind as documented (a box with inward = true faces in); only files need the auto test
+    orient = spec.get("orient", "keep" if "shape" in spec else "auto")
     albedo = spec.get("albedo")
     m = _transform(spec, where)
     if ("mesh" in spec) == ("shape" in spec):
@@ -231,8 +232,6 @@ def load_scene(path) -> Scene:
         if not isinstance(entry, dict):
             raise PrtkitError(f"{path}: objects[{i}] must be a table")
         objs.extend(_objects_from_entry(entry, path.parent, f"{path}: objects[{i}]"))
-    if not objs or not any(o.role == "receiver" for o in objs):
-        raise PrtkitError(f"{path}: the scene has no receiver (nothing to bake)")
     try:
         return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
     except PrtkitError as e:

@@ -17,7 +17,7 @@ import numpy as np
 
 __all__ = [
     "legendre_tables", "eval_sh_into", "eval_sh_grad_into",
-    "ir_band_blocks", "rotation_matrices_into", "apply_blocks_into", "rotate_zyz_into", "check_rotations",
+    "ir_band_blocks", "rotation_matrices_into", "rotate_zyz_into", "check_rotations", "triple_product_into",
 ]
 
 
@@ -388,38 +388,6 @@ def rotation_matrices_into(Rs: np.ndarray, order: int, out: np.ndarray) -> None:
     kernel(Rs, order, off, u, v, w, out)
 
 
-@nb.njit(cache=True, inline="always", boundscheck=False)
-def _apply_blocks_one(blk, off, order, x, r, out):
-    for l in range(order):
-        wl = 2 * l + 1
-        o = off[l]
-        s = l * l
-        for i in range(wl):
-            acc = 0.0
-            for j in range(wl):
-                acc += blk[o + i * wl + j] * x[r, s + j]
-            out[r, s + i] = acc
-
-
-@nb.njit(cache=True, parallel=True, boundscheck=False)
-def _apply_blocks_par(blk, off, order, x, out):
-    for r in nb.prange(x.shape[0]):
-        _apply_blocks_one(blk, off, order, x, r, out)
-
-
-@nb.njit(cache=True, boundscheck=False)
-def _apply_blocks_ser(blk, off, order, x, out):
-    for r in range(x.shape[0]):
-        _apply_blocks_one(blk, off, order, x, r, out)
-
-
-def apply_blocks_into(blk: np.ndarray, order: int, x: np.ndarray, out: np.ndarray) -> None:
-    """Rotate every row of x (k, order**2) float64 by the packed blocks blk into out."""
-    off = _block_offsets(order)
-    kernel = _apply_blocks_par if x.shape[0] * off[order] >= PARALLEL_MIN else _apply_blocks_ser
-    kernel(blk, off, order, x, out)
-
-
 @nb.njit(cache=True, inline="always")
 def _rotate_z_row(v, order, cs, sn, out):
     """out = D(Rz(t)) v for one coefficient row, with cs[m] = cos(m t), sn[m] = sin(m t) (sec. 6)."""
@@ -643,12 +611,18 @@ def check_rotations(Rs: np.ndarray, tol: float) -> np.ndarray:
 
 @nb.njit(cache=True, boundscheck=False)
 def triple_product_into(ti, tj, tk, tv, f, g, out):
-    """out[k, c] += G_ijk f[i, c] g[j, c] over the table entries; f, g, out (n, c) float64."""
-    nc = out.shape[1]
-    for e in range(tv.shape[0]):
-        i = ti[e]
-        j = tj[e]
-        k = tk[e]
-        v = tv[e]
-        for c in range(nc):
-            out[k, c] += v * f[i, c] * g[j, c]
+    """out[k, c] += G_ijk f[i, c] g[j, c] over the table entries (sorted by k); f, g, out (n, c) float64.
+
+    Each run of equal k is summed in a register: accumulating in out[k, c] directly chains every entry
+    through a store and a load (3-4x slower).
+    """
+    ne = tv.shape[0]
+    for c in range(out.shape[1]):
+        e = 0
+        while e < ne:
+            k = tk[e]
+            acc = 0.0
+            while e < ne and tk[e] == k:
+                acc += tv[e] * f[ti[e], c] * g[tj[e], c]
+                e += 1
+            out[k, c] += acc

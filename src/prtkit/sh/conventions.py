@@ -8,8 +8,8 @@ zero-padded. A single-channel input (n,) is treated as grey and copied to R, G a
 
 | target | basis | holds | layout |
 |---|---|---|---|
-| no-CS real SH (Ramamoorthi-Hanrahan, three.js, sphericart) | Y without (-1)^m | as given | as given |
-| three.js `SphericalHarmonics3` / `LightProbe.sh` | no-CS, world (x, y, z) | radiance L_lm | 27 floats, coefficient-major RGB |
+| no-CS real SH (R&H 2001, three.js, sphericart) | Y without (-1)^m | as given | as given |
+| three.js `SphericalHarmonics3` (`LightProbe.sh`) | no-CS, world xyz | radiance L_lm | 27 floats [c0.rgb, c1.rgb, ..] |
 | Filament `IndirectLight.Builder::irradiance(3, sh)` | polynomial | E_lm K_lm / pi | (9, 3) |
 | Unity `SphericalHarmonicsL2` (indexer sh[rgb, i]) | polynomial | E_lm K_lm / pi | (3, 9) |
 | glTF `EXT_lights_image_based.irradianceCoefficients` | CS (as prtkit) | E_lm = A_l L_lm | (9, 3) |

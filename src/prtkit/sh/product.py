@@ -33,7 +33,7 @@ class GauntTable:
     Attributes
     ----------
     order_f, order_g, order_out : int
-    i, j, k : (nnz,) int64 coefficient indices; value : (nnz,) float64 G_ijk.
+    i, j, k : (nnz,) uint32 coefficient indices, sorted by k; value : (nnz,) float64 G_ijk.
     tensor : scipy.sparse.csr_matrix of shape (order_out**2, order_f**2 * order_g**2), row k, column
         i * order_g**2 + j, so that (f * g) = tensor @ outer(f, g).ravel().
     """
@@ -83,8 +83,11 @@ def gaunt_table(order_f: int, order_g: int, order_out: int) -> GauntTable:
                 kk.append(c + s3.start)
                 vv.append(g[a, b, c])
     i, j, k, v = (np.concatenate(x) for x in (ii, jj, kk, vv))
+    order_k = np.lexsort((j, i, k))                  # sorted by output index: one accumulator per k
+    # unsigned indices: numba then skips its negative-index wraparound test (2x faster kernel)
+    i, j, k, v = i[order_k].astype(np.uint32), j[order_k].astype(np.uint32), k[order_k].astype(np.uint32), v[order_k]
     ng = order_g * order_g
-    tensor = sp.csr_matrix((v, (k, i * ng + j)), shape=(order_out * order_out, order_f * order_f * ng))
+    tensor = sp.csr_matrix((v, (k, i.astype(np.int64) * ng + j)), shape=(order_out * order_out, order_f * order_f * ng))
     for arr in (i, j, k, v):
         arr.flags.writeable = False
     return GauntTable(order_f, order_g, order_out, i, j, k, v, tensor)

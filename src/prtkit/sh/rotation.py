@@ -6,12 +6,13 @@ D(R^T) = D(R)^T, and D(R) is block diagonal with one (2l+1) x (2l+1) orthogonal 
 
 Two algorithms, both exact to rounding:
 
-- Dense matrices (`sh_rotation_matrix`, `rotate_sh`): the Ivanic-Ruedenberg recurrences (J. Phys. Chem. 100,
+- Dense matrices (`sh_rotation_matrix`): the Ivanic-Ruedenberg recurrences (J. Phys. Chem. 100,
   6342 (1996) and the 1998 erratum) build band l from band l-1 and the 3x3 matrix itself, for real SH with the
   Condon-Shortley phase; band 1 is R permuted to (y, z, x) with the signs of Y_1m = (-y, z, -x) * 0.4886.
-- Batched application (`rotate_sh_batch`): R = Rz(alpha) Ry(beta) Rz(gamma) with Ry(beta) = X Rz(beta) X^T,
-  X = Rx(-90 deg); rotations about z cost O(order^2) and the two fixed blocks D(X), D(X^T) are computed once per
-  order, so no per-rotation matrix is built (2 dense block products per vector instead of IR's recurrence).
+- Application to coefficients (`rotate_sh`, `rotate_sh_batch`): R = Rz(alpha) Ry(beta) Rz(gamma) with
+  Ry(beta) = X Rz(beta) X^T, X = Rx(-90 deg). Rotations about z cost O(order^2); D(X) and D(X^T) are fixed,
+  sparse (a quarter of their block entries are non-zero) and computed once per order, so no per-rotation
+  matrix is built: per vector, three z rotations and two sparse products.
 """
 
 from __future__ import annotations
@@ -132,12 +133,11 @@ def rotate_sh(coeffs, R, axis: int = 0) -> np.ndarray:
     if R.shape != (3, 3):
         raise PrtkitError(f"R must be one (3, 3) matrix for rotate_sh (use rotate_sh_batch for many), got {R.shape}")
     dtype = np.float32 if c.dtype == np.float32 else np.float64
-    blk = _kernels.ir_band_blocks(R, order)
     x = np.ascontiguousarray(np.moveaxis(c, ax, -1), dtype=np.float64)
     lead = x.shape[:-1]
-    x2 = x.reshape(-1, order * order)
+    x2 = x.reshape(1, -1, order * order)
     out = np.empty_like(x2)
-    _kernels.apply_blocks_into(blk, order, x2, out)
+    _kernels.rotate_zyz_into(R.reshape(1, 3, 3), x2, order, out)   # same result as D(R) @ f, cheaper
     return np.moveaxis(out.reshape(lead + (order * order,)), -1, ax).astype(dtype, copy=False)
 
 

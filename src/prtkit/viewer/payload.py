@@ -132,7 +132,7 @@ def _total_label(prt: PRTData) -> str:
 def build_payload(data, name: str = "bake", probes: list[dict] | None = None, clusters: int = 64,
                   vectors: int = 8, compress: bool = True, server_api: str | None = None,
                   show_progress: bool = True, compressed_form=None) -> Payload:
-    """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex bake.
+    """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex or texel bake.
 
     Parameters
     ----------
@@ -161,23 +161,31 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         raise PrtkitError(f"{name}: not a PRT bake (got {type(data).__name__})")
     if data.mesh_vertices is None or data.mesh_faces is None or len(data.mesh_faces) == 0:
         raise PrtkitError(f"{name}: the bake carries no mesh; the viewer draws vertex bakes of a mesh")
-    if data.sample_kind != "vertices":
-        raise PrtkitError(f"{name}: the viewer draws vertex bakes; this one is a {data.sample_kind!r} bake "
-                          "(render it with `prtkit render` instead)")
+    if data.sample_kind not in ("vertices", "texels"):
+        raise PrtkitError(f"{name}: the viewer draws vertex and texel bakes; this one is a {data.sample_kind!r} "
+                          "bake (points do not map onto the mesh)")
     order = int(data.order)
     if order > MAX_VIEW_ORDER:
         raise PrtkitError(f"{name}: order {order} is above the viewer's limit of {MAX_VIEW_ORDER}")
     channels = int(data.means.shape[1] if is_prtc else data.transfer.shape[1])
     v = np.asarray(data.mesh_vertices, dtype=np.float32)
     n = len(v)
+    n_samples = int(len(data.normals))
 
     p = Payload(manifest={})
+    texels = None
+    if data.sample_kind == "texels":
+        texels, vertex_normals, vertex_albedo = _texel_layout(p, data, name)
+    else:
+        vertex_normals, vertex_albedo = data.normals, data.albedo
     geometry = {
         "positions": p.add_array("geometry/positions.bin", v),
-        "normals": p.add_array("geometry/normals.bin", np.asarray(data.normals, dtype=np.float32)),
-        "albedo": p.add_array("geometry/albedo.bin", np.asarray(data.albedo, dtype=np.float32)),
+        "normals": p.add_array("geometry/normals.bin", np.asarray(vertex_normals, dtype=np.float32)),
+        "albedo": p.add_array("geometry/albedo.bin", np.asarray(vertex_albedo, dtype=np.float32)),
         "indices": p.add_array("geometry/indices.bin", np.asarray(data.mesh_faces, dtype=np.uint32)),
     }
+    if texels is not None:
+        geometry["uvs"] = p.add_array("geometry/uvs.bin", np.asarray(data.mesh_uvs, dtype=np.float32))
     sets: list[dict] = []
 
     def full(set_id: str, label: str, transfer: np.ndarray):
@@ -215,12 +223,12 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         if compressed_form is not None or compress:
             if compressed_form is not None:
                 prtc = compressed_form
-                if prtc.cluster_ids.shape[0] != n or prtc.order != order:
+                if prtc.cluster_ids.shape[0] != n_samples or prtc.order != order:
                     raise PrtkitError(f"{name}: the compressed form does not match the bake (samples or order)")
             else:
                 from ..compress import compress as cpca
 
-                K = max(1, min(int(clusters), n))
+                K = max(1, min(int(clusters), n_samples))
                 N = max(0, min(int(vectors), channels * order * order))
                 prtc = cpca(data, clusters=K, vectors=N, mode="static", show_progress=show_progress)
             K, N = prtc.basis.shape[0], prtc.basis.shape[1]
@@ -244,6 +252,7 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
     p.manifest = {
         "format": "prtkit.view", "version": FORMAT_VERSION, "name": name, "order": order,
         "albedoApplied": bool(data.albedo_applied), "nVertices": int(n), "nFaces": int(len(data.mesh_faces)),
+        "sampleKind": data.sample_kind, "nSamples": n_samples, "texels": texels,
         "bounds": _bounds(v), "geometry": geometry, "sets": sets, "defaultSet": default,
         "probes": probe_entries, "defaultProbe": probe_entries[0]["id"],
         "metadata": _jsonable(data.metadata),
@@ -251,6 +260,31 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
     if server_api:
         p.manifest["server"] = {"probeApi": server_api}
     return p
+
+
+def _texel_layout(p: Payload, data, name: str):
+    """Texel bakes: the (H, W) sample index of every texel (gutters filled as prtkit.render does), the
+    per-sample albedo, and per-vertex normals / albedo for the sun pass (the PRT itself is shaded per pixel)."""
+    from ..render.renderer import texel_index_map
+
+    if data.mesh_uvs is None or data.texel_resolution is None or data.texel_coords is None:
+        raise PrtkitError(f"{name}: a texel bake needs mesh_uvs, texel_resolution and texel_coords")
+    W, H = int(data.texel_resolution[0]), int(data.texel_resolution[1])
+    if W > 8192 or H > 8192:
+        raise PrtkitError(f"{name}: texel layout {W}x{H} is larger than WebGL's 8192 x 8192")
+    index, _ = texel_index_map(data.texel_coords, (W, H))
+    uv = np.asarray(data.mesh_uvs, dtype=np.float64)
+    col = np.clip((uv[:, 0] * W).astype(np.int64), 0, W - 1)
+    row = np.clip(((1.0 - uv[:, 1]) * H).astype(np.int64), 0, H - 1)
+    vertex_albedo = np.asarray(data.albedo, dtype=np.float32)[index[row, col]]
+    import trimesh
+
+    vertex_normals = trimesh.Trimesh(data.mesh_vertices, data.mesh_faces, process=False).vertex_normals
+    albedo4 = np.zeros((len(data.albedo), 4), dtype=np.float32)
+    albedo4[:, :3] = data.albedo
+    texels = {"resolution": [W, H], "index": p.add_array("texels/index.bin", index.astype(np.float32)),
+              "albedo": p.add_array("texels/albedo.bin", albedo4)}
+    return texels, vertex_normals, vertex_albedo
 
 
 def _safe(s: str) -> str:
