@@ -118,15 +118,17 @@ def case_million() -> dict:
     scene = Scene([obj])
     rays, bounces = 64, 1
     rss0 = peak_rss_mb()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     prt = bake(scene, order=6, rays=rays, bounces=bounces, progress=False)
-    t = time.perf_counter() - t0
+    t, c = time.perf_counter() - t0, time.process_time() - c0
     m = prt.metadata
     return {"case": "million", "vertices": obj.n_vertices, "triangles": obj.n_faces, "order": 6, "rays": rays,
             "bounce_rays": m["bounce_rays"], "bounces": bounces, "bake_s": round(t, 1),
             "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
             "rays_per_s_M": round(m["rays_cast"] / t / 1e6, 2),
-            "scaled_to_1024_rays_s": round(t * 1024 / rays, 0), "peak_rss_MB": round(peak_rss_mb()),
+            "scaled_to_1024_rays_s": round(t * 1024 / rays, 0), "cpu_s": round(c, 1),
+            "rays_per_cpu_s_M": round(m["rays_cast"] / c / 1e6, 2),
+            "load_average_1min": round(__import__("os").getloadavg()[0], 2), "peak_rss_MB": round(peak_rss_mb()),
             "rss_before_bake_MB": round(rss0), "transfer_MB": round(prt.transfer.nbytes / 1e6),
             "bounces_MB": round(prt.bounces.nbytes / 1e6)}
 

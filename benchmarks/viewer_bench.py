@@ -33,7 +33,7 @@ v.bgMesh.visible = false;
 const out = {};
 for (const id of ['compressed', 'total']) {
   await v.setSet(id);
-  v.setOrbit(30, 20, 2.8 * v.manifest.bounds.radius);
+  v.setOrbit(30, 20, v.framingDistance());
   v.renderOnce();
   const frame = v.benchFrames(FRAMES);
   v.prtMesh.visible = false;

@@ -32,6 +32,10 @@ def atomic_path(path: str | os.PathLike, suffix: str | None = None) -> Iterator[
     tmp = Path(tmp)
     try:
         yield tmp
+        # mkstemp makes the file owner-only; give it the permissions a plain open() would.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     finally:
         if tmp.exists():
@@ -39,7 +43,7 @@ def atomic_path(path: str | os.PathLike, suffix: str | None = None) -> Iterator[
 
 
 def progress(total: int, desc: str, unit: str = "it", disable: bool | None = None) -> tqdm:
-    """A tqdm bar with rate and time left; hidden when stderr is not a terminal unless PRTKIT_PROGRESS=1."""
+    """A tqdm bar (on stderr) with rate and time left; PRTKIT_PROGRESS=0 hides it."""
     if disable is None:
         disable = os.environ.get("PRTKIT_PROGRESS", "") == "0"
     return tqdm(total=total, desc=desc, unit=unit, unit_scale=True, dynamic_ncols=True, disable=disable,

@@ -15,10 +15,7 @@ import types
 import numpy as np
 import pytest
 
-mi = pytest.importorskip("mitsuba", reason="Mitsuba 3 is the reference path tracer (pip install mitsuba)")
-mi.set_variant("scalar_rgb")
-
-from prtkit.sh import eval_sh  # noqa: E402
+from prtkit.sh import eval_sh
 
 
 def mitsuba_envmap_directions(width: int, height: int) -> np.ndarray:
@@ -47,6 +44,7 @@ def diffuse(albedo) -> dict:
 
 def load_scene(meshes, coeffs, max_depth, tmp_path, rr_depth=None):
     """A Mitsuba scene of flat-shaded diffuse meshes [(vertices, faces, albedo rgb)] under an SH envmap."""
+    import mitsuba as mi
     import trimesh
 
     d = {"type": "scene",
@@ -65,6 +63,7 @@ def load_mesh_scene(meshes, coeffs):
 
     The integrator is chosen per call of `exit_radiance` (max_depth), so one scene serves every bounce count.
     """
+    import mitsuba as mi
     d = {"type": "scene", "env": {"type": "envmap", "bitmap": mi.Bitmap(envmap_bitmap(coeffs))}}
     for k, (path, albedo) in enumerate(meshes):
         d[f"mesh{k}"] = {"type": "ply", "filename": str(path), "face_normals": False,
@@ -95,6 +94,7 @@ def exit_radiance(scene, points, normals, albedo, n_side=32, seed=0, eps=1e-4, m
 
     `max_depth` picks a path integrator (Russian roulette off); None uses the scene's own.
     """
+    import mitsuba as mi
     integrator = (scene.integrator() if max_depth is None else
                   mi.load_dict({"type": "path", "max_depth": int(max_depth), "rr_depth": int(max_depth) + 1}))
     sampler = mi.load_dict({"type": "independent"})
@@ -121,6 +121,9 @@ def rel_rms(a, b) -> float:
 
 @pytest.fixture(scope="session")
 def mitsuba_ref():
+    """The helpers above, with Mitsuba imported and its scalar_rgb variant set (llvm_ad_rgb needs libLLVM >= 16)."""
+    mi = pytest.importorskip("mitsuba", reason="Mitsuba 3 is the reference path tracer (pip install mitsuba)")
+    mi.set_variant("scalar_rgb")
     return types.SimpleNamespace(mi=mi, envmap_bitmap=envmap_bitmap,
                                  mitsuba_envmap_directions=mitsuba_envmap_directions, load_scene=load_scene,
                                  load_mesh_scene=load_mesh_scene, exit_radiance=exit_radiance, rel_rms=rel_rms,

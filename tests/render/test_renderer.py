@@ -48,7 +48,7 @@ def test_sphere_under_a_directional_light_is_the_sh_limited_lambertian_image(clo
     expected = (ALBEDO / np.pi)[None, :] * (0.25 + c / 2 + 5.0 / 32.0 * (3 * c * c - 1))[:, None]
     assert inside.sum() > 2500
     err = np.abs(img[inside] - expected).max() / expected.max()
-    assert err < 0.01, err
+    assert err < 0.005, err
 
 
 def test_sphere_under_grace_cathedral_matches_ramamoorthi_hanrahan_formula(closed_form, data_dir):
@@ -70,7 +70,7 @@ def test_sphere_under_grace_cathedral_matches_ramamoorthi_hanrahan_formula(close
          + 2 * c1 * (Lc["L2m2"] * x * y + Lc["L21"] * x * z + Lc["L2m1"] * y * z)
          + 2 * c2 * (Lc["L11"] * x + Lc["L1m1"] * y + Lc["L10"] * z))
     err = np.abs(img[inside] - E / np.pi).max() / (E / np.pi).max()
-    assert err < 0.01, err
+    assert err < 0.005, err
 
 
 def test_background_shows_the_probe_in_the_camera_ray_direction(closed_form):

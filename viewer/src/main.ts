@@ -83,7 +83,7 @@ class Viewer {
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     const w = canvas.clientWidth || 800, h = canvas.clientHeight || 600;
     this.renderer.setSize(w, h, false);
-    this.camera = new THREE.PerspectiveCamera(40, w / h, 0.01, 100);
+    this.camera = new THREE.PerspectiveCamera(35, w / h, 0.01, 100);  // prtkit render's default fov
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.mouseButtons = { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: null as unknown as THREE.MOUSE };
     this.controls.addEventListener('change', () => this.requestRender());
@@ -138,7 +138,7 @@ class Viewer {
 
     const c = new THREE.Vector3(...m.bounds.center);
     this.controls.target.copy(c);
-    this.setOrbit(30, 20, 2.8 * m.bounds.radius);
+    this.setOrbit(30, 20, this.framingDistance());
 
     this.probes = m.probes.slice();
     this.fillSelect('probe', this.probes.map((p) => [p.id, p.label]), m.defaultProbe);
@@ -188,6 +188,13 @@ class Viewer {
     this.camera.updateProjectionMatrix();
     this.controls.update();
     this.requestRender();
+  }
+
+  /** prtkit render's auto-framing: the bounding sphere fits the narrower field of view, with 8% margin. */
+  framingDistance(): number {
+    const halfV = THREE.MathUtils.degToRad(this.camera.fov) / 2;
+    const halfH = Math.atan(Math.tan(halfV) * this.camera.aspect);
+    return 1.08 * this.manifest.bounds.radius / Math.sin(Math.min(halfV, halfH));
   }
 
   /** Explicit camera (tests): eye, target, up and vertical field of view in degrees. */
