@@ -285,3 +285,14 @@ def test_bad_points():
         bake_points(scene, [[np.nan, 0, 0]], [[0, 1, 0]], progress=False)
     with pytest.raises(PrtkitError, match="albedo"):
         bake_points(scene, [[0, 0, 0]], [[0, 1, 0]], albedo=(2, 0, 0), progress=False)
+
+
+def test_recasting_past_the_hit_budget_gives_the_same_bake():
+    """With no room to keep hits, every bounce casts its rays again (same seed, same rays): same result."""
+    scene, _ = plane_with_ball(8)
+    kept = bake(scene, order=3, rays=64, bounces=2, progress=False)
+    recast = bake(scene, order=3, rays=64, bounces=2, hit_budget=0, progress=False)
+    assert kept.metadata["stored_hits"] > 0 and recast.metadata["stored_hits"] == 0
+    n_sources = 81 + 162  # plane and ball vertices: both are bounce sources
+    assert recast.metadata["rays_cast"] == kept.metadata["rays_cast"] + 2 * n_sources * 16  # 2 bounces, 64/4
+    assert np.array_equal(kept.transfer, recast.transfer)

@@ -190,3 +190,17 @@ def test_scene_rejects_duplicate_names():
     a = object_from_arrays("a", v, f)
     with pytest.raises(PrtkitError, match="unique"):
         Scene([a, a])
+
+
+def test_file_normals_are_kept(tmp_path):
+    p = _write(tmp_path / "n.obj", "v 0 0 0\nv 1 0 0\nv 0 0 -1\nvn 0.1 1 0\nvn 0 2 0\nvn 0 1 0.1\n"
+                                   "f 1//1 2//2 3//3\n")
+    (obj,) = load_scene(p).objects
+    assert not any("computed" in r for r in obj.repairs)
+    expected = np.array([[0.1, 1, 0], [0, 1, 0], [0, 1, 0.1]])
+    assert np.allclose(obj.normals, expected / np.linalg.norm(expected, axis=1, keepdims=True))
+    # the same normals against the opposite winding: flipped to agree with it, and said so
+    q = _write(tmp_path / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 0 -1\nvn 0.1 1 0\nvn 0 2 0\nvn 0 1 0.1\n"
+                                   "f 1//1 3//3 2//2\n")
+    (obj2,) = load_scene(q).objects
+    assert any("against the winding" in r for r in obj2.repairs) and obj2.normals[1, 1] < -0.99

@@ -205,7 +205,7 @@ def test_cli_compress(tmp_path, smooth_prt, capsys):
 
 def test_cli_target_and_sweep(tmp_path, smooth_prt, capsys):
     src = save_prt(tmp_path / "in.prt", smooth_prt)
-    rc = cli_main(["compress", str(src), "-o", str(tmp_path / "t.prtc"), "--max-error", "0.02"])
+    rc = cli_main(["compress", str(src), "-o", str(tmp_path / "t.prtc"), "-k", "8", "--max-error", "0.02"])
     assert rc == 0
     assert compression_error(smooth_prt, load_prtc(tmp_path / "t.prtc"))["rel_rms"] <= 0.02
     capsys.readouterr()

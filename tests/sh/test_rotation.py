@@ -132,3 +132,14 @@ def test_bad_coefficient_shapes_raise():
         rotate_sh(np.zeros(9), np.eye(3), axis=2)
     with pytest.raises(PrtkitError, match="order"):
         sh_rotation_matrix(np.eye(3), 0)
+
+
+def test_batch_paths_agree_large_and_small():
+    # the large batch takes the parallel lane kernel, a single vector the per-vector kernel
+    order = 6
+    Rs = Rotation.random(700, random_state=9).as_matrix()
+    f = np.random.default_rng(4).normal(size=(700, 3, order * order))
+    ref = np.einsum("kij,krj->kri", sh_rotation_matrix(Rs, order), f)
+    assert np.abs(rotate_sh_batch(f, Rs) - ref).max() < 1e-12
+    assert np.abs(rotate_sh_batch(f[:1, :1], Rs[:1]) - ref[:1, :1]).max() < 1e-12
+    assert np.abs(rotate_sh_batch(f[:, 0], Rs) - ref[:, 0]).max() < 1e-12

@@ -31,6 +31,7 @@ __all__ = ["bake", "bake_points", "default_bounce_rays", "MODES", "MAX_BAKE_ORDE
 MODES = ("unshadowed", "shadowed", "interreflected")
 MAX_BAKE_ORDER = 16
 MAX_RAYS = 1 << 20
+MAX_TEXELS = 8192
 #: Safety cap on bounces in tolerance mode.
 MAX_BOUNCES = 64
 #: Origin offset, as a fraction of the scene's bounding-box diagonal. Vertices move along the mean normal of
@@ -396,8 +397,8 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
                 w, h = (int(texels[0]), int(texels[1]))
             except (TypeError, ValueError, IndexError):
                 raise PrtkitError(f"texels must be (W, H), got {texels!r}") from None
-            if not (1 <= w <= 16384 and 1 <= h <= 16384):
-                raise PrtkitError(f"texels: W and H must be in 1..16384, got {w}x{h}")
+            if not (1 <= w <= MAX_TEXELS and 1 <= h <= MAX_TEXELS):
+                raise PrtkitError(f"texels: W and H must be in 1..{MAX_TEXELS}, got {w}x{h}")
             world = _World(scene)
             samples, coords, n_inner, tnotes = _texel_samples(world, (w, h))
             samples, transfer, parts, meta, world = _run(

@@ -100,9 +100,9 @@ def rasterize_uv(uvs: np.ndarray, faces: np.ndarray, resolution: tuple[int, int]
     """
     w, h = int(resolution[0]), int(resolution[1])
     xy = np.stack([uvs[:, 0] * w, (1.0 - uvs[:, 1]) * h], axis=-1).astype(np.float64)
-    best_d = np.full((h, w), np.inf)
-    best_f = np.full((h, w), -1, np.int64)
-    best_b = np.zeros((h, w, 3))
+    best_d = np.full((h, w), np.inf, np.float32)  # 20 bytes per texel: 8192^2 needs 1.3 GB
+    best_f = np.full((h, w), -1, np.int32)
+    best_b = np.zeros((h, w, 3), np.float32)
     _raster_kernel(xy, np.ascontiguousarray(faces, np.int64), w, h, float(radius), best_d, best_f, best_b)
     inner = best_d == 0.0
     gutter = (best_f >= 0) & ~inner
@@ -111,4 +111,4 @@ def rasterize_uv(uvs: np.ndarray, faces: np.ndarray, resolution: tuple[int, int]
     rows = np.concatenate([rows_i, rows_g])
     cols = np.concatenate([cols_i, cols_g])
     coords = np.stack([cols, rows], axis=-1).astype(np.int32)
-    return coords, best_f[rows, cols], best_b[rows, cols], int(len(rows_i))
+    return coords, best_f[rows, cols].astype(np.int64), best_b[rows, cols].astype(np.float64), int(len(rows_i))

@@ -119,8 +119,8 @@ def _sweep(input, output, weights, seed, ks, ns):
     ax.set_yscale("log")
     ax.set_xlabel("bytes (means + basis + ids + weights)")
     ax.set_ylabel("relative RMS error")
-    ax.set_title(f"CPCA rate-distortion: {Path(input).name} ({x.shape[0]} samples, D={x.shape[1]}, "
-                 f"{weights} weights)")
+    ax.set_title(f"CPCA rate-distortion: {Path(input).name}\n{x.shape[0]} samples, D = {x.shape[1]}, "
+                 f"{weights} weights", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()

@@ -9,7 +9,7 @@ import numpy as np
 from .. import __version__
 from .._util import progress
 from ..errors import PrtkitError
-from ..io.prtcfile import PRTCData
+from ..io.prtcfile import PRTCData, payload_bytes
 from ..io.prtfile import PRTData
 from .cpca import fit_subspaces, iterative_cpca
 from .encode import encode, flatten_transfer
@@ -102,6 +102,10 @@ def compress(prt: PRTData, clusters: int | None = None, vectors: int | None = No
             raise PrtkitError(f"max_error must be a relative RMS error >= 0, got {max_error!r}")
         if max_bytes is not None:
             max_bytes = _check_int("max_bytes", max_bytes, 1, 2 ** 62)
+            least = payload_bytes(1, [0], [n], d, weights)        # one mean, an id byte per sample
+            if max_bytes < least:
+                raise PrtkitError(f"max_bytes {max_bytes} is below the smallest possible size, {least} bytes "
+                                  f"(one cluster mean and one id byte per sample)")
         grid_k = [clusters] if clusters is not None else [k for k in DEFAULT_CLUSTER_GRID if k <= kmax]
         grid_n = [vectors] if vectors is not None else list(range(0, min(d, 64) + 1))
         spectrum = min(d, 2 * max(grid_n)) if uneven else min(d, max(grid_n))

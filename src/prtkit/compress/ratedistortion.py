@@ -137,8 +137,8 @@ def sweep(x: np.ndarray, clusters_grid, vectors_grid, modes=("static", "iterativ
             static = fit_subspaces(x, km.labels, k, nv)
             static.history = [static.sse]
             models = {"static": static}
-            if "iterative" in modes:
-                models["iterative"] = iterative_cpca(x, static, nv)
+            if "iterative" in modes:   # with one cluster there is nothing to reassign
+                models["iterative"] = iterative_cpca(x, static, nv) if k > 1 else static
             for mode in modes:
                 m = models[mode]
                 counts = np.bincount(m.labels, minlength=k)

@@ -6,6 +6,11 @@ code between runs). The public wrappers in basis.py and rotation.py validate inp
 Evaluation follows the Cartesian recurrences of basis.py (Sloan, JCGT 2013): per direction, for each m the
 polynomial P~_lm(z) runs up in l while C_m + i S_m = (x + i y)^m runs up in m. The sqrt(2) of the m > 0 terms is
 folded into the starting value P~_mm, and a_lm * b_lm is tabulated, so the inner loop is one multiply-add chain.
+
+Rotation: dense matrices by Ivanic-Ruedenberg (packed (2l+1)^2 blocks per band); applying a rotation goes
+through ZYZ phasors and the fixed sparse D(Rx(-+90 deg)) (rotation.py), 16-32 vectors at a time in transposed
+scratch so the loops over the fixed matrices run across vectors. Every parallel kernel has a serial twin used
+below PARALLEL_MIN outputs, where a thread launch would cost more than the work.
 """
 
 from __future__ import annotations
@@ -503,17 +508,106 @@ def _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi)
             _rotate_z_row(t2, order, csa, sna, out[k, r])
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False)
-def _rotate_zyz_par(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks):
-    m = Rs.shape[0]
-    for ch in nb.prange(nchunks):
-        _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out,
-                          ch * m // nchunks, (ch + 1) * m // nchunks)
-
-
 @nb.njit(cache=True, boundscheck=False)
 def _rotate_zyz_ser(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out):
     _rotate_zyz_chunk(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, 0, Rs.shape[0])
+
+
+def _lanes_for(order: int) -> int:
+    """Rotations processed together: the fixed sparse products then vectorise across them. Two (n, lanes)
+    scratch blocks should stay in L1/L2: 32 lanes up to order 8, then 16."""
+    return 32 if order <= 8 else 16
+
+
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _z_lanes(src, cs, sn, order, nl, dst):
+    """dst = Dz(t) src for nl lanes (columns): per lane cs[m, b] = cos(m t_b), sn[m, b] = sin(m t_b)."""
+    for l in range(order):
+        base = l * l + l
+        for b in range(nl):
+            dst[base, b] = src[base, b]
+        for m in range(1, l + 1):
+            for b in range(nl):
+                a = src[base + m, b]
+                c = src[base - m, b]
+                dst[base + m, b] = a * cs[m, b] - c * sn[m, b]
+                dst[base - m, b] = a * sn[m, b] + c * cs[m, b]
+
+
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _strided_lanes(start, count, ptr, val, src, nl, dst):
+    """dst = A src for nl lanes, A in strided-row form (see _apply_strided_row)."""
+    for i in range(start.shape[0]):
+        for b in range(nl):
+            dst[i, b] = 0.0
+        p = ptr[i]
+        j = start[i]
+        for t in range(count[i]):
+            v = val[p + t]
+            jj = j + 2 * t
+            for b in range(nl):
+                dst[i, b] += v * src[jj, b]
+
+
+@nb.njit(cache=True, inline="always", boundscheck=False)
+def _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi, lanes):
+    """Rotate lanes [lo, hi) of x (m * rows, n): lane q is row q % rows of rotation q // rows.
+
+    Lanes are processed `lanes` at a time in (n, lanes) scratch, so every loop over the fixed sparse matrices
+    runs across lanes (contiguous, vectorisable).
+    """
+    n = order * order
+    t1 = np.empty((n, lanes))
+    t2 = np.empty((n, lanes))
+    ca = np.empty((order, lanes))
+    sa = np.empty((order, lanes))
+    cb = np.empty((order, lanes))
+    sb = np.empty((order, lanes))
+    cg = np.empty((order, lanes))
+    sg = np.empty((order, lanes))
+    tmpc = np.empty(order)
+    tmps = np.empty(order)
+    for q0 in range(lo, hi, lanes):
+        nl = min(lanes, hi - q0)
+        for b in range(nl):
+            q = q0 + b
+            a_c, a_s, b_c, b_s, g_c, g_s = _zyz_phasors(Rs[q // rows])
+            _cos_sin_multiples(a_c, a_s, order, tmpc, tmps)
+            for mm in range(order):
+                ca[mm, b] = tmpc[mm]
+                sa[mm, b] = tmps[mm]
+            _cos_sin_multiples(b_c, b_s, order, tmpc, tmps)
+            for mm in range(order):
+                cb[mm, b] = tmpc[mm]
+                sb[mm, b] = tmps[mm]
+            _cos_sin_multiples(g_c, g_s, order, tmpc, tmps)
+            for mm in range(order):
+                cg[mm, b] = tmpc[mm]
+                sg[mm, b] = tmps[mm]
+            for i in range(n):
+                t1[i, b] = x[q, i]
+        _z_lanes(t1, cg, sg, order, nl, t2)
+        _strided_lanes(ms, mn, mp, mv, t2, nl, t1)
+        _z_lanes(t1, cb, sb, order, nl, t2)
+        _strided_lanes(ps, pn, pp, pv, t2, nl, t1)
+        _z_lanes(t1, ca, sa, order, nl, t2)
+        for b in range(nl):
+            for i in range(n):
+                out[q0 + b, i] = t2[i, b]
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _rotate_lanes_par(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks, lanes):
+    nq = x.shape[0]
+    for ch in nb.prange(nchunks):
+        lo = ch * nq // nchunks
+        hi = (ch + 1) * nq // nchunks
+        _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi, lanes)
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _rotate_lanes_ser(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lanes):
+    _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, 0, x.shape[0], lanes)
 
 
 def _blocks_to_strided(blk: np.ndarray, order: int):
@@ -552,13 +646,20 @@ def _x90_strided(order: int):
 
 
 def rotate_zyz_into(Rs: np.ndarray, x: np.ndarray, order: int, out: np.ndarray) -> None:
-    """out[k] = rows of x[k] (m, rows, n) float64 rotated by Rs[k] (m, 3, 3) float64."""
+    """out[k] = rows of x[k] (m, rows, n) float64 rotated by Rs[k] (m, 3, 3) float64 (C-contiguous)."""
     (ps, pn, pp, pv), (ms, mn, mp, mv) = _x90_strided(order)
-    if x.shape[0] * x.shape[1] * order * order < PARALLEL_MIN:
-        _rotate_zyz_ser(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out)
+    m, rows, n = x.shape
+    x2 = x.reshape(m * rows, n)
+    out2 = out.reshape(m * rows, n)
+    lanes = _lanes_for(order)
+    if m * rows * n < PARALLEL_MIN:
+        if m * rows < 4:       # one or a few vectors: the per-vector path has no transposes
+            _rotate_zyz_ser(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out)
+        else:
+            _rotate_lanes_ser(Rs, x2, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out2, lanes)
         return
-    nchunks = max(1, min(Rs.shape[0], 8 * nb.get_num_threads()))
-    _rotate_zyz_par(Rs, x, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks)
+    nchunks = max(1, min(m * rows // lanes, 8 * nb.get_num_threads()))
+    _rotate_lanes_par(Rs, x2, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out2, nchunks, lanes)
 
 
 @nb.njit(cache=True, inline="always")
@@ -613,11 +714,30 @@ def check_rotations(Rs: np.ndarray, tol: float) -> np.ndarray:
 def triple_product_into(ti, tj, tk, tv, f, g, out):
     """out[k, c] += G_ijk f[i, c] g[j, c] over the table entries (sorted by k); f, g, out (n, c) float64.
 
-    Each run of equal k is summed in a register: accumulating in out[k, c] directly chains every entry
-    through a store and a load (3-4x slower).
+    Each run of equal k is summed in registers; RGB (c = 3) is unrolled, the common case.
     """
     ne = tv.shape[0]
-    for c in range(out.shape[1]):
+    nc = out.shape[1]
+    if nc == 3:
+        e = 0
+        while e < ne:
+            k = tk[e]
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            while e < ne and tk[e] == k:
+                i = ti[e]
+                j = tj[e]
+                v = tv[e]
+                a0 += v * f[i, 0] * g[j, 0]
+                a1 += v * f[i, 1] * g[j, 1]
+                a2 += v * f[i, 2] * g[j, 2]
+                e += 1
+            out[k, 0] += a0
+            out[k, 1] += a1
+            out[k, 2] += a2
+        return
+    for c in range(nc):
         e = 0
         while e < ne:
             k = tk[e]

@@ -23,6 +23,8 @@ the radiance leaving a white Lambertian surface with normal n.
 
 from __future__ import annotations
 
+from math import isqrt
+
 import numpy as np
 
 from ..errors import PrtkitError
@@ -68,7 +70,7 @@ def _sh_axis_order(c: np.ndarray, axis: int) -> tuple[int, int]:
     if c.ndim == 0 or not -c.ndim <= axis < c.ndim:
         raise PrtkitError(f"axis {axis} is out of range for coefficients of shape {c.shape}")
     ax = axis % c.ndim
-    order = int(round(np.sqrt(c.shape[ax])))
+    order = isqrt(c.shape[ax])
     if order < 1 or order * order != c.shape[ax]:
         raise PrtkitError(f"coefficients have {c.shape[ax]} entries along the SH axis, not a square number")
     return ax, check_order(order, name="order of coeffs")
@@ -136,7 +138,7 @@ def _rgb9(coeffs, name: str = "coeffs") -> np.ndarray:
         c = np.repeat(c[:, None], 3, axis=1)
     if c.ndim != 2 or c.shape[1] != 3:
         raise PrtkitError(f"{name} must have shape (n,) or (n, 3) with the SH axis first, got {c.shape}")
-    order = int(round(np.sqrt(c.shape[0])))
+    order = isqrt(c.shape[0])
     if order < 1 or order * order != c.shape[0]:
         raise PrtkitError(f"{name} has {c.shape[0]} coefficients, which is not a square number")
     if not np.all(np.isfinite(c)):

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from math import isqrt
 
 import numpy as np
 import scipy.sparse as sp
@@ -98,7 +99,7 @@ def _as_coeffs(c, name: str) -> tuple[np.ndarray, int]:
     a = np.asarray(c, dtype=np.float64)
     if a.ndim not in (1, 2):
         raise PrtkitError(f"{name} must have shape (n,) or (n, c) with the SH axis first, got {a.shape}")
-    order = int(round(np.sqrt(a.shape[0])))
+    order = isqrt(a.shape[0])
     if order < 1 or order * order != a.shape[0]:
         raise PrtkitError(f"{name} has {a.shape[0]} coefficients, which is not a square number")
     return a, check_order(order, name=f"order of {name}")

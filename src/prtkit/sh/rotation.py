@@ -17,6 +17,8 @@ Two algorithms, both exact to rounding:
 
 from __future__ import annotations
 
+from math import isqrt
+
 import numpy as np
 
 from ..errors import PrtkitError
@@ -87,10 +89,28 @@ def sh_rotation_matrix(R, order: int) -> np.ndarray:
 
 
 def _order_of(n: int, name: str) -> int:
-    order = int(round(np.sqrt(n)))
+    order = isqrt(n)
     if order * order != n or order < 1:
         raise PrtkitError(f"{name} has {n} coefficients along the SH axis, which is not a square number")
     return check_order(order, name=f"order of {name}")
+
+
+def _to_last(c: np.ndarray, ax: int) -> np.ndarray:
+    """View of c with axis ax moved last (cheap paths for the two layouts used in practice)."""
+    if ax == c.ndim - 1:
+        return c
+    if c.ndim == 2:
+        return c.T
+    return np.moveaxis(c, ax, -1)
+
+
+def _from_last(c: np.ndarray, ax: int) -> np.ndarray:
+    """Inverse of _to_last."""
+    if ax == c.ndim - 1:
+        return c
+    if c.ndim == 2:
+        return c.T
+    return np.moveaxis(c, -1, ax)
 
 
 def _sh_axis(c: np.ndarray, axis) -> int:
@@ -133,12 +153,12 @@ def rotate_sh(coeffs, R, axis: int = 0) -> np.ndarray:
     if R.shape != (3, 3):
         raise PrtkitError(f"R must be one (3, 3) matrix for rotate_sh (use rotate_sh_batch for many), got {R.shape}")
     dtype = np.float32 if c.dtype == np.float32 else np.float64
-    x = np.ascontiguousarray(np.moveaxis(c, ax, -1), dtype=np.float64)
+    x = np.ascontiguousarray(_to_last(c, ax), dtype=np.float64)
     lead = x.shape[:-1]
     x2 = x.reshape(1, -1, order * order)
     out = np.empty_like(x2)
     _kernels.rotate_zyz_into(R.reshape(1, 3, 3), x2, order, out)   # same result as D(R) @ f, cheaper
-    return np.moveaxis(out.reshape(lead + (order * order,)), -1, ax).astype(dtype, copy=False)
+    return _from_last(out.reshape(lead + (order * order,)), ax).astype(dtype, copy=False)
 
 
 def rotate_sh_batch(coeffs, R) -> np.ndarray:
@@ -176,7 +196,8 @@ def rotate_sh_batch(coeffs, R) -> np.ndarray:
         raise PrtkitError(f"R must have shape ({c.shape[0]}, 3, 3) to match coeffs {c.shape}, got {R.shape}")
     order = _order_of(c.shape[-1], "coeffs")
     dtype = np.float32 if c.dtype == np.float32 else np.float64
-    x = np.ascontiguousarray(c, dtype=np.float64).reshape(c.shape[0], -1, c.shape[-1])
+    rows = int(np.prod(c.shape[1:-1], dtype=np.int64))
+    x = np.ascontiguousarray(c, dtype=np.float64).reshape(c.shape[0], rows, c.shape[-1])
     out = np.empty_like(x)
     _kernels.rotate_zyz_into(R, x, order, out)
     return out.reshape(c.shape).astype(dtype, copy=False)
@@ -212,7 +233,7 @@ def rotate_sh_z(coeffs, angle: float, axis: int = 0, degrees: bool = False) -> n
     order = _order_of(c.shape[ax], "coeffs")
     a = np.deg2rad(angle) if degrees else float(angle)
     dtype = np.float32 if c.dtype == np.float32 else np.float64
-    x = np.moveaxis(np.asarray(c, dtype=np.float64), ax, -1)
+    x = _to_last(np.asarray(c, dtype=np.float64), ax)
     out = x.copy()
     for l in range(1, order):
         base = l * l + l
@@ -221,7 +242,7 @@ def rotate_sh_z(coeffs, angle: float, axis: int = 0, degrees: bool = False) -> n
         fp, fm = x[..., base + m], x[..., base - m]
         out[..., base + m] = fp * cs - fm * sn
         out[..., base - m] = fp * sn + fm * cs
-    return np.moveaxis(out, -1, ax).astype(dtype, copy=False)
+    return _from_last(out, ax).astype(dtype, copy=False)
 
 
 def euler_to_matrix(yaw, pitch, roll, degrees: bool = True) -> np.ndarray:

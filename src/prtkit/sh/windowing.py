@@ -18,6 +18,7 @@ refinement with the analytic gradient (`eval_sh_grad`).
 from __future__ import annotations
 
 from functools import lru_cache
+from math import isqrt
 
 import numpy as np
 from scipy.optimize import minimize
@@ -75,7 +76,7 @@ def lanczos_window(order: int, width: float | None = None) -> np.ndarray:
 def _sh_order(c: np.ndarray, name: str = "coeffs") -> int:
     if c.ndim not in (1, 2):
         raise PrtkitError(f"{name} must have shape (n,) or (n, c) with the SH axis first, got {c.shape}")
-    order = int(round(np.sqrt(c.shape[0])))
+    order = isqrt(c.shape[0])
     if order < 1 or order * order != c.shape[0]:
         raise PrtkitError(f"{name} has {c.shape[0]} coefficients, which is not a square number")
     return check_order(order, name=f"order of {name}")

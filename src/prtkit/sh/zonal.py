@@ -6,7 +6,7 @@ about +z gives (h * f)_lm = sqrt(4 pi / (2l+1)) h_l f_lm  (Funk-Hecke; docs/conv
 
 from __future__ import annotations
 
-from math import exp, lgamma, log
+from math import exp, isqrt, lgamma, log
 from typing import Callable
 
 import numpy as np
@@ -144,7 +144,7 @@ def _sh_axis_of(c: np.ndarray, axis) -> int:
     if c.ndim == 0:
         raise PrtkitError("coefficients must have at least one axis")
     n0 = c.shape[0]
-    if c.ndim >= 2 and c.shape[-1] <= 4 and n0 > 1 and int(round(np.sqrt(n0))) ** 2 == n0:
+    if c.ndim >= 2 and c.shape[-1] <= 4 and n0 > 1 and isqrt(n0) ** 2 == n0:
         return 0
     return c.ndim - 1
 
@@ -200,7 +200,7 @@ def irradiance_from_radiance(coeffs, axis: int | None = None) -> np.ndarray:
     """
     c = np.asarray(coeffs, dtype=np.float64)
     ax = _sh_axis_of(c, axis)
-    order = int(round(np.sqrt(c.shape[ax])))
+    order = isqrt(c.shape[ax])
     if order < 1 or order * order != c.shape[ax]:
         raise PrtkitError(f"coefficients of shape {c.shape} have {c.shape[ax]} entries on the SH axis, "
                           "not a square number")

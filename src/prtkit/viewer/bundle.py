@@ -37,8 +37,14 @@ def write_web_bundle(payload: Payload, folder) -> Path:
         payload.manifest = {k: v for k, v in payload.manifest.items() if k != "server"}
     static = static_dir()
     write_payload(payload, folder / "data")
+    shipped = set()
     for f in sorted(static.rglob("*")):
         if f.is_file():
+            shipped.add(f.relative_to(static))
             with atomic_path(folder / f.relative_to(static)) as tmp:
                 shutil.copyfile(f, tmp)
+    # an earlier export's page scripts (other content hashes) are no longer referenced
+    for f in (folder / "assets").glob("*"):
+        if f.is_file() and f.relative_to(folder) not in shipped:
+            f.unlink()
     return folder / "index.html"
