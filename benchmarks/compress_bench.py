@@ -140,6 +140,7 @@ def main():
     ap.add_argument("--rays", type=int, default=512)
     ap.add_argument("--prt", default=None, help="use this .prt instead of the demo bake")
     ap.add_argument("--standin", action="store_true", help="use the synthetic stand-in, not the bake")
+    ap.add_argument("--sections", default="1,2,3", help="which sections to run (1 relight, 2 vs sklearn, 3 table)")
     args = ap.parse_args()
     os.environ.setdefault("PRTKIT_PROGRESS", "0")
 
@@ -153,7 +154,18 @@ def main():
     print(f"# {n} samples, {prt.n_channels} channels, order {prt.order} (D = {d}), "
           f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
 
-    # 1. relighting, first: scikit-learn's OpenMP threads (section 2) keep spinning for a while after use
+    sections = {int(v) for v in args.sections.split(",")}
+    if 1 in sections:
+        relight_section(prt, args)
+    if 2 in sections:
+        sklearn_section(prt, x, args)
+    if 3 in sections:
+        table_section(x, args)
+
+
+def relight_section(prt, args):
+    """1. relighting; runs first: scikit-learn's OpenMP threads (section 2) keep spinning a while after use."""
+    n = prt.n_samples
     bw_np, bw_nb = bandwidth()
     bw = max(bw_np, bw_nb)
     print(f"\n## 1. Relighting per frame (best of repeats); read bandwidth: numpy sum {bw_np / 1e9:.1f} GB/s, "
@@ -197,7 +209,10 @@ def main():
     print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables read once / bandwidth); "
           "vs unc. = uncompressed numba time at the same sample count / compressed time)")
 
-    # 2. compression against scikit-learn ---------------------------------------------------------------
+
+
+def sklearn_section(prt, x, args):
+    """2. compression time and error against scikit-learn."""
     energy = float(np.einsum("ij,ij->", x, x, dtype=np.float64))
     print("\n## 2. Compression time and error, same K, N, seed (relative RMS = sqrt(SSE / sum |T|^2))")
     print(f"{'K':>4}{'N':>4}  {'sklearn s':>10}{'rel.RMS':>10}  {'static s':>9}{'rel.RMS':>10}{'t ratio':>8}"
@@ -218,7 +233,11 @@ def main():
               f"{it.metadata['compression']['iterations']:>7}")
     print("(t ratio = sklearn time / prtkit static time; > 1 means prtkit is faster)")
 
-    # 3. error and size table ---------------------------------------------------------------------------
+
+
+def table_section(x, args):
+    """3. the error and size table."""
+    n, d = x.shape
     ks = (1, 16, 64, 256)
     ns = (4, 8, 12, 16, 24)
     print(f"\n## 3. Error and size (float32 weights; bytes = means + basis + ids + weights; "
