@@ -188,8 +188,8 @@ def relight_section(prt, args):
           f"numba {t_unc * 1e3:.3f} ms; x{big} ({tr_big.nbytes / 1e6:.0f} MB): numba {t_unc_big * 1e3:.2f} ms "
           f"({t_unc_big / (tr_big.nbytes / bw):.2f} x its own bandwidth bound)")
     del tr_big, out_big
-    print(f"{'case':<34}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
-          f"{'vs unc.':>8}")
+    print(f"{'case':<26}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
+          f"{'x r+w':>7}{'vs unc.':>8}")
     for k, nv, wk in ((64, 8, "float32"), (64, 8, "int16"), (256, 4, "int16"), (64, 24, "float32")):
         prtc = compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False)
         for times in (1,) if big == 1 else (1, big):
@@ -201,12 +201,14 @@ def relight_section(prt, args):
             if not pc.albedo_applied:
                 nbytes += pc.albedo.nbytes
             bound = nbytes / bw
+            bound_rw = (nbytes + out.nbytes) / bw
             unc = t_unc if times == 1 else t_unc_big
-            print(f"{f'K={k} N={nv} {wk}':<34}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
-                  f"{t / bound:>8.2f}{unc / t:>7.1f}x")
+            print(f"{f'K={k} N={nv} {wk}':<26}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
+                  f"{t / bound:>8.2f}{t / bound_rw:>7.2f}{unc / t:>7.1f}x")
             if times > 1:
                 del pc, out
-    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables read once / bandwidth); "
+    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables, read once / bandwidth); "
+          "x r+w = the same with the (n, 3) float32 output written once counted too; "
           "vs unc. = uncompressed numba time at the same sample count / compressed time)")
 
 

@@ -170,9 +170,18 @@ for (const s of v.manifest.sets) { await v.setSet(s.id); v.renderOnce(); seen.pu
 for (const p of v.manifest.probes) { await v.setProbe(p.id); v.renderOnce(); }
 for (const t of ['none', 'linear', 'reinhard', 'aces', 'agx', 'neutral']) {
   const sel = document.getElementById('tonemap'); sel.value = t; sel.dispatchEvent(new Event('change')); v.renderOnce(); }
+await v.setSet('total');
+window.dispatchEvent(new KeyboardEvent('keydown', {key: 'c'}));
+await new Promise(r => setTimeout(r, 200));
+const flipped = v.stats.set;
+v.bgMesh.visible = false;
+const mean = (r) => { const a = new Float32Array(Uint8Array.from(atob(r.base64), c => c.charCodeAt(0)).buffer);
+  let s = 0; for (let i = 0; i < a.length; i += 4) s += a[i] + a[i + 1] + a[i + 2]; return s; };
+const noSun = mean(v.readLinear(160, 120));
 const sun = document.getElementById('sun'); sun.checked = true; sun.dispatchEvent(new Event('change')); v.renderOnce();
+const withSun = mean(v.readLinear(160, 120));
 const info = document.getElementById('info').textContent;
-return {seen, info};"""},
+return {seen, info, flipped, noSun, withSun};"""},
              {"screenshot": str(tmp_path / "controls.png")},
              {"drop": {"path": str(junk), "name": "notes.txt"}},
              {"drop": {"path": str(fake), "name": "broken.hdr"}},
@@ -185,6 +194,8 @@ return {seen, info};"""},
     res = out["results"]
     assert set(res[0]["seen"]) == {"unshadowed", "total", "bounce0", "bounce1", "compressed"}
     assert "vertices" in res[0]["info"] and "received" in res[0]["info"]
+    assert res[0]["flipped"] == "compressed"                     # the c key: uncompressed -> compressed
+    assert res[0]["withSun"] > 1.05 * res[0]["noSun"] > 0        # the sun adds light on top of the PRT sky
     assert res[2]["probes"] == 0 and res[2]["messageClass"] == "error" and "not a Radiance .hdr" in res[2]["message"]
     assert res[3]["probes"] == 0 and res[3]["messageClass"] == "error" and "broken.hdr" in res[3]["message"]
     assert res[4]["probes"] == 1, res[4]

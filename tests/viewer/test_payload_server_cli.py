@@ -106,7 +106,8 @@ def test_server_routes_and_bad_requests(viewer_url, payload):
     assert _get(viewer_url + "data/manifest.json")[0] == 200       # still serving
 
 
-def test_port_in_use_is_a_clear_error(payload):
+def test_port_in_use_is_a_clear_error(payload, bunny, capsys):
+    """The API and `prtkit view --port` (before any compression) name the busy port; exit 2."""
     from prtkit.viewer import make_server
 
     with socket.socket() as s:
@@ -115,6 +116,9 @@ def test_port_in_use_is_a_clear_error(payload):
         port = s.getsockname()[1]
         with pytest.raises(PrtkitError, match=f"port {port} on 127.0.0.1 is already in use"):
             make_server(payload, port=port)
+        assert prtkit_main(["view", str(bunny[0]), "--port", str(port)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"prtkit: error: port {port} on 127.0.0.1 is already in use") and err.count("\n") == 1
 
 
 def test_cli_bad_input_exits_2_with_one_line(tmp_path, capsys, bunny):

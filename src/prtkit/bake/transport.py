@@ -20,6 +20,7 @@ seed, same rays).
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,12 +85,16 @@ class HitStore:
         self.used = 0
         self.chunk = 0  # samples per chunk of the direct pass that filled the store
         self.chunks: dict = {}
+        self._lock = threading.Lock()  # worker threads offer concurrently
 
     def offer(self, k: int, counts, tri, u, v) -> None:
+        """Keep chunk k's hits if they fit the budget (which chunks fit may vary between runs; the result
+        does not, since a chunk left out casts the same rays again)."""
         nbytes = tri.nbytes + u.nbytes + v.nbytes + counts.nbytes
-        if self.used + nbytes <= self.budget:
-            self.used += nbytes
-            self.chunks[k] = (counts, tri, u, v)
+        with self._lock:
+            if self.used + nbytes <= self.budget:
+                self.used += nbytes
+                self.chunks[k] = (counts, tri, u, v)
 
     @property
     def stored_hits(self) -> int:

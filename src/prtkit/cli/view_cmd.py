@@ -46,6 +46,19 @@ def resolve_lighting(spec: str, order: int) -> tuple[str, np.ndarray]:
                       "nor 'sky'")
 
 
+def _check_port(port: int, host: str = "127.0.0.1") -> None:
+    import socket
+
+    if not 0 <= int(port) <= 65535:
+        raise PrtkitError(f"--port must be 0..65535, got {port}")
+    with socket.socket() as s:
+        try:
+            s.bind((host, int(port)))
+        except OSError:
+            raise PrtkitError(f"port {port} on {host} is already in use; pick another with --port, "
+                              "or leave --port out to get a free one") from None
+
+
 @click.command("view")
 @click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--port", type=int, default=None, help="Port on 127.0.0.1 (default: a free one).")
@@ -64,6 +77,8 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
     from ..viewer.server import PROBE_API
 
     data = _load(file)
+    if port:
+        _check_port(port)  # before the compression, which can take a while
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
     payload = build_payload(data, name=file.name, probes=_probes(data.order, probes), clusters=clusters,
                             vectors=vectors, server_api=PROBE_API)

@@ -98,8 +98,9 @@ def compress(prt: PRTData, clusters: int | None = None, vectors: int | None = No
     target = None
 
     if max_error is not None or max_bytes is not None:
-        if max_error is not None and not (np.isfinite(max_error) and max_error >= 0):
-            raise PrtkitError(f"max_error must be a relative RMS error >= 0, got {max_error!r}")
+        if max_error is not None and not (np.isfinite(max_error) and max_error > 0):
+            raise PrtkitError(f"max_error must be a relative RMS error > 0 (float32 storage is not exact), "
+                              f"got {max_error!r}")
         if max_bytes is not None:
             max_bytes = _check_int("max_bytes", max_bytes, 1, 2 ** 62)
             least = payload_bytes(1, [0], [n], d, weights)        # one mean, an id byte per sample
@@ -124,7 +125,7 @@ def compress(prt: PRTData, clusters: int | None = None, vectors: int | None = No
         result = None
         for cand in cands[:_SEARCH_TRIES]:
             result = _run(prt, x, cand.clusters, cand.vectors, mode, weights, uneven, seed, max_iter, tol,
-                          spectra[cand.clusters].labels, False)
+                          spectra[cand.clusters].labels, show_progress)
             err = compression_error(prt, result)
             if max_error is not None and err["rel_rms"] <= max_error:
                 break
