@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test bench clean
+.PHONY: setup browser-deps demo test bench clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -19,7 +19,17 @@ setup: $(STAMP)
 demo: setup
 	$(BIN)/prtkit demo
 
-test: setup
+# The viewer's browser tests need Debian's chromium and viewer/node_modules (playwright-core, gltf-validator).
+# Without root and without chromium they are skipped with that reason (in CI, CI=true, they fail instead).
+browser-deps: viewer/node_modules/.package-lock.json
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; } || \
+	  echo "note: chromium is not installed and cannot be installed without root; browser tests will be skipped"
+
+viewer/node_modules/.package-lock.json: viewer/package-lock.json
+	cd viewer && npm ci --no-audit --no-fund
+
+test: setup browser-deps
 	$(BIN)/python -m pytest
 
 bench: setup

@@ -88,7 +88,8 @@ def case_bunny() -> dict:
     t_direct = m["timings_s"]["direct"]
     return {
         "case": "bunny", "vertices": prt.n_samples, "order": order, "rays": rays, "bounce_rays": rb,
-        "bounces": bounces, "bake_s (mean of the runs before and after the baseline)": round(t_bake, 2), "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
+        "bounces": bounces, "bake_s (mean of the runs before and after the baseline)": round(t_bake, 2),
+        "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
         "rays_per_s_M": round(m["rays_cast"] / t_bake / 1e6, 2),
         "shadowed_pass_rays_per_s_M": round(m["rays_cast"] / t_direct / 1e6, 2),
         "vertex_samples_per_s": round(prt.n_samples / t_bake), "embree_alone_s": round(t_embree, 2),
@@ -223,7 +224,8 @@ def case_error() -> dict:
             "random_rays_for_stratified_1024_error": round(rays_random),
             "ray_saving_factor": round(rays_random / 1024, 1),
             "random_cosine_rays_for_stratified_1024_error": round(rays_cos),
-            "ray_saving_factor_vs_random_cosine": round(rays_cos / 1024, 1), "plot": str(OUT / "bake_error_vs_rays.png")}
+            "ray_saving_factor_vs_random_cosine": round(rays_cos / 1024, 1),
+            "plot": str(OUT / "bake_error_vs_rays.png")}
 
 
 def case_bounce() -> dict:

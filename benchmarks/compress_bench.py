@@ -140,6 +140,7 @@ def main():
     ap.add_argument("--rays", type=int, default=512)
     ap.add_argument("--prt", default=None, help="use this .prt instead of the demo bake")
     ap.add_argument("--standin", action="store_true", help="use the synthetic stand-in, not the bake")
+    ap.add_argument("--repeat", type=int, default=2, help="runs of each compression timing (best kept)")
     ap.add_argument("--sections", default="1,2,3", help="which sections to run (1 relight, 2 vs sklearn, 3 table)")
     args = ap.parse_args()
     os.environ.setdefault("PRTKIT_PROGRESS", "0")
@@ -221,10 +222,13 @@ def sklearn_section(prt, x, args):
           f"  {'iter s':>8}{'rel.RMS':>10}{'rounds':>7}")
     compress(prt, clusters=4, vectors=2, show_progress=False)   # compile the kernels outside the timings
     for k, nv in ((64, 8), (256, 4)) if args.quick else ((16, 8), (64, 8), (256, 4), (256, 12)):
-        t_sk, sse_sk = sklearn_cpca(x, k, nv, seed=0)
-        t = time.perf_counter()
-        st = compress(prt, clusters=k, vectors=nv, mode="static", seed=0, show_progress=False)
-        t_st = time.perf_counter() - t
+        t_sk = t_st = np.inf
+        for _ in range(args.repeat):   # interleaved, best of each: the machine's load changes over minutes
+            t1, sse_sk = sklearn_cpca(x, k, nv, seed=0)
+            t = time.perf_counter()
+            st = compress(prt, clusters=k, vectors=nv, mode="static", seed=0, show_progress=False)
+            t_st = min(t_st, time.perf_counter() - t)
+            t_sk = min(t_sk, t1)
         e_st = compression_error(prt, st)
         t = time.perf_counter()
         it = compress(prt, clusters=k, vectors=nv, mode="iterative", seed=0, show_progress=False)
@@ -233,7 +237,8 @@ def sklearn_section(prt, x, args):
         print(f"{k:>4}{nv:>4}  {t_sk:>10.2f}{np.sqrt(sse_sk / energy):>10.5f}  {t_st:>9.2f}"
               f"{e_st['rel_rms']:>10.5f}{t_sk / t_st:>7.2f}x  {t_it:>8.2f}{e_it['rel_rms']:>10.5f}"
               f"{it.metadata['compression']['iterations']:>7}")
-    print("(t ratio = sklearn time / prtkit static time; > 1 means prtkit is faster)")
+    print(f"(best of {args.repeat} interleaved runs; t ratio = sklearn time / prtkit static time, > 1 means "
+          f"prtkit is faster; prtkit's time includes measuring its error)")
 
 
 

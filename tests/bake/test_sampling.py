@@ -2,7 +2,6 @@
 
 import numpy as np
 
-from prtkit.bake import frames as frames_mod
 from prtkit.bake.frames import rotate_local_to_world
 from prtkit.bake.sampling import cosine_pattern, generate_rays, sample_frames
 from prtkit.bake.texels import rasterize_uv
@@ -43,7 +42,7 @@ def test_rays_leave_along_the_hemisphere():
     assert np.all(d1[:16, 1] > 0) and np.all(d2[48:, 0] > 0)
 
 
-def test_local_to_world_rotation_matches_eval_sh_both_backends(monkeypatch):
+def test_local_to_world_rotation_matches_eval_sh_both_methods():
     rng = np.random.default_rng(1)
     n = rng.normal(size=(300, 3))
     n /= np.linalg.norm(n, axis=1, keepdims=True)
@@ -54,9 +53,7 @@ def test_local_to_world_rotation_matches_eval_sh_both_backends(monkeypatch):
     world_dir = np.einsum("pij,pj->pi", F, s)
     expected = eval_sh(world_dir, 5)  # the same lobe about F s
     assert np.allclose(rotate_local_to_world(local, F, 5), expected, atol=1e-10)
-    monkeypatch.setattr(frames_mod, "_rotation_module", lambda: None)  # exact quadrature fallback
-    assert frames_mod.rotation_backend() == "quadrature"
-    assert np.allclose(rotate_local_to_world(local, F, 5), expected, atol=1e-10)
+    assert np.allclose(rotate_local_to_world(local, F, 5, method="quadrature"), expected, atol=1e-10)
 
 
 def test_rasterize_counts_texels_of_a_half_square():

@@ -21,7 +21,6 @@ from ..scene.raycast import RayCaster
 from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
 from ..sh import eval_sh
-from .frames import rotation_backend
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern
 from .texels import rasterize_uv
 from .transport import HitStore, SampleSet, Tracer, bounce_pass, direct_pass
@@ -205,7 +204,7 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
     pattern = cosine_pattern(rays, seed)
     y_pattern = eval_sh(pattern, order).astype(np.float32)
     pattern_hits = pattern[:bounce_rays]
-    disable = not progress
+    disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
     if hit_budget is None:
         hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     rays_cast = 0
@@ -306,7 +305,7 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
         "albedo_apart": bool(albedo_apart), "channels": c, "time_s": round(elapsed, 3), "rays_cast": rays_cast,
         "rays_per_s": round(rays_cast / elapsed, 1) if elapsed > 0 else None,
         "sampling": "scrambled Sobol, concentric disk + Malley (cosine), per-sample twist",
-        "rotation": rotation_backend(), "ray_offset": tracer.offset, "tmin": tracer.tmin, "tmax": tmax,
+        "rotation": "rotate_sh_batch (ZYZ)", "ray_offset": tracer.offset, "tmin": tracer.tmin, "tmax": tmax,
         "stored_hits": stored, "timings_s": timings, "threads": tracer.threads, "prtkit_version": __version__,
         "scene": scene.describe(),
         "repairs": {o.name: list(o.repairs) for o in scene.objects},

@@ -4,9 +4,10 @@ With the shared pattern, the projection of a chunk is one GEMM in the local fram
 T_local = V (m, R) @ Y(s_j) (R, n) / R; a local function f(s) becomes g(d) = f(F_p^T d) in the world, i.e. its
 coefficients are rotated by F_p (docs/conventions.md: rotating by R gives g(d) = f(R^T d)).
 
-The rotation uses `prtkit.sh.rotation.rotate_sh_batch` when that module is present. Without it, it is done
-exactly by quadrature: g_i = sum_k w_k Y_i(d_k) f(F_p^T d_k), with a rule exact to degree 2(order-1) (both
-factors are band-limited to order-1), at the price of K ~ order^2 SH evaluations per sample.
+The rotation is `prtkit.sh.rotation.rotate_sh_batch` (ZYZ factorisation, no per-sample matrix). An
+independent exact route, used by the tests to check it, is quadrature: g_i = sum_k w_k Y_i(d_k) f(F_p^T d_k)
+with a rule exact to degree 2(order-1) (both factors are band-limited to order-1), at K ~ order^2 SH
+evaluations per sample.
 """
 
 from __future__ import annotations
@@ -15,23 +16,13 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..errors import PrtkitError
 from ..sh import eval_sh, sphere_quadrature
+from ..sh.rotation import rotate_sh_batch
 
-__all__ = ["rotate_local_to_world", "rotation_backend"]
+__all__ = ["rotate_local_to_world", "ROTATION_METHODS"]
 
-
-def _rotation_module():
-    try:
-        from ..sh import rotation  # landed by the SH area; optional here
-    except ImportError:
-        return None
-    return rotation if hasattr(rotation, "sh_rotation_matrix") else None
-
-
-def rotation_backend() -> str:
-    """'rotate_sh_batch' when prtkit.sh.rotation is available, else 'quadrature'."""
-    rot = _rotation_module()
-    return "rotate_sh_batch" if rot is not None and hasattr(rot, "rotate_sh_batch") else "quadrature"
+ROTATION_METHODS = ("zyz", "quadrature")
 
 
 @lru_cache(maxsize=16)
@@ -41,7 +32,7 @@ def _quadrature(order: int) -> tuple[np.ndarray, np.ndarray]:
     return d, w[:, None] * eval_sh(d, order)
 
 
-def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int) -> np.ndarray:
+def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int, method: str = "zyz") -> np.ndarray:
     """Rotate per-sample SH vectors from their local frames into the world frame.
 
     Parameters
@@ -51,6 +42,8 @@ def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int) ->
     frames : (m, 3, 3) float64
         F_p, columns (tangent, bitangent, normal): local s -> world F_p s.
     order : int
+    method : {"zyz", "quadrature"}
+        `rotate_sh_batch` (fast), or the quadrature projection (slow, independent).
 
     Returns
     -------
@@ -69,15 +62,16 @@ def rotate_local_to_world(coeffs: np.ndarray, frames: np.ndarray, order: int) ->
     if squeeze:
         c = c[:, None, :]
     m, ch, n = c.shape
-    rot = _rotation_module()
-    if rot is not None and hasattr(rot, "rotate_sh_batch"):
+    if method not in ROTATION_METHODS:
+        raise PrtkitError(f"method must be one of {ROTATION_METHODS}, got {method!r}")
+    if method == "zyz":
         # ZYZ factorisation, no per-sample matrix. Called from the ray-casting worker threads, so it is fed in
         # batches small enough (<= 16384 values) that the SH kernels stay on the calling thread instead of
         # launching numba's parallel pool from two threads at once.
         step = max(1, 16384 // (ch * n))
         out = np.empty((m, ch, n))
         for a in range(0, m, step):
-            out[a:a + step] = rot.rotate_sh_batch(c[a:a + step], frames[a:a + step])
+            out[a:a + step] = rotate_sh_batch(c[a:a + step], frames[a:a + step])
         return out[:, 0] if squeeze else out
     dirs, wy = _quadrature(order)
     local = np.einsum("pji,kj->pki", frames, dirs)  # F_p^T d_k, (m, K, 3)

@@ -137,8 +137,9 @@ def _rays_block(pos, offset_dirs, frames, pattern, offset, j0, j1, o, d):
 def generate_rays(positions, offset_dirs, frames, pattern, offset: float, n_first: int):
     """World-space rays of a chunk of samples, sample-major (rays ordered by origin).
 
-    Origins are p + offset * o with o the offset direction (normally the normal): the self-intersection guard. The first `n_first` pattern directions of each sample
-    go to one pair of arrays (the rays whose hits the bounces reuse), the rest to another.
+    Origins are p + offset * o, o the offset direction (normally the normal): the self-intersection guard.
+    The first `n_first` pattern directions of each sample go to one pair of arrays (the rays whose hits the
+    bounces reuse), the rest to another.
 
     Returns
     -------
