@@ -259,3 +259,16 @@ def test_cli_bad_input(tmp_path, smooth_prt, capsys, case):
     assert err.startswith("prtkit: error:") and err.count("\n") == 1 and "Traceback" not in err
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["in.prt"]     # nothing half-written
+
+
+def test_texel_bake_round_trip(tmp_path):
+    # per-texel transfer, monochrome, order 5: the texel layout is copied through and the data recovered
+    t, _ = subspace_data(3, 2, 1, 5, 60, seed=5)
+    prt = make_prt(t, 5)
+    prt.sample_kind = "texels"
+    prt.texel_resolution = (16, 8)
+    prt.texel_coords = np.stack([np.arange(60) % 16, np.arange(60) // 16], axis=1).astype(np.int32)
+    back = load_prtc(save_prtc(tmp_path / "t.prtc", compress(prt, clusters=3, vectors=2, show_progress=False)))
+    assert back.sample_kind == "texels" and back.texel_resolution == (16, 8)
+    assert np.array_equal(back.texel_coords, prt.texel_coords)
+    assert compression_error(prt, back)["rel_rms"] < 1e-6
