@@ -72,11 +72,22 @@ def assign_nearest(x: np.ndarray, centers: np.ndarray, x2: np.ndarray | None = N
     return labels, dist2
 
 
-def kmeans_plus_plus(x: np.ndarray, k: int, rng: np.random.Generator, x2: np.ndarray | None = None) -> np.ndarray:
+def kmeans_plus_plus(x: np.ndarray, k: int, rng: np.random.Generator, x2: np.ndarray | None = None,
+                     pool=None) -> np.ndarray:
     """Greedy k-means++ seeding (Arthur & Vassilvitskii 2007, with 2 + log k local trials per center).
 
     Each new center is drawn with probability proportional to the squared distance to the nearest chosen one;
     of the trials, the one lowering the potential sum_p min_c |x_p - c|^2 most is kept.
+
+    Parameters
+    ----------
+    x : (n, D) float32
+    k : int
+    rng : numpy.random.Generator
+    x2 : (n,) float32, optional
+        Precomputed |x|^2.
+    pool : concurrent.futures.Executor, optional
+        Row blocks of the distance computations are spread over its threads.
 
     Returns
     -------
@@ -90,6 +101,20 @@ def kmeans_plus_plus(x: np.ndarray, k: int, rng: np.random.Generator, x2: np.nda
     first = int(rng.integers(n))
     centers[0] = x[first]
     closest = np.maximum(x2 - 2.0 * (x @ x[first]) + x2[first], 0.0).astype(np.float64)
+    parts = 1 if pool is None else max(1, min(pool._max_workers, n // 2048))
+    bounds = np.linspace(0, n, parts + 1).astype(np.int64)
+    spans = list(zip(bounds[:-1], bounds[1:]))
+
+    def trial_distances(span, xct, x2c):
+        s, e = span
+        d = x[s:e] @ xct
+        d *= -2.0
+        d += x2[s:e, None]
+        d += x2c[None, :]
+        np.maximum(d, 0.0, out=d)
+        d = np.minimum(d, closest[s:e, None])
+        return d, d.sum(axis=0)
+
     for c in range(1, k):
         pot = closest.sum()
         if pot <= 0.0:  # every sample already sits on a center: any remaining choice is as good
@@ -98,12 +123,16 @@ def kmeans_plus_plus(x: np.ndarray, k: int, rng: np.random.Generator, x2: np.nda
             cand = np.searchsorted(np.cumsum(closest), rng.random(trials) * pot)
             np.minimum(cand, n - 1, out=cand)
         xc = x[cand]
-        d = x2[:, None] - 2.0 * (x @ xc.T) + x2[cand][None, :]
-        np.maximum(d, 0.0, out=d)
-        np.minimum(d, closest[:, None], out=d)
-        best = int(np.argmin(d.sum(axis=0)))
+        xct = np.ascontiguousarray(xc.T)
+        x2c = x2[cand]
+        if pool is None:
+            res = [trial_distances(sp, xct, x2c) for sp in spans]
+        else:
+            res = list(pool.map(lambda sp: trial_distances(sp, xct, x2c), spans))
+        best = int(np.argmin(sum(r[1] for r in res)))   # the trial leaving the least potential
         centers[c] = xc[best]
-        closest = d[:, best].astype(np.float64)
+        for (s, e), (d, _) in zip(spans, res):
+            closest[s:e] = d[:, best]
     return centers
 
 
@@ -153,7 +182,7 @@ def _lloyd(x, k, seed, max_iter, tol, on_iter, pool) -> KMeansResult:
     n = x.shape[0]
     rng = np.random.default_rng(seed)
     x2 = np.einsum("ij,ij->i", x, x)
-    centers = kmeans_plus_plus(x, k, rng, x2)
+    centers = kmeans_plus_plus(x, k, rng, x2, pool)
     thresh = tol * float(np.mean(np.var(x, axis=0, dtype=np.float64)))
     labels = None
     it = 0
