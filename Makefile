@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup browser-deps demo test bench clean
+.PHONY: setup browser-deps demo test bench cli-docs clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -34,6 +34,9 @@ test: setup browser-deps
 
 bench: setup
 	for b in benchmarks/*.py; do $(BIN)/python $$b || exit 1; done
+
+cli-docs: setup
+	tools/gen_cli_docs.sh
 
 clean:
 	rm -rf $(VENV) prtkit-demo

@@ -12,15 +12,13 @@ Format version: FORMAT_VERSION; loading checks version and shapes.
 
 from __future__ import annotations
 
-import json
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .._util import atomic_path
 from ..errors import PrtkitError
+from .npzfile import read_npz, write_npz
 from .prtfile import SAMPLE_KINDS, PRTData
 
 __all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "save_prtc", "load_prtc", "decompress"]
@@ -229,44 +227,17 @@ def save_prtc(path, data: PRTCData) -> Path:
         "texel_resolution": None if data.texel_resolution is None else [int(x) for x in data.texel_resolution],
         "metadata": data.metadata,
     }
-    arrays = {"header": np.frombuffer(json.dumps(header).encode("utf-8"), dtype=np.uint8)}
+    arrays = {}
     for name in _ARRAYS:
         a = getattr(data, name)
-        if a is None:
-            continue
-        if name in _KEEP_DTYPE:
-            arrays[name] = np.ascontiguousarray(a)
-        else:
-            arrays[name] = np.ascontiguousarray(a, dtype=_DTYPES.get(name, np.float32))
-    path = Path(path)
-    with atomic_path(path, suffix=".npz") as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **arrays)
-    return path
+        if a is not None:
+            arrays[name] = np.asarray(a) if name in _KEEP_DTYPE else np.asarray(a, dtype=_DTYPES.get(name, np.float32))
+    return write_npz(path, header, arrays)
 
 
 def load_prtc(path) -> PRTCData:
     """Read a .prtc file; raise PrtkitError naming the file if it is missing, corrupt or of another version."""
-    path = Path(path)
-    if not path.is_file():
-        raise PrtkitError(f"{path}: no such file")
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            if "header" not in z.files:
-                raise PrtkitError(f"{path}: not a prtkit .prtc file (no header)")
-            header = json.loads(bytes(z["header"]).decode("utf-8"))
-            arrays = {name: z[name] for name in _ARRAYS if name in z.files}
-    except PrtkitError:
-        raise
-    except (OSError, ValueError, zipfile.BadZipFile, json.JSONDecodeError, EOFError, KeyError,
-            UnicodeDecodeError) as e:
-        raise PrtkitError(f"{path}: not a readable .prtc file ({type(e).__name__}: {e})") from None
-    if not isinstance(header, dict) or header.get("format") != "prtkit.prtc":
-        fmt = header.get("format") if isinstance(header, dict) else None
-        raise PrtkitError(f"{path}: not a prtkit .prtc file (format {fmt!r})")
-    if header.get("version") != FORMAT_VERSION:
-        raise PrtkitError(f"{path}: .prtc version {header.get('version')} is not supported "
-                          f"(this prtkit reads version {FORMAT_VERSION})")
+    header, arrays = read_npz(path, "prtkit.prtc", FORMAT_VERSION, _ARRAYS)
     missing = [name for name in _REQUIRED if name not in arrays]
     if missing:
         raise PrtkitError(f"{path}: .prtc file lacks the array(s) {', '.join(missing)}")

@@ -7,15 +7,13 @@ live on, albedo, and metadata. Format version: FORMAT_VERSION; loading checks ve
 
 from __future__ import annotations
 
-import json
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .._util import atomic_path
 from ..errors import PrtkitError
+from .npzfile import read_npz, write_npz
 
 __all__ = ["FORMAT_VERSION", "SAMPLE_KINDS", "PRTData", "save_prt", "load_prt"]
 
@@ -140,50 +138,29 @@ def save_prt(path, data: PRTData) -> Path:
         "texel_resolution": None if data.texel_resolution is None else [int(x) for x in data.texel_resolution],
         "metadata": data.metadata,
     }
-    arrays = {"header": np.frombuffer(json.dumps(header).encode("utf-8"), dtype=np.uint8)}
+    arrays = {}
     for name in _ARRAYS:
         a = getattr(data, name)
         if a is not None:
-            arrays[name] = np.ascontiguousarray(a, dtype=_DTYPES.get(name, np.float32))
-    path = Path(path)
-    with atomic_path(path, suffix=".npz") as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **arrays)
-    return path
+            arrays[name] = np.asarray(a, dtype=_DTYPES.get(name, np.float32))
+    return write_npz(path, header, arrays)
 
 
 def load_prt(path) -> PRTData:
     """Read a .prt file; raise PrtkitError naming the file if it is missing, corrupt or of another version."""
-    path = Path(path)
-    if not path.is_file():
-        raise PrtkitError(f"{path}: no such file")
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            if "header" not in z.files:
-                raise PrtkitError(f"{path}: not a prtkit .prt file (no header)")
-            header = json.loads(bytes(z["header"]).decode("utf-8"))
-            arrays = {name: z[name] for name in _ARRAYS if name in z.files}
-    except PrtkitError:
-        raise
-    except (OSError, ValueError, zipfile.BadZipFile, json.JSONDecodeError, EOFError, KeyError) as e:
-        raise PrtkitError(f"{path}: not a readable .prt file ({type(e).__name__}: {e})") from None
-    if header.get("format") != "prtkit.prt":
-        raise PrtkitError(f"{path}: not a prtkit .prt file (format {header.get('format')!r})")
-    if header.get("version") != FORMAT_VERSION:
-        raise PrtkitError(f"{path}: .prt version {header.get('version')} is not supported "
-                          f"(this prtkit reads version {FORMAT_VERSION})")
+    header, arrays = read_npz(path, "prtkit.prt", FORMAT_VERSION, _ARRAYS)
     if "transfer" not in arrays:
         raise PrtkitError(f"{path}: .prt file has no transfer array")
-    res = header.get("texel_resolution")
-    data = PRTData(
-        order=int(header["order"]), sample_kind=header["sample_kind"],
-        albedo_applied=bool(header.get("albedo_applied", True)),
-        texel_resolution=None if res is None else (int(res[0]), int(res[1])),
-        metadata=header.get("metadata", {}),
-        transfer=arrays["transfer"],
-        positions=arrays.get("positions"), normals=arrays.get("normals"), albedo=arrays.get("albedo"),
-        bounces=arrays.get("bounces"), mesh_vertices=arrays.get("mesh_vertices"),
-        mesh_faces=arrays.get("mesh_faces"), mesh_uvs=arrays.get("mesh_uvs"),
-        texel_coords=arrays.get("texel_coords"), object_ids=arrays.get("object_ids"),
-    )
+    try:
+        res = header.get("texel_resolution")
+        data = PRTData(
+            order=int(header["order"]), sample_kind=header["sample_kind"],
+            albedo_applied=bool(header.get("albedo_applied", True)),
+            texel_resolution=None if res is None else (int(res[0]), int(res[1])),
+            metadata=header.get("metadata", {}),
+            transfer=arrays["transfer"],
+            **{name: arrays.get(name) for name in _ARRAYS if name != "transfer"},
+        )
+    except (KeyError, TypeError, ValueError) as e:
+        raise PrtkitError(f"{path}: .prt header is incomplete ({type(e).__name__}: {e})") from None
     return data.validate(str(path))
