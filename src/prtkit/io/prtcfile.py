@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from .npzfile import read_npz, write_npz
-from .prtfile import SAMPLE_KINDS, PRTData
+from .prtfile import PRTData, validate_geometry
 
 __all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "save_prtc", "load_prtc", "decompress"]
 
@@ -152,26 +152,7 @@ class PRTCData:
             bad(f"weights must be ({n}, {nmax}) float32 or int16, got {w.dtype.name} {w.shape}")
         if self.weight_scale.shape != (k, nmax):
             bad(f"weight_scale must have shape ({k}, {nmax}), got {self.weight_scale.shape}")
-        if self.sample_kind not in SAMPLE_KINDS:
-            bad(f"sample_kind must be one of {SAMPLE_KINDS}, got {self.sample_kind!r}")
-        for name in ("positions", "normals", "albedo"):
-            a = getattr(self, name)
-            if a is None or a.shape != (n, 3):
-                bad(f"{name} must have shape ({n}, 3), got {None if a is None else a.shape}")
-        if self.mesh_vertices is not None:
-            v = self.mesh_vertices
-            if v.ndim != 2 or v.shape[1] != 3:
-                bad(f"mesh_vertices must have shape (V, 3), got {v.shape}")
-            f = self.mesh_faces
-            if f is None or f.ndim != 2 or f.shape[1] != 3:
-                bad("mesh_faces must have shape (F, 3)")
-            if f.size and (f.min() < 0 or f.max() >= len(v)):
-                bad("mesh_faces index outside mesh_vertices")
-            if self.sample_kind == "vertices" and len(v) != n:
-                bad(f"a vertex bake needs one sample per mesh vertex ({len(v)}), got {n}")
-        if self.sample_kind == "texels":
-            if self.texel_resolution is None or self.texel_coords is None or self.texel_coords.shape != (n, 2):
-                bad("a texel bake needs texel_resolution and texel_coords of shape (n, 2)")
+        validate_geometry(self, n, bad)
         for name in ("means", "basis", "weight_scale"):
             if not np.all(np.isfinite(getattr(self, name))):
                 bad(f"{name} contains NaN or infinite values")

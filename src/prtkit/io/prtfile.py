@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import PrtkitError
 from .npzfile import read_npz, write_npz
 
-__all__ = ["FORMAT_VERSION", "SAMPLE_KINDS", "PRTData", "save_prt", "load_prt"]
+__all__ = ["FORMAT_VERSION", "SAMPLE_KINDS", "PRTData", "save_prt", "load_prt", "validate_geometry"]
 
 FORMAT_VERSION = 1
 SAMPLE_KINDS = ("vertices", "texels", "points")
@@ -86,34 +86,39 @@ class PRTData:
             bad(f"order must be an integer in 1..64, got {self.order!r}")
         if t.ndim != 3 or t.shape[2] != self.order ** 2 or t.shape[1] not in (1, 3):
             bad(f"transfer must have shape (n, 1 or 3, {self.order ** 2}), got {t.shape}")
-        if self.sample_kind not in SAMPLE_KINDS:
-            bad(f"sample_kind must be one of {SAMPLE_KINDS}, got {self.sample_kind!r}")
-        n = t.shape[0]
-        for name in ("positions", "normals", "albedo"):
-            a = getattr(self, name)
-            if a is None or a.shape != (n, 3):
-                bad(f"{name} must have shape ({n}, 3), got {None if a is None else a.shape}")
+        validate_geometry(self, t.shape[0], bad)
         if self.bounces is not None and (self.bounces.ndim != 4 or self.bounces.shape[1:] != t.shape):
             bad(f"bounces must have shape (b,) + {t.shape}, got {self.bounces.shape}")
-        if self.mesh_vertices is not None:
-            v = self.mesh_vertices
-            if v.ndim != 2 or v.shape[1] != 3:
-                bad(f"mesh_vertices must have shape (V, 3), got {v.shape}")
-            f = self.mesh_faces
-            if f is None or f.ndim != 2 or f.shape[1] != 3:
-                bad("mesh_faces must have shape (F, 3)")
-            if f.size and (f.min() < 0 or f.max() >= len(v)):
-                bad("mesh_faces index outside mesh_vertices")
-            if self.sample_kind == "vertices" and len(v) != n:
-                bad(f"a vertex bake needs one sample per mesh vertex ({len(v)}), got {n}")
-            if self.mesh_uvs is not None and self.mesh_uvs.shape != (len(v), 2):
-                bad(f"mesh_uvs must have shape ({len(v)}, 2), got {self.mesh_uvs.shape}")
-        if self.sample_kind == "texels":
-            if self.texel_resolution is None or self.texel_coords is None or self.texel_coords.shape != (n, 2):
-                bad("a texel bake needs texel_resolution and texel_coords of shape (n, 2)")
         if not np.all(np.isfinite(t)):
             bad("transfer contains NaN or infinite values")
         return self
+
+
+def validate_geometry(data, n: int, bad) -> None:
+    """Check the sample and mesh fields that .prt and .prtc share (sample_kind, positions, normals, albedo,
+    mesh_*, texel_*) for `n` samples; call `bad(message)` (which raises) on the first problem."""
+    if data.sample_kind not in SAMPLE_KINDS:
+        bad(f"sample_kind must be one of {SAMPLE_KINDS}, got {data.sample_kind!r}")
+    for name in ("positions", "normals", "albedo"):
+        a = getattr(data, name)
+        if a is None or a.shape != (n, 3):
+            bad(f"{name} must have shape ({n}, 3), got {None if a is None else a.shape}")
+    if data.mesh_vertices is not None:
+        v = data.mesh_vertices
+        if v.ndim != 2 or v.shape[1] != 3:
+            bad(f"mesh_vertices must have shape (V, 3), got {v.shape}")
+        f = data.mesh_faces
+        if f is None or f.ndim != 2 or f.shape[1] != 3:
+            bad("mesh_faces must have shape (F, 3)")
+        if f.size and (f.min() < 0 or f.max() >= len(v)):
+            bad("mesh_faces index outside mesh_vertices")
+        if data.sample_kind == "vertices" and len(v) != n:
+            bad(f"a vertex bake needs one sample per mesh vertex ({len(v)}), got {n}")
+        if data.mesh_uvs is not None and data.mesh_uvs.shape != (len(v), 2):
+            bad(f"mesh_uvs must have shape ({len(v)}, 2), got {data.mesh_uvs.shape}")
+    if data.sample_kind == "texels":
+        if data.texel_resolution is None or data.texel_coords is None or data.texel_coords.shape != (n, 2):
+            bad("a texel bake needs texel_resolution and texel_coords of shape (n, 2)")
 
 
 _ARRAYS = ("transfer", "positions", "normals", "albedo", "bounces", "mesh_vertices", "mesh_faces",
