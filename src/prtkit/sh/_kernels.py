@@ -519,7 +519,7 @@ def _lanes_for(order: int) -> int:
     return 32 if order <= 8 else 16
 
 
-@nb.njit(cache=True, inline="always", boundscheck=False)
+@nb.njit(cache=True, inline="always", boundscheck=False, fastmath=True)
 def _z_lanes(src, cs, sn, order, nl, dst):
     """dst = Dz(t) src for nl lanes (columns): per lane cs[m, b] = cos(m t_b), sn[m, b] = sin(m t_b)."""
     for l in range(order):
@@ -534,7 +534,7 @@ def _z_lanes(src, cs, sn, order, nl, dst):
                 dst[base - m, b] = a * sn[m, b] + c * cs[m, b]
 
 
-@nb.njit(cache=True, inline="always", boundscheck=False)
+@nb.njit(cache=True, inline="always", boundscheck=False, fastmath=True)
 def _strided_lanes(start, count, ptr, val, src, nl, dst):
     """dst = A src for nl lanes, A in strided-row form (see _apply_strided_row)."""
     for i in range(start.shape[0]):
@@ -549,7 +549,7 @@ def _strided_lanes(start, count, ptr, val, src, nl, dst):
                 dst[i, b] += v * src[jj, b]
 
 
-@nb.njit(cache=True, inline="always", boundscheck=False)
+@nb.njit(cache=True, inline="always", boundscheck=False, fastmath=True)
 def _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi, lanes):
     """Rotate lanes [lo, hi) of x (m * rows, n): lane q is row q % rows of rotation q // rows.
 
@@ -596,7 +596,7 @@ def _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, l
                 out[q0 + b, i] = t2[i, b]
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False)
+@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True)
 def _rotate_lanes_par(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, nchunks, lanes):
     nq = x.shape[0]
     for ch in nb.prange(nchunks):
@@ -605,7 +605,7 @@ def _rotate_lanes_par(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, n
         _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lo, hi, lanes)
 
 
-@nb.njit(cache=True, boundscheck=False)
+@nb.njit(cache=True, boundscheck=False, fastmath=True)
 def _rotate_lanes_ser(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, lanes):
     _rotate_zyz_lanes(Rs, x, rows, order, ps, pn, pp, pv, ms, mn, mp, mv, out, 0, x.shape[0], lanes)
 
