@@ -220,16 +220,11 @@ def test_static_export_page_glb_and_light_probe(drive, static_site, bunny, data_
              {"eval": "return await window.prtViewer.inspectGLTF('bunny.glb');"}]
     light = project_probe(hdr, 3)
     normals = np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1], [0.6, -0.8, 0]], float)
-    try:
-        from prtkit.export.lighting import threejs_document
+    from prtkit.export.lighting import threejs_document
 
-        probe_json = threejs_document(light)
-    except Exception as e:  # noqa: BLE001 - prtkit.sh.conventions may not have landed
-        probe_json = None
-        reason = str(e)
-    if probe_json is not None:
-        steps.append({"eval": f"return window.prtViewer.lightProbeIrradiance({json.dumps(probe_json)}, "
-                              f"{json.dumps(normals.tolist())});"})
+    probe_json = threejs_document(light)
+    steps.append({"eval": f"return window.prtViewer.lightProbeIrradiance({json.dumps(probe_json)}, "
+                          f"{json.dumps(normals.tolist())});"})
     out = drive({"url": url, "steps": steps})
     assert page_errors(out) == []
     res = out["results"]
@@ -245,8 +240,6 @@ def test_static_export_page_glb_and_light_probe(drive, static_site, bunny, data_
     assert g["meshes"][0]["indexCount"] == 3 * len(prt.mesh_faces)
     np.testing.assert_allclose(attrs["_prt_cluster"]["first"], prtc.cluster_ids[:8])
     assert "PRTKIT_cpca_transfer" in g["primitiveExtensions"]
-    if probe_json is None:
-        pytest.skip(f"three.js LightProbe check needs prtkit.sh.conventions: {reason}")
     irr = np.array(res[4]["irradiance"])
     from prtkit.sh import eval_sh, lambertian_band_factors
 

@@ -81,17 +81,9 @@ def test_glb_refuses_bad_input(bunny, tmp_path):
     assert header[0] != b"glTF"
 
 
-def _conventions_or_skip():
-    try:
-        from prtkit.sh import conventions
-    except ImportError:
-        pytest.skip("prtkit.sh.conventions (the SH helper's converters) has not landed in this tree")
-    return conventions
-
-
 def test_lighting_files_hold_the_converters_output(tmp_path):
     """Each engine file holds exactly what prtkit.sh.conventions computes, in the engine's layout."""
-    conv = _conventions_or_skip()
+    from prtkit.sh import conventions as conv
     from prtkit.export import write_filament_sh, write_gltf_ibl, write_threejs_probe, write_unity_sh
 
     rng = np.random.default_rng(4)
