@@ -27,7 +27,8 @@ browser-deps: viewer/node_modules/.package-lock.json
 	  echo "note: chromium is not installed and cannot be installed without root; browser tests will be skipped"
 
 viewer/node_modules/.package-lock.json: viewer/package-lock.json
-	cd viewer && npm ci --no-audit --no-fund
+	@if command -v npm >/dev/null 2>&1; then cd viewer && npm ci --no-audit --no-fund; \
+	else echo "note: npm is not installed; browser tests will be skipped (in CI they fail)"; fi
 
 test: setup browser-deps
 	$(BIN)/python -m pytest
