@@ -5,13 +5,12 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = REPO.parent / "shared"
-DATA = SHARED / "data"
+DATA = REPO / "tests" / "data"
 
 
 @pytest.fixture(scope="session")
 def data_dir() -> Path:
-    """../shared/data (the real meshes, probes and published tables)."""
+    """tests/data: the real meshes, probes, scenes and published tables (origins in tests/data/SOURCES.md)."""
     if not DATA.is_dir():
-        pytest.fail(f"the shared data folder {DATA} is missing; tests need ../shared/data beside the checkout")
+        pytest.fail(f"the test data folder {DATA} is missing; it ships with the repository")
     return DATA

@@ -1,7 +1,7 @@
 """Mitsuba 3 (scalar_rgb) as an independent path tracer for prtkit's bakes.
 
 Mitsuba's `envmap` emitter maps a direction d to u = atan2(d.x, -d.z) / 2 pi, v = acos(d.y) / pi (+Y up),
-with texel columns at u = (i + 0.5) / W and rows at v = j / (H - 1) (../shared/NOTES.md). `envmap_bitmap`
+with texel columns at u = (i + 0.5) / W and rows at v = j / (H - 1) (measured; see docs/baking.md). `envmap_bitmap`
 fills such a bitmap from SH lighting, so the emitter *is* the band-limited light (up to bilinear
 interpolation between texels). Exit radiance of a Lambertian point of albedo rho is rho / pi times the
 cosine-weighted integral of incident radiance, i.e. rho * E[L_in] over cosine-distributed directions;

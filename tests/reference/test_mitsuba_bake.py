@@ -1,6 +1,6 @@
 """prtkit's baker + relighting against Mitsuba 3's path tracer (scalar_rgb), under band-limited lighting.
 
-Points on the small Stanford bunny (../shared/data/meshes/bunny.ply, 3674 triangles), alone and standing on a
+Points on the small Stanford bunny (tests/data/meshes/bunny.ply, 3674 triangles), alone and standing on a
 ground plane of another colour. The environment is an order-3 SH light (positive everywhere) written into a
 Mitsuba envmap, so an order-3 bake sees exactly the light Mitsuba sees. Mitsuba's exit radiance is
 rho * mean(L_in) over 32 x 32 stratified cosine-weighted rays per point (conftest.exit_radiance), with
