@@ -197,7 +197,7 @@ def load_scene(path) -> Scene:
 
     Examples
     --------
-    >>> scene = load_scene("../shared/data/meshes/bun_zipper.ply")          # doctest: +SKIP
+    >>> scene = load_scene("tests/data/meshes/bun_zipper.ply")          # doctest: +SKIP
     >>> scene.objects[0].repairs[0]                                          # doctest: +SKIP
     '1113 vertices are used by no triangle: kept in place, zero transfer'
     """
