@@ -52,7 +52,7 @@ def test_exit_radiance_monochrome_and_albedo_applied():
 
 
 def test_exit_radiance_rotation(smooth_prt):
-    rotation = pytest.importorskip("prtkit.sh.rotation", reason="the SH helper's rotation has not landed")
+    from prtkit.sh import rotation
     prtc = compress(smooth_prt, clusters=4, vectors=3, show_progress=False)
     light = np.random.default_rng(2).normal(size=(16, 3))
     assert np.allclose(exit_radiance(prtc, light, rotation=np.eye(3)), exit_radiance(prtc, light), atol=1e-5)
@@ -224,6 +224,23 @@ def test_cli_target_and_sweep(tmp_path, smooth_prt, capsys):
     for (mode, k, n), sse in rows.items():
         if mode == "iterative":
             assert sse <= rows[("static", k, n)] * (1 + 1e-9)
+
+
+def test_cli_sweep_plot_without_matplotlib_names_the_extra(tmp_path, smooth_prt, capsys, monkeypatch):
+    """matplotlib is the optional `plot` extra: without it, --sweep -o PNG stops at once with one line, exit 2,
+    naming the extra, and writes nothing; the table alone (no -o) still works."""
+    import sys
+
+    src = save_prt(tmp_path / "in.prt", smooth_prt)
+    png = tmp_path / "sweep.png"
+    monkeypatch.setitem(sys.modules, "matplotlib", None)          # `import matplotlib` now raises ImportError
+    args = ["compress", str(src), "--sweep", "--sweep-clusters", "1", "--sweep-vectors", "1"]
+    rc = cli_main(args + ["-o", str(png)])
+    out = capsys.readouterr()
+    lines = out.err.strip().splitlines()
+    assert rc == 2 and len(lines) == 1 and "prtkit[plot]" in lines[0] and str(png) in lines[0], out.err
+    assert not out.out and sorted(p.name for p in tmp_path.iterdir()) == ["in.prt"]
+    assert cli_main(args) == 0 and "static" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("case", ["K", "N", "empty", "corrupt", "nan", "suffix", "no-output"])

@@ -15,9 +15,9 @@ IMG = (RNG.random((17, 23, 3)) * 50).astype(np.float32)
 
 
 @pytest.fixture(scope="module")
-def mi():
-    mitsuba = pytest.importorskip("mitsuba", reason="Mitsuba is the independent reader/writer of .hdr and .pfm")
-    mitsuba.set_variant("scalar_rgb")
+def mi(mitsuba):
+    """Mitsuba's Bitmap is the independent reader/writer of .hdr and .pfm (skips locally, fails under CI=true,
+    without Mitsuba: see tests/conftest.py)."""
     return mitsuba
 
 

@@ -120,11 +120,10 @@ def rel_rms(a, b) -> float:
 
 
 @pytest.fixture(scope="session")
-def mitsuba_ref():
-    """The helpers above, with Mitsuba imported and its scalar_rgb variant set (llvm_ad_rgb needs libLLVM >= 16)."""
-    mi = pytest.importorskip("mitsuba", reason="Mitsuba 3 is the reference path tracer (pip install mitsuba)")
-    mi.set_variant("scalar_rgb")
-    return types.SimpleNamespace(mi=mi, envmap_bitmap=envmap_bitmap,
+def mitsuba_ref(mitsuba):
+    """The helpers above, with Mitsuba imported and its scalar_rgb variant set (the `mitsuba` fixture of
+    tests/conftest.py: without Mitsuba these tests skip with the reason locally and fail under CI=true)."""
+    return types.SimpleNamespace(mi=mitsuba, envmap_bitmap=envmap_bitmap,
                                  mitsuba_envmap_directions=mitsuba_envmap_directions, load_scene=load_scene,
                                  load_mesh_scene=load_mesh_scene, exit_radiance=exit_radiance, rel_rms=rel_rms,
                                  stratified_cosine=stratified_cosine, frame=frame)

@@ -14,11 +14,10 @@ import numpy as np
 import pytest
 import trimesh
 
+from prtkit import bake
 from prtkit.render.relight import exit_radiance
 from prtkit.sh import project_function
 
-bake = pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
-scene_mod = pytest.importorskip("prtkit.scene", reason="prtkit.scene has not landed")
 
 BUNNY_ALBEDO = (0.75, 0.7, 0.6)
 GROUND_ALBEDO = (0.2, 0.45, 0.8)

@@ -126,7 +126,7 @@ def test_coefficient_file_light_matches_the_same_light_given_as_sky(prt_file, tm
 
 def test_render_accepts_a_prtc_and_matches_the_prt(prt_file, tmp_path, capsys):
     """A lossless CPCA (vectors = the full dimension) renders the same image as the .prt it came from."""
-    compress = pytest.importorskip("prtkit.compress", reason="the compression area has not landed")
+    from prtkit import compress
     from prtkit.io.prtcfile import save_prtc
     from prtkit.io.prtfile import load_prt
     import OpenEXR

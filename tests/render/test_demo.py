@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from PIL import Image
 
 from prtkit.cli.main import main
-
-pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
 
 
 def test_demo_writes_every_promised_file(tmp_path, monkeypatch, capsys):

@@ -78,7 +78,6 @@ def rotation_about(axis, angle_deg):
 
 def test_rotated_light_matches_quadrature_projection():
     """Turning the light by R: <T, rot(L)> = <T, proj(d -> L(R^T d))>, the projection by exact quadrature."""
-    pytest.importorskip("prtkit.sh.rotation", reason="the SH area's rotate_sh has not landed")
     prt = random_prt(order=4)
     L = light(4)
     R = rotation_about([0.3, 1.0, -0.5], 70.0)
@@ -89,7 +88,6 @@ def test_rotated_light_matches_quadrature_projection():
 
 def test_rotating_light_equals_rotating_object_back(closed_form):
     """A closed-form unshadowed sphere bake: light turned by R == object turned by R^T (normals R^T n)."""
-    pytest.importorskip("prtkit.sh.rotation", reason="the SH area's rotate_sh has not landed")
     prt = closed_form.sphere_prt(order=3, subdivisions=2)
     L = light(3, seed=5)
     R = rotation_about([1.0, 0.2, 0.4], -40.0)
@@ -98,7 +96,7 @@ def test_rotating_light_equals_rotating_object_back(closed_form):
 
 
 def test_yaw_pitch_roll_equals_its_matrix():
-    rot = pytest.importorskip("prtkit.sh.rotation", reason="the SH area's rotate_sh has not landed")
+    from prtkit.sh import rotation as rot
     prt = random_prt(order=3)
     L = light(3)
     R = rot.euler_to_matrix(30.0, 10.0, -20.0, degrees=True)
@@ -131,7 +129,7 @@ def test_bad_rotation_is_a_prtkit_error():
 def test_turning_the_light_equals_rebaking_the_turned_object(data_dir):
     """Light turned by R on the bake == the original light on a re-bake of the object turned by R^T (same vertex
     order), within the bakes' Monte Carlo noise. A wrong rotation direction would be far off."""
-    bake = pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
+    from prtkit import bake
     import trimesh
 
     from prtkit.scene import Scene, object_from_arrays

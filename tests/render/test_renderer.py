@@ -181,7 +181,7 @@ def test_a_real_texel_bake_renders_without_seams():
     """prtkit's own texel bake of a box with one UV chart per face. A convex box shadows nothing, so under an
     order-2 light each face has one exit radiance, which the vertex bake of the same box gives too. Any texel
     from outside a face's chart (the background, a gutter, another face, a flipped v) would show."""
-    bake = pytest.importorskip("prtkit.bake", reason="the baker (prtkit.bake) has not landed")
+    from prtkit import bake
     from prtkit.lighting import directional_light
     from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.shapes import box_mesh, plane_mesh

@@ -8,9 +8,6 @@ piece fails instead, so CI cannot pass by skipping.
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import subprocess
 import threading
 from functools import partial
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -20,42 +17,13 @@ import numpy as np
 import pytest
 
 HERE = Path(__file__).resolve().parent
-REPO = HERE.parents[1]
-VIEWER_NODE_MODULES = REPO / "viewer" / "node_modules"
-CHROMIUM = Path(os.environ.get("PRTKIT_CHROMIUM", "/usr/bin/chromium"))
 
-
-def missing_browser_tools() -> str | None:
-    """Why the browser tests cannot run here, or None."""
-    if shutil.which("node") is None:
-        return "node is not installed"
-    if not CHROMIUM.exists():
-        return f"{CHROMIUM} is missing (apt-get install chromium)"
-    for pkg in ("playwright-core", "gltf-validator"):
-        if not (VIEWER_NODE_MODULES / pkg).is_dir():
-            return f"viewer/node_modules/{pkg} is missing (cd viewer && npm ci)"
-    if not (REPO / "src" / "prtkit" / "viewer" / "static" / "index.html").is_file():
-        return "the viewer bundle is not built (make viewer)"
-    return None
+# The browser_tools and run_node fixtures live in tests/conftest.py (shared with tests/export), as does the
+# CI=true rule: without the tools these tests skip locally and fail in CI.
 
 
 @pytest.fixture(scope="session")
-def browser_tools():
-    why = missing_browser_tools()
-    if why:
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"browser tests must run in CI, but {why}")
-        pytest.skip(f"browser tests need node + chromium + viewer/node_modules: {why}")
-    return True
-
-
-def run_node(script: Path, *args, timeout: float = 150.0) -> subprocess.CompletedProcess:
-    return subprocess.run(["node", str(script), *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout, cwd=REPO)
-
-
-@pytest.fixture(scope="session")
-def drive(browser_tools, tmp_path_factory):
+def drive(run_node, tmp_path_factory):
     """drive(spec) -> {results, console, pageErrors, failedRequests}: run steps in headless Chromium."""
     folder = tmp_path_factory.mktemp("drive")
     counter = iter(range(10_000))
@@ -197,7 +165,7 @@ def decode_linear():
 
 
 @pytest.fixture(scope="session")
-def node_script(browser_tools):
+def node_script(run_node):
     """node_script(name, *args) -> CompletedProcess of `node tests/viewer/<name> args...`."""
     return lambda name, *args: run_node(HERE / name, *args)
 

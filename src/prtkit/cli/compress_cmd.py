@@ -87,6 +87,12 @@ def _sweep(input, output, weights, seed, ks, ns):
 
     if output is not None and output.suffix.lower() != ".png":
         raise PrtkitError(f"{output}: the sweep plot must be a .png")
+    if output is not None:
+        try:    # checked before the sweep's work; matplotlib is optional (the `plot` extra)
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise PrtkitError(f"{output}: plotting the sweep needs matplotlib: pip install 'prtkit[plot]' "
+                              "(or leave out -o to print the table only)") from None
     prt = load_prt(input)
     x = flatten_transfer(prt)
     ks = [k for k in ks if 1 <= k <= x.shape[0]]
