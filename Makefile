@@ -6,12 +6,13 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup browser-deps demo test bench cli-docs clean
+.PHONY: setup browser-deps shader-deps demo test bench cli-docs clean
 
-$(STAMP): pyproject.toml
+# constraints.txt holds the exact versions the suite was run with; pyproject.toml only lower bounds.
+$(STAMP): pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e ".[test,bench]"
+	$(BIN)/python -m pip install -q -c constraints.txt -e ".[test,bench,plot]"
 	touch $(STAMP)
 
 setup: $(STAMP)
@@ -30,7 +31,14 @@ viewer/node_modules/.package-lock.json: viewer/package-lock.json
 	@if command -v npm >/dev/null 2>&1; then cd viewer && npm ci --no-audit --no-fund; \
 	else echo "note: npm is not installed; browser tests will be skipped (in CI they fail)"; fi
 
-test: setup browser-deps
+# glslangValidator (Debian's glslang-tools) compiles the exported GLSL and HLSL shaders in tests/export.
+# Without root and without it those tests are skipped with that reason (in CI, CI=true, they fail instead).
+shader-deps:
+	@command -v glslangValidator >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && apt-get update -q && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -q glslang-tools; } || \
+	  echo "note: glslangValidator is not installed and cannot be installed without root; shader tests will be skipped"
+
+test: setup browser-deps shader-deps
 	$(BIN)/python -m pytest
 
 bench: setup
