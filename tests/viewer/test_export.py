@@ -1,4 +1,6 @@
-"""glTF export, engine lighting files and shader-side decoding against independent references."""
+"""glTF export and engine lighting files against independent references.
+
+The exported GLSL/HLSL shaders are compiled and run (WebGL2) in tests/export/test_shaders.py."""
 
 from __future__ import annotations
 
@@ -10,8 +12,9 @@ import pytest
 
 
 def test_glb_round_trip_shades_like_compress(bunny, tmp_path):
-    """Attributes and the cluster table read back from the .glb, decoded as the shipped shader does, give the
-    compression area's own exit radiance (prtkit.compress.exit_radiance), for float32 and int16 weights."""
+    """The .glb holds the compressed transfer: its attributes and cluster table, read back and summed on the CPU
+    (prtkit.export.shade_vertices, the documented sum; the shader itself is run in tests/export/test_shaders.py),
+    give prtkit.compress.exit_radiance, for float32 and int16 weights."""
     from prtkit.compress import compress, exit_radiance
     from prtkit.export import EXTENSION, accessor_array, read_glb, shade_vertices, write_glb
     from prtkit.io.prtcfile import INT16_SCALE
@@ -103,15 +106,3 @@ def test_lighting_files_hold_the_converters_output(tmp_path):
     lines = write_filament_sh(tmp_path / "sh.txt", L).read_text().splitlines()
     got = np.array([[float(x) for x in ln.split(")")[0].strip("(").split(",")] for ln in lines])
     np.testing.assert_allclose(got, np.asarray(conv.to_filament_irradiance(L9)).reshape(9, 3), rtol=1e-8)
-
-
-def test_shader_files_ship_and_decode_the_same_layout():
-    """The GLSL and HLSL files exist, name the .glb attributes, and use the (1 + NW) constants stride."""
-    from prtkit.export import SHADER_DIR
-
-    glsl = (SHADER_DIR / "prt_cpca.vert.glsl").read_text()
-    hlsl = (SHADER_DIR / "prt_cpca.hlsl").read_text()
-    for src in (glsl, hlsl):
-        assert "(1 + NW)" in src and "M_k . L" in src
-    assert "_PRT_CLUSTER" in glsl and "_PRT_WEIGHTS0" in glsl and "texelFetch" in glsl
-    assert "StructuredBuffer<float4> ClusterConstants" in hlsl
