@@ -186,14 +186,66 @@ def test_gutter_covers_every_bilinear_lookup(data_dir):
             assert filled[cy[inside], cx[inside]].all()
 
 
-@pytest.mark.parametrize("name", ["bun_zipper.ply", "dragon_vrip_res3.ply", "CornellBox-Original.obj",
-                                  "spot_triangulated.obj"])
-def test_real_meshes_bake_without_nan(data_dir, name):
+COMPUTED_NORMALS = "normals computed (angle-weighted face normals)"
+
+
+# The repairs each real mesh needs, from tests/data/SOURCES.md: bun_zipper.ply winds inward and references
+# 34,834 of its 35,947 vertices; the dragon decimation has 16 unreferenced vertices; Spot and the Cornell box
+# (per object) need nothing but normals (the files have none).
+@pytest.mark.parametrize("name, expected", [
+    ("bun_zipper.ply", {"bun_zipper": ["1113 vertices are used by no triangle", "triangles wound inward",
+                                       COMPUTED_NORMALS]}),
+    ("dragon_vrip_res3.ply", {"dragon_vrip_res3": ["16 vertices are used by no triangle", COMPUTED_NORMALS]}),
+    ("CornellBox-Original.obj", {o: [COMPUTED_NORMALS] for o in ("light", "tallBox", "shortBox", "leftWall",
+                                                                  "rightWall", "backWall", "ceiling", "floor")}),
+    ("spot_triangulated.obj", {"spot_triangulated": [COMPUTED_NORMALS]}),
+])
+def test_real_meshes_bake_without_nan(data_dir, name, expected):
     prt = bake(data_dir / "meshes" / name, order=3, rays=32, bounces=1, progress=False)
     assert np.all(np.isfinite(prt.transfer))
     active_dc = prt.transfer[:, :, 0].max(axis=1)
     assert (active_dc > 0).mean() > 0.9  # outward normals: most vertices see the sky
-    assert prt.metadata["repairs"]
+    assert_repairs(prt.metadata["repairs"], expected)
+
+
+def assert_repairs(got: dict, expected: dict):
+    """Each object's repair notes are exactly the expected ones, in order (each note starts with its text)."""
+    assert set(got) == set(expected), got
+    for name, notes in expected.items():
+        assert len(got[name]) == len(notes) and all(g.startswith(e) for g, e in zip(got[name], notes)), \
+            (name, got[name])
+
+
+def test_a_mesh_built_to_need_repairs_gets_exactly_those(tmp_path):
+    """An icosphere (trimesh's, closed and welded) wound inward, plus one zero-area triangle through a copy of one of
+    its vertices, written as PLY and baked by `prtkit bake`: the zero-area face is dropped, its vertex is left unused,
+    the winding is flipped, and the bake then sees the sky outward (unoccluded convex surface: t_00 = Y00)."""
+    import trimesh
+
+    from prtkit.cli.main import main
+
+    ico = trimesh.creation.icosphere(subdivisions=2)
+    v, f = np.asarray(ico.vertices), np.asarray(ico.faces)[:, ::-1]               # inward
+    a, b = f[0, 0], f[0, 1]
+    v = np.vstack([v, v[a]])                                                     # a copy of vertex a
+    f = np.vstack([f, [a, len(v) - 1, b]])                     # two coincident corners: zero area (in float32 too)
+    trimesh.Trimesh(v, f, process=False).export(tmp_path / "ball.ply")
+    assert main(["bake", str(tmp_path / "ball.ply"), "-o", str(tmp_path / "ball.prt"), "--order", "2",
+                 "--rays", "64", "--mode", "shadowed", "-q"]) == 0
+    prt = load_prt(tmp_path / "ball.prt")
+    assert_repairs(prt.metadata["repairs"], {"ball": ["dropped 1 zero-area triangles",
+                                                      "1 vertices are used by no triangle",
+                                                      "triangles wound inward", COMPUTED_NORMALS]})
+    assert len(prt.mesh_faces) == len(ico.faces)
+    np.testing.assert_array_equal(np.sort(prt.mesh_faces[:, ::-1], axis=1), np.sort(ico.faces, axis=1))
+    dc = prt.transfer[:-1, :, 0] / prt.albedo[:-1]                               # albedo applied: divide it out
+    np.testing.assert_allclose(dc, Y00, rtol=0.02)
+    assert np.all(prt.transfer[-1] == 0)                                         # the unused vertex
+    # A clean mesh needs no repair but its normals.
+    trimesh.Trimesh(ico.vertices, ico.faces, process=False).export(tmp_path / "clean.ply")
+    assert main(["bake", str(tmp_path / "clean.ply"), "-o", str(tmp_path / "clean.prt"), "--order", "2",
+                 "--rays", "16", "--mode", "shadowed", "-q"]) == 0
+    assert_repairs(load_prt(tmp_path / "clean.prt").metadata["repairs"], {"clean": [COMPUTED_NORMALS]})
 
 
 def test_outward_bunny_sees_the_sky(data_dir):
