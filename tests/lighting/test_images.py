@@ -37,19 +37,39 @@ def test_exr_round_trip_through_openexr(tmp_path):
     assert np.array_equal(load_image(q), IMG)
 
 
+#: An HDR test image over nine decades: each pixel scaled by 10**u, u uniform in [-6, 3].
+HDR_IMG = (IMG * 10.0 ** RNG.uniform(-6, 3, IMG.shape[:2] + (1,))).astype(np.float32)
+
+
+def rgbe_bound(img):
+    """Per-pixel bound of RGBE's error, (H, W, 1): the three channels share the exponent e of the largest,
+    max in [2^(e-1), 2^e), and keep 8-bit mantissas, so truncation moves each channel by less than
+    2^(e-8) <= max / 128 (Ward, Graphics Gems II, "Real pixels"). A tiny absolute floor for black pixels."""
+    return img.max(axis=-1, keepdims=True) / 128 + 1e-30
+
+
 def test_hdr_round_trip_through_mitsuba(tmp_path, mi):
-    # written by Mitsuba, read by us: same decoded values as Mitsuba's own reader
+    """Per pixel, relative to the pixel's own brightest channel, so the dim pixels (down to 1e-6 here) are checked
+    as tightly as the bright ones."""
+    img = HDR_IMG
+    # written by Mitsuba, read by us: the same decoded values as Mitsuba's own reader (the same bytes decoded)
     p = tmp_path / "m.hdr"
-    mi.Bitmap(IMG).write(str(p))
+    mi.Bitmap(img).write(str(p))
     ours = load_image(p)
     theirs = np.array(mi.Bitmap(str(p)), dtype=np.float32)
-    assert ours.shape == IMG.shape
-    assert np.allclose(ours, theirs, rtol=0, atol=np.abs(theirs).max() / 128)
-    assert np.allclose(ours, IMG, rtol=0, atol=IMG.max() / 64)  # RGBE keeps 8 bits of mantissa
+    assert ours.shape == img.shape
+    assert np.all(np.abs(ours - theirs) <= 1e-6 * img.max(axis=-1, keepdims=True) + 1e-30)
+    assert np.all(np.abs(ours - img) <= rgbe_bound(img))
     # written by us, read by Mitsuba
-    q = save_image(tmp_path / "o.hdr", IMG)
+    q = save_image(tmp_path / "o.hdr", img)
     back = np.array(mi.Bitmap(str(q)), dtype=np.float32)
-    assert np.abs(back - IMG).max() <= np.maximum(IMG, 1e-30).max(axis=-1).max() / 64
+    assert np.all(np.abs(back - img) <= rgbe_bound(img))
+    # The check can fail where an image-wide tolerance (max / 64) cannot: most pixels are so dim that halving
+    # them stays inside that, but breaks the per-pixel bound everywhere.
+    dim = img.max(axis=-1) < img.max() / 128
+    wrong = np.abs(0.5 * img - img) > rgbe_bound(img)
+    assert dim.mean() > 0.5 and np.all(np.abs(0.5 * img[dim] - img[dim]) <= img.max() / 64)
+    assert np.all(wrong.any(axis=-1))
 
 
 def test_pfm_round_trip_through_mitsuba(tmp_path, mi):
