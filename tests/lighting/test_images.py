@@ -168,9 +168,12 @@ def test_dds_errors_name_the_file(tmp_path):
 
 
 def test_real_dds_probe(data_dir):
-    """rnl_cross.dds: 6 x 256^2 half floats; extremes as measured independently (sh9_projection_check.json)."""
-    d = read_dds(data_dir / "probes" / "rnl_cross.dds")
+    """rnl_cross.dds: 6 x 256^2 RGBA half floats after the 128-byte header, read here with numpy as well."""
+    path = data_dir / "probes" / "rnl_cross.dds"
+    d = read_dds(path)
     assert d.is_cube and d.faces.shape == (6, 256, 256, 3)
+    raw = np.frombuffer(path.read_bytes()[128:], "<f2").reshape(6, 256, 256, 4)[..., :3]
+    assert np.array_equal(d.faces, raw.astype(d.faces.dtype))
     assert d.faces.max() == 166.5 and d.faces.min() == 0.0220947265625
 
 
