@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pytest
 
+pytest_plugins = ["pytester"]          # tests/packaging/test_ci_guards.py runs a small suite
+
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "tests" / "data"
 VIEWER_NODE_MODULES = REPO / "viewer" / "node_modules"
