@@ -45,6 +45,17 @@ def pytest_runtest_makereport(item, call):
         report.longrepr = f"skipped under CI=true, where every test must run: {reason}"
 
 
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    """The same for a whole module skipped at import (a module-level importorskip or skip)."""
+    outcome = yield
+    report = outcome.get_result()
+    if in_ci() and report.skipped:
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        report.outcome = "failed"
+        report.longrepr = f"{collector.nodeid} skipped under CI=true, where every test must run: {reason}"
+
+
 @pytest.fixture(scope="session")
 def data_dir() -> Path:
     """tests/data: the real meshes, probes, scenes and published tables (origins in tests/data/SOURCES.md)."""
