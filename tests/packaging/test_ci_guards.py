@@ -84,4 +84,4 @@ def test_under_ci_every_skip_is_a_failure(inner):
                 "browser tests need node + chromium"):
         assert f"Failed: this test must run in CI (CI=true), but {why}" in out, out
     assert "skipped under CI=true, where every test must run: Skipped: a plain skip" in out
-    assert "test_skipped_module.py skipped under CI=true, where every test must run: a module-level" in out
+    assert "test_skipped_module.py skipped under CI=true, where every test must run: Skipped: a module-level" in out
