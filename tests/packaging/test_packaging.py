@@ -33,9 +33,9 @@ def requirements(extra: str | None = None) -> list[Requirement]:
     return [Requirement(r) for r in reqs]
 
 
-def constraints() -> dict[str, Version]:
+def constraints(name: str = "constraints.txt") -> dict[str, Version]:
     out = {}
-    for line in (REPO / "constraints.txt").read_text().splitlines():
+    for line in (REPO / name).read_text().splitlines():
         line = line.split("#")[0].strip()
         if line:
             name, _, version = line.partition("==")
@@ -72,6 +72,17 @@ def test_constraints_pin_every_declared_dependency_within_its_bounds():
             assert name in pinned, f"constraints.txt has no exact version of {r.name}"
             assert r.specifier.contains(pinned[name]), f"constraints.txt {r.name}=={pinned[name]} breaks {r}"
     assert "prtkit" not in pinned
+
+
+def test_the_lower_bounds_are_the_tested_lowest_versions():
+    """constraints-lowest.txt (with which the whole suite was run) holds each dependency that the suite uses
+    (runtime, `test`, `plot`; not the benchmark peers) at its lower bound."""
+    lowest = constraints("constraints-lowest.txt")
+    declared = {}
+    for extra in (None, "test", "plot"):
+        for r in requirements(extra):
+            declared[canonical(r.name)] = Version(next(s.version for s in r.specifier if s.operator == ">="))
+    assert lowest == declared
 
 
 def test_runtime_imports_are_exactly_the_declared_dependencies():
