@@ -96,8 +96,11 @@ def test_server_routes_and_bad_requests(viewer_url, payload):
     assert _get(viewer_url + "data/nothing.bin")[0] == 404
     assert _get(viewer_url + "../../../../etc/passwd")[0] == 404
     assert _get(viewer_url + "assets/%2e%2e/%2e%2e/server.py")[0] == 404
+    import re
+
+    token = re.search(rb'name="prtkit-token" content="([^"]+)"', _get(viewer_url)[1]).group(1).decode()
     req = urllib.request.Request(viewer_url + "api/probe?order=3&name=cat.png", data=b"\x89PNG\r\n\x1a\n....",
-                                 method="POST")
+                                 method="POST", headers={"Origin": viewer_url.rstrip("/"), "X-Prtkit-Token": token})
     try:
         urllib.request.urlopen(req, timeout=10)
         raise AssertionError("a PNG was accepted as a probe")

@@ -463,7 +463,10 @@ class Viewer {
     let probe: Probe;
     if (this.manifest.server) {
       const r = await fetch(`${this.manifest.server.probeApi}?order=${order}&name=${encodeURIComponent(name)}`,
-        { method: 'POST', body: bytes as BodyInit, headers: { 'Content-Type': 'application/octet-stream' } });
+        { method: 'POST', body: bytes as BodyInit, headers: {
+          'Content-Type': 'application/octet-stream',
+          // the per-server token of index.html: the server refuses uploads without it (cross-site writes)
+          'X-Prtkit-Token': document.querySelector<HTMLMetaElement>('meta[name="prtkit-token"]')?.content ?? '' } });
       const j = await r.json();
       if (!r.ok) { showMessage(j.error ?? `${name}: the server could not read it (HTTP ${r.status})`); return null; }
       probe = j as Probe;
