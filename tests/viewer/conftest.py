@@ -223,3 +223,116 @@ def texel_viewer_url(spot_texels, probes):
     yield _serve(srv)
     srv.shutdown()
     srv.server_close()
+
+
+# ---- references: prtkit's CPU renderer at the page's camera --------------------------------------------------
+
+def _orbit_camera(prt, width: int = 240, height: int = 180):
+    """prtkit render's default orbit camera (azimuth 30, elevation 20, fov 35) around the bake's mesh."""
+    from prtkit.render.camera import orbit
+
+    v = prt.mesh_vertices
+    return orbit(30.0, 20.0, bounds=np.stack([v.min(0), v.max(0)]), fov=35.0, width=width, height=height)
+
+
+def _cpu_image(prt, radiance, cam):
+    """(rgb, alpha) of `prtkit render`'s ray caster for per-vertex exit radiance at camera `cam`."""
+    from prtkit.render.renderer import View
+
+    view = View(prt, cam, spp=1)
+    return view.shade(radiance), view.alpha
+
+
+def _rel_mad(page_rgb, page_alpha, ref_rgb, ref_alpha) -> tuple[float, int]:
+    """Mean absolute difference over the object's pixels, relative to the reference's mean there.
+
+    Object pixels: covered in both images and not on the silhouette (1-pixel erosion), where the
+    rasteriser's and the ray caster's coverage rules may disagree.
+    """
+    from scipy.ndimage import binary_erosion
+
+    mask = binary_erosion((page_alpha > 0.5) & (ref_alpha > 0.5))
+    d = np.abs(page_rgb[mask] - ref_rgb[mask]).mean()
+    return float(d / np.abs(ref_rgb[mask]).mean()), int(mask.sum())
+
+
+@pytest.fixture(scope="session")
+def cpu_ref():
+    """camera(prt, w, h), image(prt, radiance, cam) -> (rgb, alpha), rel_mad(page rgb, alpha, ref rgb, alpha)."""
+    from types import SimpleNamespace
+
+    return SimpleNamespace(camera=_orbit_camera, image=_cpu_image, rel_mad=_rel_mad)
+
+
+# ---- three-prt (js/three-prt): the npm package, its example page and a harness page ---------------------------
+
+THREE_PRT = REPO / "js" / "three-prt"
+
+
+def _ci() -> bool:
+    return os.environ.get("CI", "").lower() == "true"
+
+
+@pytest.fixture(scope="session")
+def three_prt_dist(browser_tools):
+    """js/three-prt built with `npm run build` (dist/); needs js/three-prt/node_modules (make browser-deps)."""
+    if not (THREE_PRT / "node_modules" / "three").is_dir() or not (THREE_PRT / "node_modules" / "typescript").is_dir():
+        why = "js/three-prt/node_modules is missing (cd js/three-prt && npm ci, or make browser-deps)"
+        if _ci():
+            pytest.fail(f"three-prt tests must run in CI, but {why}")
+        pytest.skip(why)
+    r = subprocess.run(["npm", "run", "build"], cwd=THREE_PRT, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, f"npm run build failed in js/three-prt:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    return THREE_PRT / "dist"
+
+
+class _MappedHandler(SimpleHTTPRequestHandler):
+    """Static files from several folders: the longest URL prefix in `mounts` that matches wins."""
+
+    mounts: dict[str, Path] = {}
+
+    def translate_path(self, path):
+        from urllib.parse import unquote, urlparse
+
+        p = unquote(urlparse(path).path)
+        for prefix in sorted(self.mounts, key=len, reverse=True):
+            if p.startswith(prefix):
+                root = self.mounts[prefix].resolve()
+                f = (root / p[len(prefix):]).resolve()
+                return str(f) if f == root or root in f.parents else str(root / "__outside__")
+        return str(Path("/nonexistent"))
+
+    def log_message(self, fmt, *args):
+        pass
+
+
+@pytest.fixture(scope="session")
+def serve_three_prt(three_prt_dist):
+    """serve(data_dir, three_dir=None) -> base URL: js/three-prt at /, tests/viewer/harness at /harness/, the
+    folder `data_dir` at /data/, and optionally another three.js install at /node_modules/three/."""
+    servers = []
+
+    def _serve_mounts(data_dir: Path, three_dir: Path | None = None) -> str:
+        mounts = {"/": THREE_PRT, "/harness/": HERE / "harness", "/data/": Path(data_dir)}
+        if three_dir is not None:
+            mounts["/node_modules/three/"] = Path(three_dir)
+        handler = type("Mapped", (_MappedHandler,), {"mounts": mounts})
+        srv = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        servers.append(srv)
+        return _serve(srv)
+
+    yield _serve_mounts
+    for srv in servers:
+        srv.shutdown()
+        srv.server_close()
+
+
+@pytest.fixture(scope="session")
+def previous_three(tmp_path_factory, three_prt_dist):
+    """three.js 0.186.1 (the release before the viewer's pinned 0.187.0) from the npm registry, in a temporary folder."""
+    folder = tmp_path_factory.mktemp("three-0.186.1")
+    r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--no-package-lock", "--prefix", str(folder),
+                        "three@0.186.1"], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        pytest.fail(f"npm install three@0.186.1 failed (the npm registry must be reachable):\n{r.stderr[-2000:]}")
+    return folder / "node_modules" / "three"

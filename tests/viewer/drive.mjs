@@ -1,6 +1,6 @@
 // Drive headless Chromium (Debian's /usr/bin/chromium) through playwright-core for the viewer tests.
 // usage: node drive.mjs spec.json out.json
-// spec: {url, width, height, timeoutMs, steps: [{eval: "<async JS body, may return JSON>"} | {screenshot: path}
+// spec: {url, width, height, timeoutMs, ready, steps: [{eval: "<async JS body, may return JSON>"} | {screenshot: path}
 //        | {drop: {path, name}} | {shiftDrag: [x0, y0, x1, y1]}]}
 // out:  {results: [...], console: [{type, text}], pageErrors: [...], failedRequests: [...]}
 import { createRequire } from 'node:module';
@@ -31,7 +31,8 @@ try {
   page.on('pageerror', (e) => out.pageErrors.push(String(e)));
   page.on('requestfailed', (r) => out.failedRequests.push(`${r.url()} ${r.failure()?.errorText}`));
   await page.goto(spec.url);
-  await page.waitForFunction(() => window.prtViewer && (window.prtViewer.ready || window.prtViewer.errors.length));
+  // spec.ready: a JS expression that is true once the page is ready (default: the prtkit viewer's)
+  await page.waitForFunction(spec.ready ?? 'window.prtViewer && (window.prtViewer.ready || window.prtViewer.errors.length)');
   for (const step of spec.steps || []) {
     if (step.eval !== undefined) {
       try {

@@ -14,13 +14,6 @@ import pytest
 W, H = 240, 180
 
 
-def _camera(prt):
-    from prtkit.render.camera import orbit
-
-    v = prt.mesh_vertices
-    return orbit(30.0, 20.0, bounds=np.stack([v.min(0), v.max(0)]), fov=35.0, width=W, height=H)
-
-
 def _read_step(set_id: str, R, cam, probe: str = "uffizi") -> dict:
     return {"eval": f"""
 const v = window.prtViewer.viewer;
@@ -32,39 +25,19 @@ v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.f
 return v.readLinear({W}, {H});"""}
 
 
-def _cpu_image(prt, radiance, cam):
-    from prtkit.render.renderer import View
-
-    view = View(prt, cam, spp=1)
-    return view.shade(radiance), view.alpha
-
-
-def _rel_mad(page_rgb, page_alpha, ref_rgb, ref_alpha) -> tuple[float, int]:
-    """Mean absolute difference over the object's pixels, relative to the reference's mean there.
-
-    Object pixels: covered in both images and not on the silhouette (1-pixel erosion), where the
-    rasteriser's and the ray caster's coverage rules may disagree.
-    """
-    from scipy.ndimage import binary_erosion
-
-    mask = binary_erosion((page_alpha > 0.5) & (ref_alpha > 0.5))
-    d = np.abs(page_rgb[mask] - ref_rgb[mask]).mean()
-    return float(d / np.abs(ref_rgb[mask]).mean()), int(mask.sum())
-
-
 def _yaw(deg):
     a = np.radians(deg)
     return np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
 
 
-def test_page_matches_cpu_renderer(drive, viewer_url, bunny, payload, page_errors, decode_linear):
+def test_page_matches_cpu_renderer(drive, cpu_ref, viewer_url, bunny, payload, page_errors, decode_linear):
     """Linear readback of the page vs `prtkit render`'s renderer: < 2% mean abs. difference, per set, and
     after rotating the light (programmatically and by a shift-drag)."""
     from prtkit.compress import exit_radiance as cpca_radiance
     from prtkit.render.relight import exit_radiance
 
     _, prt, prtc = bunny
-    cam = _camera(prt)
+    cam = cpu_ref.camera(prt)
     L = np.asarray(next(p for p in payload.manifest["probes"] if p["id"] == "uffizi")["sh"])
     R = _yaw(90.0) @ np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], float)     # yaw 90 after pitch 90
     I = np.eye(3)
@@ -94,8 +67,8 @@ return v.readLinear({W}, {H});"""}]
             rad = exit_radiance(unsh, L, rotation=rot_arg)
         else:
             rad = exit_radiance(prt, L, rotation=rot_arg)
-        ref, ref_alpha = _cpu_image(prt, rad, cam)
-        err, n_pix = _rel_mad(rgb, alpha, ref, ref_alpha)
+        ref, ref_alpha = cpu_ref.image(prt, rad, cam)
+        err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
         assert n_pix > 0.1 * W * H, f"{set_id}: the bunny covers too few pixels ({n_pix})"
         print(f"page vs CPU renderer, {set_id}, {'rotated' if rot_arg is not None else 'identity'}: "
               f"{100 * err:.3f}% over {n_pix} pixels")
@@ -110,49 +83,10 @@ return v.readLinear({W}, {H});"""}]
     assert np.allclose(R_drag @ R_drag.T, np.eye(3), atol=1e-9) and np.linalg.det(R_drag) > 0
     assert np.abs(R_drag - np.eye(3)).max() > 0.1
     rgb, alpha = decode_linear(res[len(cases) + 2])
-    ref, ref_alpha = _cpu_image(prt, cpca_radiance(prtc, L, rotation=R_drag), cam)    # after the loop: compressed
-    err, _ = _rel_mad(rgb, alpha, ref, ref_alpha)
+    ref, ref_alpha = cpu_ref.image(prt, cpca_radiance(prtc, L, rotation=R_drag), cam)    # after the loop: compressed
+    err, _ = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
     print(f"page vs CPU renderer after a shift-drag: {100 * err:.3f}%")
     assert err < 0.02, f"after shift-drag: {100 * err:.2f}%"
-
-
-def test_sh_code_in_page_matches_python(drive, viewer_url, data_dir, page_errors):
-    """The page's TypeScript SH evaluation, Ivanic-Ruedenberg rotation and equirect projection against
-    prtkit.sh.eval_sh, prtkit.sh.rotation.rotate_sh, the definition g(d) = f(R^T d), and project_probe."""
-    from scipy.spatial.transform import Rotation
-
-    from prtkit.io.images import load_image
-    from prtkit.lighting import project_probe
-    from prtkit.sh import eval_sh
-    from prtkit.sh.rotation import rotate_sh
-
-    rng = np.random.default_rng(5)
-    order = 7
-    dirs = rng.normal(size=(20, 3))
-    Rs = Rotation.random(4, random_state=3).as_matrix()
-    coeffs = rng.normal(size=(order * order, 3))
-    img = load_image(data_dir / "probes" / "uffizi_latlong_256x128.hdr")[::2, ::2]      # 128 x 64
-    steps = [{"eval": f"return {json.dumps(dirs.tolist())}.map(d => window.prtViewer.sh.evalSH(d, 9));"},
-             {"eval": f"return {json.dumps([R.reshape(-1).tolist() for R in Rs])}.map(R => "
-                      f"window.prtViewer.sh.rotateSH({json.dumps(coeffs.reshape(-1).tolist())}, R, {order}));"},
-             {"eval": f"return window.prtViewer.sh.projectEquirect({json.dumps(img.reshape(-1).astype(float).tolist())}, "
-                      f"{img.shape[1]}, {img.shape[0]}, 3);"}]
-    out = drive({"url": viewer_url, "steps": steps})
-    assert page_errors(out) == []
-    ys, rots, proj = out["results"]
-    np.testing.assert_allclose(np.array(ys), eval_sh(dirs, 9), atol=1e-10)
-    d = rng.normal(size=(50, 3))
-    d /= np.linalg.norm(d, axis=1, keepdims=True)
-    for R, got in zip(Rs, rots):
-        got = np.array(got).reshape(order * order, 3)
-        np.testing.assert_allclose(got, rotate_sh(coeffs, R), atol=1e-9)
-        # definition: sum_i c'_i Y_i(d) = sum_i c_i Y_i(R^T d)
-        np.testing.assert_allclose(eval_sh(d, order) @ got, eval_sh(d @ R, order) @ coeffs, atol=1e-9)
-    # midpoint solid angles in the page vs exact pixel solid angles in prtkit: agree to 1e-3 of L00
-    from prtkit.lighting.probe import Probe
-
-    ref = project_probe(Probe("equirect", img.astype(np.float32)), 3)
-    assert np.abs(np.array(proj).reshape(9, 3) - ref).max() < 1e-3 * np.abs(ref[0]).max()
 
 
 def test_page_controls_and_bad_drop_keep_working(drive, viewer_url, data_dir, tmp_path, page_errors):
@@ -203,52 +137,36 @@ return {seen, info, flipped, noSun, withSun};"""},
     np.testing.assert_allclose(np.array(res[5]), ref, rtol=1e-9, atol=1e-9)
 
 
-def test_static_export_page_glb_and_light_probe(drive, static_site, bunny, data_dir, tmp_path, page_errors):
-    """The `export --web` site works without the server (the page projects a dropped .hdr itself), the .glb
-    loads in three.js's GLTFLoader with the PRT attributes, and the three.js LightProbe JSON gives, in
-    three.js, the irradiance prtkit computes."""
-    from prtkit.export import write_glb
+def test_static_export_page_projects_a_dropped_hdr(drive, static_site, data_dir, page_errors):
+    """The `export --web` site works without the server: the page projects a dropped .hdr itself."""
     from prtkit.lighting import project_probe
 
-    url, folder = static_site
-    _, prt, prtc = bunny
-    write_glb(folder / "bunny.glb", prtc)
+    url, _ = static_site
     hdr = data_dir / "probes" / "uffizi_latlong_256x128.hdr"
     steps = [{"eval": "return {ready: window.prtViewer.ready, server: !!window.prtViewer.viewer.manifest.server};"},
              {"drop": {"path": str(hdr), "name": "uffizi.hdr"}},
-             {"eval": "const v = window.prtViewer.viewer; return v.probes[v.probes.length - 1].sh;"},
-             {"eval": "return await window.prtViewer.inspectGLTF('bunny.glb');"}]
-    light = project_probe(hdr, 3)
-    normals = np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1], [0.6, -0.8, 0]], float)
-    from prtkit.export.lighting import threejs_document
-
-    probe_json = threejs_document(light)
-    steps.append({"eval": f"return window.prtViewer.lightProbeIrradiance({json.dumps(probe_json)}, "
-                          f"{json.dumps(normals.tolist())});"})
+             {"eval": "const v = window.prtViewer.viewer; return v.probes[v.probes.length - 1].sh;"}]
     out = drive({"url": url, "steps": steps})
     assert page_errors(out) == []
     res = out["results"]
     assert res[0] == {"ready": True, "server": False}
     assert res[1]["probes"] == 1, res[1]
     # in-page projection (midpoint solid angles) vs prtkit's exact pixel solid angles
+    light = project_probe(hdr, 3)
     assert np.abs(np.array(res[2]) - light).max() < 2e-3 * np.abs(light[0]).max()
-    g = res[3]
-    attrs = g["meshes"][0]["attributes"]
-    n = len(prt.mesh_vertices)
-    assert attrs["position"]["count"] == n and attrs["_prt_cluster"]["count"] == n
-    assert attrs["_prt_weights0"]["itemSize"] == 4
-    assert g["meshes"][0]["indexCount"] == 3 * len(prt.mesh_faces)
-    np.testing.assert_allclose(attrs["_prt_cluster"]["first"], prtc.cluster_ids[:8])
-    assert "PRTKIT_cpca_transfer" in g["primitiveExtensions"]
-    irr = np.array(res[4]["irradiance"])
-    from prtkit.sh import eval_sh, lambertian_band_factors
-
-    A = np.repeat(lambertian_band_factors(3), [1, 3, 5])
-    ref = eval_sh(normals, 3) @ (A[:, None] * light)       # E(n) = sum A_l L_lm Y_lm(n)
-    np.testing.assert_allclose(irr, ref, rtol=1e-4, atol=1e-4 * np.abs(ref).max())
 
 
-def test_texel_bake_matches_cpu_renderer(drive, texel_viewer_url, spot_texels, probes, page_errors,
+def test_production_bundle_has_no_test_hooks():
+    """The page's only global is the documented scripting API (window.prtViewer = {ready, errors, viewer});
+    the SH, glTF and LightProbe checks run on three-prt's harness page (test_three_prt.py) instead."""
+    from prtkit.viewer.server import STATIC
+
+    js = "".join(f.read_text() for f in (STATIC / "assets").glob("*.js"))
+    for hook in ("__prtkitTest", "inspectGLTF", "lightProbeIrradiance", "projectEquirect:", "rotationBlocks"):
+        assert hook not in js, hook
+
+
+def test_texel_bake_matches_cpu_renderer(drive, cpu_ref, texel_viewer_url, spot_texels, probes, page_errors,
                                          decode_linear):
     """A real texel bake (Spot, 64 x 64, shadowed) is shaded per pixel, bilinear over the layout, uncompressed
     and compressed (int16 weights), within 2% of the CPU renderer."""
@@ -256,7 +174,7 @@ def test_texel_bake_matches_cpu_renderer(drive, texel_viewer_url, spot_texels, p
     from prtkit.render.relight import exit_radiance
 
     prt, prtc = spot_texels
-    cam = _camera(prt)
+    cam = cpu_ref.camera(prt)
     L = np.asarray(probes[0]["sh"])
     R = _yaw(-60.0)
     cases = [("total", np.eye(3)), ("compressed", R)]
@@ -265,19 +183,19 @@ def test_texel_bake_matches_cpu_renderer(drive, texel_viewer_url, spot_texels, p
     for (set_id, rot), res in zip(cases, out["results"]):
         rgb, alpha = decode_linear(res)
         rad = cpca_radiance(prtc, L, rotation=rot) if set_id == "compressed" else exit_radiance(prt, L, rotation=rot)
-        ref, ref_alpha = _cpu_image(prt, rad, cam)
-        err, n_pix = _rel_mad(rgb, alpha, ref, ref_alpha)
+        ref, ref_alpha = cpu_ref.image(prt, rad, cam)
+        err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
         print(f"page vs CPU renderer, texel bake, {set_id}: {100 * err:.3f}% over {n_pix} pixels")
         assert n_pix > 0.1 * W * H and err < 0.02, (set_id, err, n_pix)
 
 
-def test_background_turns_with_the_light(drive, viewer_url, bunny, probes, page_errors, decode_linear):
+def test_background_turns_with_the_light(drive, cpu_ref, viewer_url, bunny, probes, page_errors, decode_linear):
     """The probe behind the model is the rotated environment g(d) = f(R^T d), as prtkit.render draws it."""
     from prtkit.lighting.envmap import sample_equirect
     from prtkit.render.background import rotated
 
     _, prt, _ = bunny
-    cam = _camera(prt)
+    cam = cpu_ref.camera(prt)
     R = _yaw(75.0) @ np.array([[1, 0, 0], [0, np.cos(0.5), -np.sin(0.5)], [0, np.sin(0.5), np.cos(0.5)]])
     bg = np.asarray(probes[0]["background"], np.float32)
     step = _read_step("total", R, cam)
@@ -285,7 +203,7 @@ def test_background_turns_with_the_light(drive, viewer_url, bunny, probes, page_
     out = drive({"url": viewer_url, "steps": [step]})
     assert page_errors(out) == []
     rgb, alpha = decode_linear(out["results"][0])
-    ref, ref_alpha = _cpu_image(prt, np.zeros((len(prt.mesh_vertices), 3)), cam)
+    ref, ref_alpha = cpu_ref.image(prt, np.zeros((len(prt.mesh_vertices), 3)), cam)
     from prtkit.render.renderer import View
 
     ref = View(prt, cam, spp=1).shade(np.zeros((len(prt.mesh_vertices), 3), np.float32),

@@ -12,7 +12,7 @@ whose names start with an underscore as glTF 2.0 requires (section 3.7.2.1):
 The cluster table sits in the mesh primitive's extension PRTKIT_cpca_transfer (listed in extensionsUsed,
 not required, so any loader still draws the mesh):
 
-    {"order": 3, "channels": 1 | 3, "clusters": K, "vectors": N, "weights": "float32" | "int16",
+    {"version": 1, "order": 3, "channels": 1 | 3, "clusters": K, "vectors": N, "weights": "float32" | "int16",
      "table": <accessor: float32 SCALAR, K * (1 + N) * c * order**2 values>,
      "layout": "[k][j][channel][i]; j = 0 is the mean M_k, j >= 1 the basis B_k(j-1)",
      "albedoApplied": bool, "shConvention": "prtkit (real orthonormal, Condon-Shortley, index l*l+l+m, +Y up)"}
@@ -37,6 +37,8 @@ from ..errors import PrtkitError
 __all__ = ["EXTENSION", "glb_bytes", "write_glb", "read_glb", "accessor_array"]
 
 EXTENSION = "PRTKIT_cpca_transfer"
+#: Layout version of the extension; readers (three-prt's PRTExtension) refuse newer ones with a clear error.
+FORMAT_VERSION = 1
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _FLOAT, _SHORT, _UNSIGNED_INT = 5126, 5122, 5125
 _TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4"}
@@ -130,7 +132,7 @@ def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
                     _ELEMENT_ARRAY_BUFFER)
     table = np.concatenate([means[:, None], basis], axis=1).reshape(-1)
     table_acc = b.add(table, _FLOAT, None)
-    ext = {"order": int(prtc.order), "channels": int(c), "clusters": int(K), "vectors": int(N),
+    ext = {"version": FORMAT_VERSION, "order": int(prtc.order), "channels": int(c), "clusters": int(K), "vectors": int(N),
            "weights": "int16" if int16 else "float32", "weightAttributes": A, "table": table_acc,
            "layout": "[k][j][channel][i]; j = 0 is the mean M_k, j >= 1 the basis B_k(j-1)",
            "albedoApplied": bool(prtc.albedo_applied),

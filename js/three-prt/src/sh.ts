@@ -1,3 +1,4 @@
+// three-prt: spherical harmonics of the PRT lighting (moved here from prtkit's viewer, one implementation for both).
 // Real spherical harmonics in prtkit's convention (docs/conventions.md): orthonormal, Condon-Shortley phase
 // included (as DirectX XMSHEvalDirection), index l*l + l + m, "order" = number of bands.
 // Coefficient arrays are flat Float64Array of order^2 * 3 (SH index major, RGB minor), matching Python's
@@ -177,4 +178,31 @@ export function axisAngle(x: number, y: number, z: number, angle: number): numbe
   return [t * x * x + c, t * x * y - s * z, t * x * z + s * y,
           t * x * y + s * z, t * y * y + c, t * y * z - s * x,
           t * x * z - s * y, t * y * z + s * x, t * z * z + c];
+}
+
+/** Row-major 3x3 rotation matrix of the unit quaternion (x, y, z, w). */
+export function quaternionToMat3(x: number, y: number, z: number, w: number): number[] {
+  const n = Math.hypot(x, y, z, w) || 1;
+  x /= n; y /= n; z /= n; w /= n;
+  return [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+          2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+          2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)];
+}
+
+/**
+ * prtkit radiance coefficients (9 * 3, SH index major) from three.js SphericalHarmonics3 coefficients
+ * (`LightProbe.sh.coefficients`, times its intensity). three.js's basis (`getBasisAt`) has no Condon-Shortley
+ * phase, so coefficients with odd m change sign; the frame (+Y up, right-handed) is the same
+ * (prtkit.sh.conventions.from_threejs_sh3).
+ */
+export function fromThreeSH3(coefficients: ArrayLike<{ x: number; y: number; z: number }>, scale = 1): Float64Array {
+  const out = new Float64Array(27);
+  for (let l = 0, i = 0; l < 3; l++) {
+    for (let m = -l; m <= l; m++, i++) {
+      const s = (Math.abs(m) % 2 === 1 ? -1 : 1) * scale;
+      const c = coefficients[i];
+      out[3 * i] = s * c.x; out[3 * i + 1] = s * c.y; out[3 * i + 2] = s * c.z;
+    }
+  }
+  return out;
 }
