@@ -19,9 +19,11 @@ setup: $(STAMP)
 demo: setup
 	$(BIN)/prtkit demo
 
-# The viewer's browser tests need Debian's chromium and viewer/node_modules (playwright-core, gltf-validator).
+# The viewer's browser tests need Debian's chromium, viewer/node_modules (playwright-core, gltf-validator) and
+# js/three-prt/node_modules (three, typescript: the npm package's build and tests; the tests also install
+# three@0.186.1 and the packed tarball from the npm registry into temporary folders).
 # Without root and without chromium they are skipped with that reason (in CI, CI=true, they fail instead).
-browser-deps: viewer/node_modules/.package-lock.json
+browser-deps: viewer/node_modules/.package-lock.json js/three-prt/node_modules/.package-lock.json
 	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && apt-get update -q && \
 	  DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; } || \
 	  echo "note: chromium is not installed and cannot be installed without root; browser tests will be skipped"
@@ -29,6 +31,10 @@ browser-deps: viewer/node_modules/.package-lock.json
 viewer/node_modules/.package-lock.json: viewer/package-lock.json
 	@if command -v npm >/dev/null 2>&1; then cd viewer && npm ci --no-audit --no-fund; \
 	else echo "note: npm is not installed; browser tests will be skipped (in CI they fail)"; fi
+
+js/three-prt/node_modules/.package-lock.json: js/three-prt/package-lock.json
+	@if command -v npm >/dev/null 2>&1; then cd js/three-prt && npm ci --no-audit --no-fund; \
+	else echo "note: npm is not installed; the three-prt tests will be skipped (in CI they fail)"; fi
 
 test: setup browser-deps
 	$(BIN)/python -m pytest

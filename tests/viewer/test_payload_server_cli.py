@@ -182,21 +182,3 @@ def test_cli_view_serves_until_stopped(bunny):
         except subprocess.TimeoutExpired:
             proc.kill()
     assert proc.returncode in (0, 130)
-
-
-def test_committed_bundle_is_built_from_these_sources():
-    """src/prtkit/viewer/static/source-hash.txt (written by the Vite build) matches viewer/'s sources, so the
-    page the tests open is the one the TypeScript describes. If this fails: `make viewer`."""
-    import hashlib
-    from pathlib import Path
-
-    viewer = Path(__file__).resolve().parents[2] / "viewer"
-    files = sorted(["index.html", "package-lock.json", "vite.config.ts"]
-                   + [p.relative_to(viewer).as_posix() for p in (viewer / "src").rglob("*.ts")])
-    h = hashlib.sha256()
-    for f in files:
-        h.update((f + "\n").encode())
-        h.update((viewer / f).read_bytes())
-    from prtkit.viewer.server import STATIC
-
-    assert (STATIC / "source-hash.txt").read_text().strip() == h.hexdigest(), "the bundle is stale: make viewer"

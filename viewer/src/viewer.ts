@@ -176,6 +176,20 @@ export class Viewer {
     this.requestRender();
   }
 
+  /** Orbit camera about the bounds centre: azimuth/elevation in degrees, +Y up (as prtkit render). */
+  setOrbit(azDeg: number, elDeg: number, dist: number) {
+    this.stage.setOrbit(azDeg, elDeg, dist);
+    this.requestRender();
+  }
+
+  framingDistance(): number { return this.stage.framingDistance(); }
+
+  /** Redo the light change for the current light (one SH rotation and one constants refresh). */
+  lightChanged() { this.timeLightChange(() => this.lighting.refresh()); }
+
+  /** The rotated light the shown set is lit with (order^2 * 3). */
+  get light(): Float64Array { return this.lighting.rotated(this.manifest.order); }
+
   setCamera(eye: number[], target: number[], up: number[], fovYDeg: number, near?: number, far?: number) {
     this.stage.setCamera(eye, target, up, fovYDeg, near, far);
     this.requestRender();
