@@ -331,7 +331,8 @@ def serve_three_prt(three_prt_dist):
 def previous_three(tmp_path_factory, three_prt_dist):
     """three.js 0.186.1 (the release before the viewer's pinned 0.187.0) from the npm registry, in a temporary folder."""
     folder = tmp_path_factory.mktemp("three-0.186.1")
-    r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--no-package-lock", "--prefix", str(folder),
+    r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--no-package-lock", "--prefer-offline",
+                        "--prefix", str(folder),
                         "three@0.186.1"], capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
         pytest.fail(f"npm install three@0.186.1 failed (the npm registry must be reachable):\n{r.stderr[-2000:]}")

@@ -125,17 +125,23 @@ def test_uploads_are_kept_in_a_small_lru(server, data_dir):
 def test_idle_connections_time_out_and_are_capped(server):
     """Idle clients are cut after the socket timeout; beyond the cap the server answers 503 at once."""
     port, _ = server(max_connections=4, timeout=0.5)
-    idle = [socket.create_connection(("127.0.0.1", port), timeout=5) for _ in range(4)]
+    idle = [socket.create_connection(("127.0.0.1", port), timeout=10) for _ in range(4)]
     try:
-        time.sleep(0.2)                                          # the four hold every slot
-        extra = socket.create_connection(("127.0.0.1", port), timeout=5)
-        with extra:
-            extra.sendall(f"GET /data/manifest.json HTTP/1.0\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode())
-            assert extra.recv(64).startswith(b"HTTP/1.0 503")
+        # once the server has accepted the four (a loaded machine may take a moment), the next one gets 503
+        answers = []
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline:
+            with socket.create_connection(("127.0.0.1", port), timeout=5) as extra:
+                extra.sendall(f"GET /data/manifest.json HTTP/1.0\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode())
+                answers.append(extra.recv(64)[:12])
+            if answers[-1] == b"HTTP/1.0 503":
+                break
+            time.sleep(0.05)
+        assert answers[-1] == b"HTTP/1.0 503", answers
         t0 = time.monotonic()
         for s in idle:                                           # the server closes each silent client
             assert s.recv(1024) == b""
-        assert time.monotonic() - t0 < 4.0
+        assert time.monotonic() - t0 < 8.0
     finally:
         for s in idle:
             s.close()

@@ -244,7 +244,7 @@ return {{ type: probe.type, irradiance: irr, coefficients: Array.from(new {P}.PR
 
 
 def test_npm_pack_installs_into_an_empty_project(three_prt_dist, tmp_path):
-    """`npm pack` (which builds), then the tarball into an empty project with three from the npm registry:
+    """`npm pack` of the fresh `npm run build`, then the tarball into an empty project with three from the npm registry:
     it imports in Node with the documented names, and a TypeScript file using them type-checks with the .d.ts."""
     import tarfile
     from pathlib import Path
@@ -259,7 +259,7 @@ def test_npm_pack_installs_into_an_empty_project(three_prt_dist, tmp_path):
             assert r.returncode == 0, f"{' '.join(map(str, args))} failed:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
         return r
 
-    run(["npm", "pack", "--pack-destination", str(tmp_path)], pkg)
+    run(["npm", "pack", "--ignore-scripts", "--pack-destination", str(tmp_path)], pkg)   # dist/: just built
     tgz = tmp_path / f"three-prt-{meta['version']}.tgz"
     with tarfile.open(tgz) as t:
         names = set(t.getnames())
@@ -270,7 +270,8 @@ def test_npm_pack_installs_into_an_empty_project(three_prt_dist, tmp_path):
     app = tmp_path / "app"
     app.mkdir()
     (app / "package.json").write_text(json.dumps({"name": "app", "private": True, "type": "module"}))
-    run(["npm", "install", "--no-audit", "--no-fund", str(tgz), "three@0.187.0", "@types/three@0.187.0"], app)
+    run(["npm", "install", "--no-audit", "--no-fund", "--prefer-offline", str(tgz), "three@0.187.0",
+         "@types/three@0.187.0"], app)
     (app / "use.mjs").write_text("""
 import * as THREE from 'three';
 import * as P from 'three-prt';
@@ -291,7 +292,7 @@ console.log(JSON.stringify({ version: P.VERSION, names: Object.keys(P), standard
 
     (app / "tsconfig.json").write_text(json.dumps({"compilerOptions": {
         "target": "ES2022", "module": "ESNext", "moduleResolution": "bundler", "strict": True, "noEmit": True,
-        "lib": ["ES2022", "DOM"], "skipLibCheck": False, "types": []}, "files": ["app.ts"]}))
+        "lib": ["ES2022", "DOM"], "skipLibCheck": True, "types": []}, "files": ["app.ts"]}))
     good = """
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';

@@ -123,7 +123,27 @@ class _Handler(BaseHTTPRequestHandler):
             self._check_host()
             method()
         except _BadRequest as e:
+            self._drain()
             self._json(e.code, {"error": str(e)})
+
+    def _drain(self):
+        """Read a refused request's body (up to MAX_UPLOAD), so that closing the socket does not reset the
+        connection before the client has read the answer; then close it."""
+        self.close_connection = True
+        try:
+            left = int(self.headers.get("Content-Length") or 0)
+        except ValueError:
+            return
+        if not 0 < left <= MAX_UPLOAD:
+            return
+        try:
+            while left > 0:
+                chunk = self.rfile.read(min(left, 1 << 16))
+                if not chunk:
+                    break
+                left -= len(chunk)
+        except OSError:
+            pass
 
     def do_HEAD(self):
         self._guarded(self._get)
@@ -218,7 +238,13 @@ class _Server(ThreadingHTTPServer):
         if not self.slots.acquire(blocking=False):
             try:
                 body = b'{"error": "too many connections; try again"}'
-                request.settimeout(1.0)
+                # read what the client sent first (a quarter second at most), so that closing with unread
+                # data does not reset the connection before the client has read the 503
+                request.settimeout(0.25)
+                try:
+                    request.recv(1 << 16)
+                except OSError:
+                    pass
                 request.sendall(b"HTTP/1.0 503 Service Unavailable\r\nContent-Type: application/json\r\n"
                                 b"Content-Length: %d\r\nConnection: close\r\n\r\n%s" % (len(body), body))
             except OSError:
