@@ -329,7 +329,8 @@ def serve_three_prt(three_prt_dist):
 
 @pytest.fixture(scope="session")
 def previous_three(tmp_path_factory, three_prt_dist):
-    """three.js 0.186.1 (the release before the viewer's pinned 0.187.0) from the npm registry, in a temporary folder."""
+    """three.js 0.186.1 (the release before the viewer's pinned 0.187.0), from the npm registry into a
+    temporary folder."""
     folder = tmp_path_factory.mktemp("three-0.186.1")
     r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--no-package-lock", "--prefer-offline",
                         "--prefix", str(folder),

@@ -31,11 +31,12 @@ def _edit_glb(data: bytes, edit) -> bytes:
     js = json.dumps(doc).encode()
     js += b" " * (-len(js) % 4)
     rest = data[20 + jlen:]
-    return struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + len(rest)) + struct.pack("<I4s", len(js), b"JSON") + js + rest
+    head = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(js) + len(rest))
+    return head + struct.pack("<I4s", len(js), b"JSON") + js + rest
 
 
 @pytest.fixture(scope="session")
-def glbs(bunny, probes, tmp_path_factory):
+def glbs(bunny, probes, data_dir, tmp_path_factory):
     """(folder, L): bunny.glb as `prtkit export --gltf` writes it (lighting in asset.extras), plain.glb without
     the prtkit extension, newer.glb claiming format version 2; L the recorded lighting (9, 3)."""
     from prtkit.export import EXTENSION, glb_bytes
@@ -55,6 +56,7 @@ def glbs(bunny, probes, tmp_path_factory):
 
     (folder / "plain.glb").write_bytes(_edit_glb(data, strip))
     (folder / "newer.glb").write_bytes(_edit_glb(data, newer))
+    shutil.copyfile(data_dir / "probes" / "uffizi_latlong_256x128.hdr", folder / "uffizi.hdr")
     return folder, L
 
 
@@ -218,10 +220,16 @@ def test_sh_code_matches_prtkit(drive, serve_three_prt, glbs, data_dir, page_err
 const THREE = window.harness.THREE;
 const probe = new THREE.ObjectLoader().parse({json.dumps(threejs_document(light))});
 const irr = {json.dumps(normals.tolist())}.map((n) => probe.sh.getIrradianceAt(new THREE.Vector3(...n), new THREE.Vector3()).toArray());
-return {{ type: probe.type, irradiance: irr, coefficients: Array.from(new {P}.PRTLighting(probe).coefficients) }};"""}]
+return {{ type: probe.type, irradiance: irr, coefficients: Array.from(new {P}.PRTLighting(probe).coefficients) }};"""},
+             {"eval": f"""
+const lighting = new {P}.PRTLighting();
+const img = await lighting.loadHDR('/data/uffizi.hdr', 3);
+let bad = null;
+try {{ {P}.projectHDR(new TextEncoder().encode('not an image').buffer, 3, 'notes.txt'); }} catch (e) {{ bad = e.message; }}
+return {{ coefficients: Array.from(lighting.coefficients), width: img.width, height: img.height, bad }};"""}]
     out = drive({"url": serve_three_prt(folder) + "harness/index.html", "ready": "window.harness", "steps": steps})
     assert page_errors(out) == []
-    ys, rotated, mats, proj, lp = out["results"]
+    ys, rotated, mats, proj, lp, hdr = out["results"]
     np.testing.assert_allclose(np.array(ys), eval_sh(dirs, 9), atol=1e-10)
     d = rng.normal(size=(50, 3))
     d /= np.linalg.norm(d, axis=1, keepdims=True)
@@ -241,11 +249,17 @@ return {{ type: probe.type, irradiance: irr, coefficients: Array.from(new {P}.PR
     E = eval_sh(normals, 3) @ (A[:, None] * light)
     np.testing.assert_allclose(np.array(lp["irradiance"]), E, rtol=1e-4, atol=1e-4 * np.abs(E).max())
     np.testing.assert_allclose(np.array(lp["coefficients"]).reshape(9, 3), light, rtol=1e-6, atol=1e-7)
+    # PRTLighting.loadHDR: three.js's HDRLoader + the in-page projection (midpoint solid angles) vs prtkit's
+    # exact pixel solid angles; a file that is not an .hdr gets an error naming it
+    assert (hdr["width"], hdr["height"]) == (256, 128)
+    assert np.abs(np.array(hdr["coefficients"]).reshape(9, 3) - light).max() < 2e-3 * np.abs(light[0]).max()
+    assert hdr["bad"].startswith("notes.txt: not a Radiance .hdr image")
 
 
 def test_npm_pack_installs_into_an_empty_project(three_prt_dist, tmp_path):
-    """`npm pack` of the fresh `npm run build`, then the tarball into an empty project with three from the npm registry:
-    it imports in Node with the documented names, and a TypeScript file using them type-checks with the .d.ts."""
+    """`npm pack` of the fresh `npm run build`, then the tarball into an empty project with three from the npm
+    registry: it imports in Node with the documented names, and a TypeScript file using them type-checks with
+    the .d.ts."""
     import tarfile
     from pathlib import Path
 
