@@ -9,8 +9,8 @@ Routes (all on 127.0.0.1 unless told otherwise):
 A bad request gets a one-line error answer and the server keeps running. The server only talks to pages of
 its own origin on the loopback interface:
 
-- DNS rebinding: a request whose Host is not 127.0.0.1, localhost or [::1] with the server's port gets 421,
-  so a foreign name that resolves to 127.0.0.1 cannot read the data.
+- DNS rebinding: a request whose Host is not 127.0.0.1, localhost or [::1] (or the explicit address it was
+  bound to) with the server's port gets 421, so a foreign name that resolves to 127.0.0.1 cannot read the data.
 - Cross-site writes: POST needs the same Origin and the per-server token that index.html carries in
   ``<meta name="prtkit-token">`` (the page sends it as the ``X-Prtkit-Token`` header); a foreign page can
   neither read the token nor send the header without a CORS preflight, which this server never grants.
@@ -103,7 +103,11 @@ class _Handler(BaseHTTPRequestHandler):
         """The request's Host if it names this server on the loopback interface; 421 otherwise."""
         host = self.headers.get("Host", "")
         port = self.server.server_address[1]
-        if host not in {f"{h}:{port}" for h in _LOOPBACK}:
+        names = set(_LOOPBACK)
+        bound = self.server.server_address[0]
+        if bound not in ("", "0.0.0.0", "::"):          # an explicit other address (make_server(host=...))
+            names.add(f"[{bound}]" if ":" in bound else bound)
+        if host not in {f"{h}:{port}" for h in names}:
             raise _BadRequest(421, f"Host {host!r}: this server answers only to 127.0.0.1:{port}, "
                                    f"localhost:{port} or [::1]:{port}")
         return host
