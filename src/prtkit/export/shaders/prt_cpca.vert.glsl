@@ -1,6 +1,7 @@
 #version 300 es
 // prtkit: CPCA-compressed PRT, per-vertex exit radiance (docs/shaders.md). GLSL ES 3.00 (WebGL2).
-// This is the prtkit viewer's shader (viewer/src/prtMaterials.ts) with the attribute names of the .glb export.
+// This is three-prt's compressed PRT shader (js/three-prt/src/PRTMaterial.ts, compressedShading; the prtkit viewer
+// uses the same) with the attribute names of the .glb export.
 //
 //   L_o = (M_k . L) + sum_j w_j (B_kj . L)          (Sloan, Hall, Hart, Snyder 2003; the talk's PRT shader)
 //
