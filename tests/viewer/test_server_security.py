@@ -27,7 +27,9 @@ def server(payload):
     started = []
 
     def _make(**kw):
-        own = Payload(manifest=dict(payload.manifest), blobs=dict(payload.blobs))
+        # the shared fixture payload may hold the uploads of other tests' servers: leave those out
+        own = Payload(manifest=dict(payload.manifest),
+                      blobs={k: v for k, v in payload.blobs.items() if not k.startswith("probes/user")})
         srv = make_server(own, **kw)
         t = threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
         t.start()

@@ -295,11 +295,14 @@ const m = new P.PRTMaterial(P.compressedShading({ order: 2, channels: 1, cluster
 lighting.materials.add(m);
 lighting.setRotation(new THREE.Quaternion());
 const c = m.prt.uniforms.uPrtConst.value.image.data;
+const clone = m.clone();
 console.log(JSON.stringify({ version: P.VERSION, names: Object.keys(P), standard: m.isMeshStandardMaterial,
+                             clone: clone.isPRTMaterial && clone.prt === m.prt && clone.albedoApplied,
                              constant: Array.from(c.slice(0, 3)), updates: lighting.updates }));
 """)
     got = json.loads(run(["node", "use.mjs"], app).stdout)
     assert got["version"] == meta["version"] == "0.1.0" and got["standard"] and got["updates"] == 1
+    assert got["clone"]                                                  # clone() keeps the PRT shading
     assert {"PRTExtension", "PRTLighting", "PRTMaterial", "projectHDR", "rotateSH"} <= set(got["names"])
     # M . L for mean (1, 0, 0.5, 0) and L = rows above: 1 * L0 + 0.5 * L2 per channel
     np.testing.assert_allclose(got["constant"], [1.25, 2.25, 3.25], rtol=1e-6)

@@ -40,7 +40,8 @@ export interface PRTShading {
  */
 export class PRTMaterial extends THREE.MeshStandardMaterial {
   readonly isPRTMaterial = true;
-  readonly prt: PRTShading;
+  /** The shading variant (shared by clones: they are lit together). */
+  prt: PRTShading;
   private readonly albedoMul: THREE.IUniform<number>;
 
   constructor(shading: PRTShading, albedoApplied: boolean, parameters: THREE.MeshStandardMaterialParameters = {}) {
@@ -48,6 +49,7 @@ export class PRTMaterial extends THREE.MeshStandardMaterial {
     this.prt = shading;
     this.albedoMul = { value: albedoApplied ? 0 : 1 };
     this.onBeforeCompile = (shader) => {
+      const shading = this.prt;
       Object.assign(shader.uniforms, shading.uniforms, { uPrtAlbedoMul: this.albedoMul });
       shader.vertexShader = shader.vertexShader
         .replace('#include <common>', `#include <common>\n${shading.vertexHead}`)
@@ -66,6 +68,16 @@ export class PRTMaterial extends THREE.MeshStandardMaterial {
   set albedoApplied(v: boolean) { this.albedoMul.value = v ? 0 : 1; }
 
   override customProgramCacheKey(): string { return `prt:${this.prt.key}`; }
+
+  /** `material.clone()` (three.js calls `new this.constructor().copy(this)`): the clone shares the shading. */
+  override copy(source: PRTMaterial): this {
+    super.copy(source);
+    if (source.isPRTMaterial) {
+      this.prt = source.prt;
+      this.albedoMul.value = source.albedoMul.value;
+    }
+    return this;
+  }
 
   override dispose(): void {
     this.prt.dispose();
