@@ -42,9 +42,10 @@ def server(payload):
         srv.server_close()
 
 
-def _request(port, method, path, headers=None, body=None, host=None):
-    """(status, body bytes) of one request with exactly these headers (Host defaults to 127.0.0.1:port)."""
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+def _request(port, method, path, headers=None, body=None, host=None, address="127.0.0.1"):
+    """(status, body bytes) of one request to `address` with exactly these headers (Host defaults to
+    127.0.0.1:port)."""
+    c = http.client.HTTPConnection(address, port, timeout=10)
     try:
         c.putrequest(method, path, skip_host=True, skip_accept_encoding=True)
         c.putheader("Host", host if host is not None else f"127.0.0.1:{port}")
@@ -77,6 +78,13 @@ def test_only_loopback_host_names_are_answered(server):
         status, body = _request(port, "GET", "/data/manifest.json", host=host)
         assert status == 421 and b'"format"' not in body, (host, status)
     assert _request(port, "GET", "/", host="evil.example.com")[0] == 421
+
+
+def test_an_explicit_bind_address_is_a_valid_host(server):
+    """make_server(host=...) on another loopback address answers to that address too (and still not to others)."""
+    port, _ = server(host="127.0.0.2")
+    assert _request(port, "GET", "/data/manifest.json", host=f"127.0.0.2:{port}", address="127.0.0.2")[0] == 200
+    assert _request(port, "GET", "/data/manifest.json", host=f"evil.example.com:{port}", address="127.0.0.2")[0] == 421
 
 
 def test_uploads_need_same_origin_and_the_page_token(server, data_dir):
