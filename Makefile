@@ -37,7 +37,6 @@ js/three-prt/node_modules/.package-lock.json: js/three-prt/package-lock.json
 	@if command -v npm >/dev/null 2>&1; then cd js/three-prt && npm ci --no-audit --no-fund; \
 	else echo "note: npm is not installed; the three-prt tests will be skipped (in CI they fail)"; fi
 
-
 # glslangValidator (Debian's glslang-tools) compiles the exported GLSL and HLSL shaders in tests/export.
 # Without root and without it those tests are skipped with that reason (in CI, CI=true, they fail instead).
 shader-deps:
