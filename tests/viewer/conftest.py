@@ -8,6 +8,8 @@ piece fails instead, so CI cannot pass by skipping.
 from __future__ import annotations
 
 import json
+import os
+import subprocess
 import threading
 from functools import partial
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -17,6 +19,7 @@ import numpy as np
 import pytest
 
 HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
 
 # The browser_tools and run_node fixtures live in tests/conftest.py (shared with tests/export), as does the
 # CI=true rule: without the tools these tests skip locally and fail in CI.
