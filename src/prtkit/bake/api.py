@@ -22,6 +22,7 @@ from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
 from ..sh import eval_sh
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern
+from .subsurface import SubsurfaceSettings, subsurface_for
 from .texels import rasterize_uv
 from .transport import HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
@@ -186,7 +187,8 @@ def _is_grey(albedo: np.ndarray, active: np.ndarray) -> bool:
 
 
 def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, bounces, tolerance, seed,
-         albedo_apart, bounce_rays, bounce_order, tmin, tmax, direct, progress, threads, hit_budget, extra_notes):
+         albedo_apart, bounce_rays, bounce_order, tmin, tmax, direct, progress, threads, hit_budget, extra_notes,
+         subsurface=None):
     t_start = time.perf_counter()
     world = _World(scene)
     diag = scene.diagonal() or 1.0
@@ -200,6 +202,8 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
     samples_are_sources = samples is None
     if samples is None:
         samples = world.receiver_vertices()
+    sss = subsurface_for(subsurface, world.receivers, world.vertex_offsets, samples, samples_are_sources,
+                         world.albedo)  # translucent receivers: after the direct pass and each bounce
     n2, nb2 = order * order, bounce_order * bounce_order
     pattern = cosine_pattern(rays, seed)
     y_pattern = eval_sh(pattern, order).astype(np.float32)
@@ -248,18 +252,22 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
     # --- channels: RGB only where colour can appear ---------------------------------------------------------
     src_rgb = need_bounces and not _is_grey(world.albedo, world.active)
     smp_rgb = not albedo_apart and not _is_grey(samples.albedo, samples.active)
-    c = 3 if (src_rgb or smp_rgb) else 1
-    c_src = 3 if src_rgb else 1
+    c = 3 if (src_rgb or smp_rgb or sss) else 1
+    c_src = 3 if (src_rgb or sss) else 1
     rho = samples.albedo[:, :c].astype(np.float32)[:, :, None]  # (n, c, 1)
     own = np.ones_like(rho) if albedo_apart else rho
 
     parts = [np.broadcast_to(own * d.astype(np.float32)[:, None, :], (samples.n, c, n2)).copy()]
+    if sss:
+        sss.samples(d, parts[0], own, samples.positions, samples_are_sources)
     energy = [float(np.abs(parts[0][:, :, 0]).mean())]
     notes = list(extra_notes)
     # --- bounces ------------------------------------------------------------------------------------------
     if need_bounces:
         rho_src = world.albedo[:, :c_src].astype(np.float32)[:, :, None]
         prev = rho_src * d_src[:, None, :nb2].astype(np.float32)  # (V, c_src, nb2), exit radiance at sources
+        if sss:
+            sss.sources(d_src[:, :nb2], prev, rho_src, world.positions)
         k = 0
         while k < max_bounces:
             k += 1
@@ -275,6 +283,8 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
             lap("bounces")
             part = np.zeros((samples.n, c, n2), np.float32)
             part[:, :, :nb2] = own * g  # g has c_src channels, broadcast to c
+            if sss:
+                sss.samples(g, part[:, :, :nb2], own, samples.positions, samples_are_sources)
             parts.append(part)
             energy.append(float(np.abs(part[:, :, 0]).mean()))
             if tolerance is not None and energy[-1] <= tolerance * max(energy[0], 1e-30):
@@ -287,6 +297,8 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
                     g_src, cast = bounce_pass(tracer, sources, prev, pattern_hits, src_store, bar)
                 rays_cast += cast
             prev = rho_src * g_src
+            if sss:
+                sss.sources(g_src, prev, rho_src, world.positions)
             lap("bounces")
         if tolerance is not None and k == MAX_BOUNCES and energy[-1] > tolerance * energy[0]:
             notes.append(f"tolerance {tolerance} not reached after {MAX_BOUNCES} bounces")
@@ -311,6 +323,7 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
         "repairs": {o.name: list(o.repairs) for o in scene.objects},
         "notes": notes,
         "objects": [o.name for o in world.receivers],
+        "subsurface": sss.metadata() if sss else None,
     }
     return samples, transfer, bounce_parts, metadata, world
 
@@ -331,7 +344,7 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
          tolerance: float | None = None, texels=None, seed: int = 0, albedo_apart: bool = False,
          bounce_rays: int | None = None, bounce_order: int | None = None, tmin: float | None = None,
          tmax: float | None = None, direct: str = "shadowed", progress: bool = True, threads: int | None = None,
-         hit_budget: float | None = None) -> PRTData:
+         hit_budget: float | None = None, subsurface: SubsurfaceSettings | None = None) -> PRTData:
     """Bake diffuse transfer for every receiver vertex, or every texel of the receivers' UV layout.
 
     Parameters
@@ -370,6 +383,8 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
         Worker threads (default: every core).
     hit_budget : float, optional
         Bytes of ray hits kept for the bounces (default: a quarter of the RAM); beyond it rays are cast again.
+    subsurface : SubsurfaceSettings, optional
+        Translucent receivers (docs/subsurface.md); objects with a scene-file `subsurface` key are translucent anyway.
 
     Returns
     -------
@@ -402,14 +417,14 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
             samples, coords, n_inner, tnotes = _texel_samples(world, (w, h))
             samples, transfer, parts, meta, world = _run(
                 scene, samples, "texels", order, rays, mode, bounces, tolerance, seed, albedo_apart, bounce_rays,
-                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, tnotes)
+                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, tnotes, subsurface)
             meta["n_inner_texels"] = n_inner
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
             kind = "texels"
         else:
             samples, transfer, parts, meta, world = _run(
                 scene, None, "vertices", order, rays, mode, bounces, tolerance, seed, albedo_apart, bounce_rays,
-                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, [])
+                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, [], subsurface)
             kind = "vertices"
             coords, w, h = None, None, None
     verts, faces, uvs, ids = _receiver_geometry(world)

@@ -42,26 +42,34 @@ def _texels(value: str | None):
               help="Direct light that the bounces start from (interreflected mode).")
 @click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
 @click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--subsurface", default=None, metavar="MATERIAL|file.toml",
+              help="Make every receiver translucent: a measured material (marble, skin1, ...) or a TOML table.")
+@click.option("--scale", type=float, default=1000.0, show_default=True, metavar="MM_PER_UNIT",
+              help="Millimetres per scene unit, for the subsurface coefficients (per mm).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, quiet):
+                 albedo_apart, direct, tmin, tmax, subsurface, scale, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import bake
+    from ..bake.subsurface import SubsurfaceSettings, material_from_spec
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
     if output.suffix.lower() != ".prt":
         raise PrtkitError(f"{output}: the output file must end in .prt")
     tex = _texels(texels)
+    sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:
             for note in obj.repairs:
                 click.echo(f"{obj.name}: {note}", err=True)
+    for w in _subsurface_warnings(sc, sss):
+        click.echo(f"warning: {w}", err=True)
     data = bake(sc, order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
                 seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
-                tmin=tmin, tmax=tmax, direct=direct, progress=not quiet)
+                tmin=tmin, tmax=tmax, direct=direct, progress=not quiet, subsurface=sss)
     path = save_prt(output, data)
     if not quiet:
         m = data.metadata
@@ -74,7 +82,17 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
                    f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
+        if m.get("subsurface"):
+            click.echo(f"subsurface diffusion {m['subsurface']['diffusion_s']:.2f} s "
+                       f"({sum(m['subsurface']['irradiance_samples']):,} irradiance samples)")
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+def _subsurface_warnings(scene, sss) -> list[str]:
+    from ..scene.repair import boundary_edge_fraction
+
+    return [f"object {o.name!r} is an open mesh: subsurface light leaks out of its holes (baked anyway)"
+            for o in scene.receivers if (o.subsurface or sss.material) and boundary_edge_fraction(o.faces) > 0]
 
 
 COMMANDS = [bake_command]

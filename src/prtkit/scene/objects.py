@@ -41,6 +41,8 @@ class SceneObject:
         Where the object came from (file path or built-in shape).
     repairs : list of str
         What `repair_mesh` changed, in words.
+    subsurface : str, dict or None
+        The scene file's translucent material (a name or a table; prtkit.bake.subsurface reads it).
     """
 
     name: str
@@ -54,6 +56,7 @@ class SceneObject:
     active: np.ndarray | None = None
     source: str = ""
     repairs: list = field(default_factory=list)
+    subsurface: object = None
 
     def __post_init__(self):
         v = self.vertices

@@ -14,6 +14,7 @@ optional albedo overriding the mesh's material, an orientation policy and a tran
     scale = 1.0                  # number or [sx, sy, sz]
     rotate = [0, 0, 0]           # degrees about x, then y, then z
     translate = [0, 0, 0]
+    subsurface = "marble"        # translucent (docs/subsurface.md): a material name or a table
 
     [[objects]]
     name = "ground"
@@ -46,7 +47,7 @@ __all__ = ["load_scene", "object_from_arrays", "DEFAULT_ALBEDO", "SCENE_SUFFIXES
 DEFAULT_ALBEDO = 0.8
 SCENE_SUFFIXES = (".toml", ".json")
 _OBJECT_KEYS = {"name", "mesh", "shape", "role", "albedo", "orient", "scale", "rotate", "translate", "matrix",
-                "size", "divisions", "inward", "radius", "subdivisions", "segments"}
+                "size", "divisions", "inward", "radius", "subdivisions", "segments", "subsurface"}
 
 
 def _albedo_value(value, where: str) -> np.ndarray:
@@ -231,7 +232,10 @@ def load_scene(path) -> Scene:
     for i, entry in enumerate(spec["objects"]):
         if not isinstance(entry, dict):
             raise PrtkitError(f"{path}: objects[{i}] must be a table")
-        objs.extend(_objects_from_entry(entry, path.parent, f"{path}: objects[{i}]"))
+        new = _objects_from_entry(entry, path.parent, f"{path}: objects[{i}]")
+        for o in new:  # a translucent material, read by the baker (prtkit.bake.subsurface.materials)
+            o.subsurface = entry.get("subsurface")
+        objs.extend(new)
     try:
         return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
     except PrtkitError as e:
