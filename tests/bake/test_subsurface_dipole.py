@@ -81,3 +81,28 @@ def test_material_names_and_tables(tmp_path):
     f.write_text('name = "wax"\nsigma_a = [0.01, 0.02, 0.05]\nsigma_s_prime = 1.5\neta = 1.4\n')
     m = material_from_spec(str(f))
     assert m.name == "wax" and m.sigma_s_prime.tolist() == [1.5] * 3 and m.eta[0] == 1.4
+
+
+@pytest.mark.parametrize("alpha, eta", [(0.999, 1.5), (0.9, 1.3), (0.6, 1.0)])
+def test_single_scattering_matches_monte_carlo(alpha, eta):
+    """R_1 (quadrature) against photons that leave a half-space after exactly one isotropic scattering event:
+    cosine-distributed incidence, Fresnel entry, exponential depth, isotropic turn, attenuation to the surface,
+    Fresnel exit with total internal reflection (2e6 photons: ~0.5% standard error)."""
+    from prtkit.bake.subsurface.dipole import fresnel_dielectric, single_scattering_albedo
+
+    rng = np.random.default_rng(1)
+    n = 2_000_000
+    mu = np.sqrt(rng.random(n))                                   # cosine-weighted outside cosine
+    enters = rng.random(n) >= fresnel_dielectric(mu, eta)
+    m_i = np.sqrt(1 - (1 - mu ** 2) / eta ** 2)
+    z = -np.log(rng.random(n)) * m_i                             # depth of the first event
+    scatters = rng.random(n) < alpha
+    m_o = rng.uniform(-1, 1, n)                                   # isotropic: upward when negative
+    up = m_o < 0
+    reaches = rng.random(n) < np.exp(-z / np.maximum(-m_o, 1e-12))
+    sin_out2 = eta ** 2 * (1 - m_o ** 2)
+    out_cos = np.sqrt(np.clip(1 - sin_out2, 0, 1))
+    leaves = (sin_out2 < 1) & (rng.random(n) >= fresnel_dielectric(out_cos, eta))
+    mc = np.mean(enters & scatters & up & reaches & leaves)
+    r1 = float(single_scattering_albedo(alpha, eta))
+    assert abs(mc - r1) < 4 * np.sqrt(r1 * (1 - r1) / n) + 1e-4, (mc, r1)

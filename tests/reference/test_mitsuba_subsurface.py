@@ -21,6 +21,9 @@ from prtkit.scene import Scene, object_from_arrays
 from prtkit.scene.shapes import box_mesh
 
 Y00 = 0.5 / np.sqrt(np.pi)
+#: Russian roulette off: with the default rr_depth (5) volpath returns 0.70 instead of 1 in a white furnace
+#: (albedo-1 marble slab under a constant sky, measured); without it, 1.02 +- 0.02.
+VOLPATH = {"type": "volpath", "max_depth": -1, "rr_depth": 100000}
 
 
 def _medium(mi, material, ch, black=False):
@@ -52,22 +55,22 @@ def _cosine_exit(mi, scene, point, normal, n, seed, frame, rng):
     return acc / n
 
 
-@pytest.mark.parametrize("name", ["marble", "wholemilk"])
-def test_thick_slab(mitsuba_ref, name):
+@pytest.mark.parametrize("name", ["marble", "skin2"])
+def test_thick_slab_within_10_percent(mitsuba_ref, name):
     """A slab 200 x 60 x 200 mm (7 diffusion lengths of marble's red thick) under a constant sky, at the top
-    face's centre. The goal was 10%; the classical dipole overestimates (see docs/subsurface.md)."""
+    face's centre."""
     mi = mitsuba_ref.mi
     m = MEASURED[name]
     half = np.array([100.0, 30.0, 100.0])
     ref = np.zeros(3)
     for ch in range(3):
-        scene = mi.load_dict({"type": "scene", "integrator": {"type": "volpath", "max_depth": -1},
+        scene = mi.load_dict({"type": "scene", "integrator": VOLPATH,
                               "env": {"type": "constant", "radiance": {"type": "rgb", "value": 1.0}},
                               "slab": {"type": "cube", "to_world": mi.ScalarTransform4f().scale(half.tolist()),
                                        "bsdf": {"type": "dielectric", "int_ior": float(m.eta[ch]),
                                                 "ext_ior": 1.0},
                                        "interior": _medium(mi, m, ch)}})
-        ref[ch] = _cosine_exit(mi, scene, np.array([0.0, 30.0, 0.0]), np.array([0.0, 1.0, 0.0]), 8000, 1 + ch,
+        ref[ch] = _cosine_exit(mi, scene, np.array([0.0, 30.0, 0.0]), np.array([0.0, 1.0, 0.0]), 2000, 1 + ch,
                                mitsuba_ref.frame, np.random.default_rng(3 + ch))[0]
     ref -= diffuse_fresnel_external(m.eta)
     v, f, _ = box_mesh(tuple(2 * half), 24)
@@ -77,8 +80,12 @@ def test_thick_slab(mitsuba_ref, name):
     top = (prt.positions[:, 1] > 29.9) & (np.abs(prt.positions[:, 0]) < 25) & (np.abs(prt.positions[:, 2]) < 25)
     ours = exit_radiance(prt, np.full((1, 3), 1 / Y00))[top].mean(axis=0)  # constant sky of radiance 1
     err = ours / ref - 1
-    print(f"slab {name}: prtkit", ours, "mitsuba", ref, "relative error", err)
-    assert np.all(np.abs(err) < 0.25), err
+    ss = bake(Scene([slab]), order=1, rays=16, mode="unshadowed", progress=False,
+              subsurface=SubsurfaceSettings(material=m, scale=1.0, single_scattering=True))
+    err_ss = exit_radiance(ss, np.full((1, 3), 1 / Y00))[top].mean(axis=0) / ref - 1
+    print(f"slab {name}: prtkit", ours, "mitsuba", ref, "relative error", err, "with single scattering", err_ss)
+    assert np.all(np.abs(err) < 0.10), err
+    assert np.all(err_ss > err)  # the single-scattering term only adds light
 
 
 def test_bunny_error_reported(mitsuba_ref, data_dir, tmp_path):
@@ -108,7 +115,7 @@ def test_bunny_error_reported(mitsuba_ref, data_dir, tmp_path):
     ref = np.zeros_like(ours)
     for ch in range(3):
         for black in (False, True):
-            scene = mi.load_dict({"type": "scene", "integrator": {"type": "volpath", "max_depth": -1},
+            scene = mi.load_dict({"type": "scene", "integrator": VOLPATH,
                                   "env": {"type": "envmap", "bitmap": mi.Bitmap(bitmap)},
                                   "bunny": {"type": "ply", "filename": str(path), "face_normals": True,
                                             "bsdf": {"type": "dielectric", "int_ior": float(m.eta[ch]),

@@ -202,13 +202,13 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
     samples_are_sources = samples is None
     if samples is None:
         samples = world.receiver_vertices()
-    sss = subsurface_for(subsurface, world.receivers, world.vertex_offsets, samples, samples_are_sources,
-                         world.albedo)  # translucent receivers: after the direct pass and each bounce
     n2, nb2 = order * order, bounce_order * bounce_order
     pattern = cosine_pattern(rays, seed)
     y_pattern = eval_sh(pattern, order).astype(np.float32)
     pattern_hits = pattern[:bounce_rays]
     disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
+    sss = subsurface_for(subsurface, world.receivers, world.vertex_offsets, samples, samples_are_sources,
+                         world.albedo, disable)  # translucent receivers: after the direct pass and each bounce
     if hit_budget is None:
         hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     rays_cast = 0

@@ -46,9 +46,11 @@ def _texels(value: str | None):
               help="Make every receiver translucent: a measured material (marble, skin1, ...) or a TOML table.")
 @click.option("--scale", type=float, default=1000.0, show_default=True, metavar="MM_PER_UNIT",
               help="Millimetres per scene unit, for the subsurface coefficients (per mm).")
+@click.option("--single-scattering", is_flag=True,
+              help="Add the subsurface single-scattering term (diffusely averaged; docs/subsurface.md).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, subsurface, scale, quiet):
+                 albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import bake
@@ -59,7 +61,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
     if output.suffix.lower() != ".prt":
         raise PrtkitError(f"{output}: the output file must end in .prt")
     tex = _texels(texels)
-    sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale)
+    sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale,
+                             single_scattering=single_scattering)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:

@@ -164,8 +164,8 @@ def diffuse_exit(query_positions, query_transfer, positions, areas, point_transf
     >>> from prtkit.bake.subsurface.dipole import DipoleProfile
     >>> p = DipoleProfile.from_coefficients([0.1] * 3, [1.0] * 3, [1.3] * 3)
     >>> s, _ = diffuse_exit(np.zeros((1, 3)), np.ones((1, 1, 1)), np.zeros((0, 3)), np.zeros(0),
-    ...                     np.zeros((0, 1, 1)), p, 1e-3, method="brute")
-    >>> bool(np.allclose(s[0, :, 0], p.total() * p.entry_transmission(), rtol=1e-3))  # a lone point: all local
+    ...                     np.zeros((0, 1, 1)), p, 1e3, method="brute")   # near field wider than the profile
+    >>> bool(np.allclose(s[0, :, 0], p.total() * p.entry_transmission(), rtol=1e-3))
     True
     """
     q = np.ascontiguousarray(query_positions, np.float64)

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["fresnel_diffuse_reflectance", "fresnel_dielectric", "diffuse_fresnel_external", "DipoleProfile",
-           "total_diffuse_reflectance"]
+           "total_diffuse_reflectance", "single_scattering_albedo"]
 
 
 def fresnel_diffuse_reflectance(eta):
@@ -87,6 +87,40 @@ def total_diffuse_reflectance(reduced_albedo, eta):
     big_a = (1.0 + f) / (1.0 - f)
     s = np.sqrt(3.0 * (1.0 - a))
     return 0.5 * a * (1.0 + np.exp(-4.0 / 3.0 * big_a * s)) * np.exp(-s)
+
+
+def single_scattering_albedo(reduced_albedo, eta, n: int = 128):
+    """R_1(alpha', eta): the share of diffuse (cosine-weighted) incident light that leaves a semi-infinite medium
+    after exactly one scattering event, isotropic phase (the reduced medium), smooth Fresnel boundary.
+
+    Light refracted to internal cosine m_i scatters first at depth z (pdf e^(-z/m_i) / m_i, unit sigma_t'); a
+    fraction alpha' scatters, isotropically, and leaves towards internal cosine m_o with probability
+    e^(-z/m_o) dm_o / 2. Integrating z (Hanrahan and Krueger 1993, single scattering of a half-space):
+
+        R_1 = int_0^1 2 mu T(mu) [ alpha'/2 int_0^1 m_o / (m_i + m_o) T_in(m_o) dm_o ] dmu
+
+    with T = 1 - F_r the transmission from outside at cosine mu, m_i its refracted cosine, T_in the transmission
+    from inside at m_o (0 beyond the critical angle: total internal reflection). Gauss-Legendre in both.
+
+    Examples
+    --------
+    >>> round(float(single_scattering_albedo(1.0, 1.0)), 4)     # index matched: (2/3)(1 - ln 2)
+    0.2046
+    """
+    a = np.asarray(reduced_albedo, dtype=np.float64)
+    eta = np.asarray(eta, dtype=np.float64)
+    x, w = np.polynomial.legendre.leggauss(n)
+    mu, wq = 0.5 * (x + 1.0), 0.5 * w
+    e = eta[..., None, None]
+    # exit: internal cosine m_o refracts out with outside cosine sqrt(1 - eta^2 (1 - m_o^2)); Stokes: the
+    # transmission inside at m_o equals the transmission outside at that outside cosine
+    sin_out2 = e ** 2 * (1.0 - mu[None, :] ** 2)
+    cos_out = np.sqrt(np.maximum(0.0, 1.0 - sin_out2))
+    t_in = np.where(sin_out2 < 1.0, 1.0 - fresnel_dielectric(cos_out, e), 0.0)  # (..., 1, n) over m_o
+    m_i = np.sqrt(1.0 - (1.0 - mu[:, None] ** 2) / e ** 2)  # (..., n, 1) over incident mu
+    inner = np.sum(wq * mu[None, :] / (m_i + mu[None, :]) * t_in, axis=-1)  # (..., n)
+    t_out = 1.0 - fresnel_dielectric(mu, eta[..., None])
+    return 0.5 * a * np.sum(wq * 2.0 * mu * t_out * inner, axis=-1)
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ import time
 
 import numpy as np
 
+from ..._util import progress
 from ...errors import PrtkitError
 from ...scene.repair import boundary_edge_fraction
 from .materials import material_from_spec
@@ -40,6 +41,8 @@ class SubsurfaceTransport:
         self.settings = settings
         self.parts = []  # (surface, source rows, sample rows)
         self.time_s = 0.0
+        self.passes = 0
+        self.disable_progress = None
         self.notes = []
         self.warnings = []
         owner = None
@@ -75,13 +78,18 @@ class SubsurfaceTransport:
         t0 = time.perf_counter()
         irr = irr[:, None, :] if irr.ndim == 2 else irr
         k = out.shape[2]
-        for surf, src, smp in self.parts:
-            rows = src if rows_of == "sources" else smp
-            if len(rows) == 0:
-                continue
-            t = np.asarray(irr[:, :, :k], np.float64)
-            point_t = surf.from_vertices(t[src]) if from_vertices else surf.from_samples(positions[rows], t[rows])
-            out[rows] = weight[rows] * surf.exit(positions[rows], t[rows], point_t)
+        self.passes += 1
+        total = sum(len(src if rows_of == "sources" else smp) for _, src, smp in self.parts)
+        with progress(total, f"subsurface {self.passes} ({rows_of})", "sample", disable=self.disable_progress) as bar:
+            for surf, src, smp in self.parts:
+                rows = src if rows_of == "sources" else smp
+                if len(rows) == 0:
+                    continue
+                t = np.asarray(irr[:, :, :k], np.float64)
+                point_t = surf.from_vertices(t[src]) if from_vertices else surf.from_samples(positions[rows],
+                                                                                             t[rows])
+                out[rows] = weight[rows] * surf.exit(positions[rows], t[rows], point_t)
+                bar.update(len(rows))
         self.time_s += time.perf_counter() - t0
         return out
 
@@ -96,11 +104,13 @@ class SubsurfaceTransport:
     def metadata(self) -> dict:
         return {"materials": {s.material.name: s.material.describe() for s, _, _ in self.parts},
                 "scale_mm_per_unit": self.settings.scale, "method": self.settings.method,
-                "quality": self.settings.quality, "irradiance_samples": [s.n_points for s, _, _ in self.parts],
+                "quality": self.settings.quality, "single_scattering": self.settings.single_scattering,
+                "irradiance_samples": [s.n_points for s, _, _ in self.parts],
                 "diffusion_s": round(self.time_s, 3), "notes": self.notes, "warnings": self.warnings}
 
 
-def subsurface_for(settings, receivers, vertex_offsets, samples, samples_are_vertices, source_albedo):
+def subsurface_for(settings, receivers, vertex_offsets, samples, samples_are_vertices, source_albedo,
+                   disable_progress=None):
     """A `SubsurfaceTransport` when some receiver is translucent (settings or its scene-file key), else None."""
     if settings is None and not any(getattr(o, "subsurface", None) for o in receivers):
         return None
@@ -108,4 +118,5 @@ def subsurface_for(settings, receivers, vertex_offsets, samples, samples_are_ver
         raise PrtkitError(f"subsurface must be SubsurfaceSettings, got {type(settings).__name__}")
     sss = SubsurfaceTransport(receivers, vertex_offsets, samples.positions, samples_are_vertices,
                               settings or SubsurfaceSettings(), samples.albedo, source_albedo)
+    sss.disable_progress = disable_progress
     return sss or None

@@ -68,7 +68,7 @@ class Material:
     Examples
     --------
     >>> m = material_from_spec("Skin 1")
-    >>> m.name, m.eta[0]
+    >>> m.name, float(m.eta[0])
     ('skin1', 1.3)
     """
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from ...errors import PrtkitError
 from .diffusion import diffuse_exit
+from .dipole import single_scattering_albedo
 from .materials import Material, material_from_spec
 from .octree import build_octree
 
@@ -42,6 +43,9 @@ class SubsurfaceSettings:
     quality : float
         Solid-angle threshold of the hierarchical evaluation (Jensen and Buhler's epsilon).
     method : {"hierarchical", "brute"}
+    single_scattering : bool
+        Add the single-scattering term, diffusely averaged (`dipole.single_scattering_albedo`) and local: it
+        leaves within about one mean free path of where it entered (docs/subsurface.md).
     """
 
     material: object = None
@@ -50,6 +54,7 @@ class SubsurfaceSettings:
     max_points: int = 1 << 19
     quality: float = 0.05
     method: str = "hierarchical"
+    single_scattering: bool = False
 
     def __post_init__(self):
         if not (isinstance(self.scale, (int, float)) and np.isfinite(self.scale) and self.scale > 0):
@@ -160,6 +165,9 @@ class SubsurfaceSurface:
         out, self.visits = diffuse_exit(query_positions, query_transfer, self.positions, self.areas,
                                         point_transfer, self.profile, self.spacing, self.settings.method,
                                         self.tree, self.settings.quality)
+        if self.settings.single_scattering:
+            r1 = single_scattering_albedo(self.profile.reduced_albedo, self.profile.eta)  # Fresnel included
+            out += (r1[None, :, None] * np.asarray(query_transfer, np.float64)).astype(np.float32)
         return out
 
 
@@ -193,7 +201,7 @@ def subsurface_pass(samples, irradiance_transfer, material, scale, *, vertices, 
     """
     mat = material_from_spec(material)
     st = SubsurfaceSettings() if settings is None else settings
-    st = SubsurfaceSettings(mat, scale, st.spacing, st.max_points, st.quality, st.method)
+    st = SubsurfaceSettings(mat, scale, st.spacing, st.max_points, st.quality, st.method, st.single_scattering)
     t = np.asarray(irradiance_transfer, np.float64)
     if t.ndim == 2:
         t = t[:, None, :]
