@@ -86,8 +86,10 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
                    f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
         if m.get("subsurface"):
-            click.echo(f"subsurface diffusion {m['subsurface']['diffusion_s']:.2f} s "
-                       f"({sum(m['subsurface']['irradiance_samples']):,} irradiance samples)")
+            diff = m["subsurface"]["diffusion_s"]
+            cast = max(m["time_s"] - diff, 1e-9)
+            click.echo(f"subsurface diffusion {diff:.2f} s ({sum(m['subsurface']['irradiance_samples']):,} "
+                       f"irradiance samples); without it {m['rays_cast'] / cast / 1e6:.2f} M rays/s")
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
 
 
