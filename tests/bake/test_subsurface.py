@@ -131,6 +131,10 @@ def test_texels_render_compress_export(tmp_path, data_dir):
                  "1", "-o", str(png)]) == 0
     assert main(["compress", str(vtx_path), "-o", str(prtc), "--clusters", "2", "--vectors", "2"]) == 0
     assert main(["export", str(prtc), "--gltf", str(glb)]) == 0  # the glTF export takes vertex bakes
+    site = tmp_path / "site"
+    assert main(["export", str(prtc), "--web", str(site)]) == 0   # the viewer's static bundle
+    manifest = json.loads((site / "data" / "manifest.json").read_text())
+    assert manifest["nVertices"] == len(vtx.mesh_vertices)
     assert png.stat().st_size > 0 and glb.stat().st_size > 0
 
 
@@ -166,3 +170,41 @@ def test_open_mesh_warns_and_bakes(tmp_path, data_dir, capsys):
     assert "warning: object 'cut' is an open mesh" in err and out.exists()
     meta = json.loads(json.dumps(load_prt(out).metadata))
     assert meta["subsurface"]["warnings"]
+
+
+def test_view_serves_a_subsurface_bake(tmp_path, data_dir):
+    """`prtkit view` on a translucent bake serves the page's data (as for any bake)."""
+    import subprocess
+    import sys
+    import urllib.request
+
+    path = tmp_path / "v.prt"
+    assert main(["bake", str(data_dir / "meshes" / "bunny.ply"), "-o", str(path), "--order", "2", "--rays", "16",
+                 "--mode", "shadowed", "--subsurface", "cream", "--scale", "5", "-q"]) == 0
+    proc = subprocess.Popen([sys.executable, "-m", "prtkit.cli.main", "view", str(path), "--clusters", "4",
+                             "--vectors", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        line = proc.stdout.readline()
+        assert "http://127.0.0.1:" in line, (line, proc.stderr.read() if proc.poll() is not None else "")
+        url = line.split("at ", 1)[1].split()[0]
+        with urllib.request.urlopen(url + "data/manifest.json", timeout=30) as r:
+            manifest = json.loads(r.read())
+        assert manifest["nVertices"] == 1839
+    finally:
+        proc.send_signal(2)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+@pytest.mark.parametrize("sub, message", [
+    ('"marbel"', "object 'bunny': subsurface: unknown material 'marbel'"),
+    ("{ sigma_a = -0.1, sigma_s_prime = 1 }", "object 'bunny': subsurface: sigma_a and sigma_s_prime must not be"),
+])
+def test_scene_file_bad_material(tmp_path, data_dir, capsys, sub, message):
+    out = tmp_path / "out.prt"
+    rc = main(["bake", str(_scene(tmp_path, data_dir, sub)), "-o", str(out), "--order", "2", "--rays", "8", "-q"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and message in err and len(err.splitlines()) == 1, err
+    assert not out.exists()

@@ -207,8 +207,8 @@ def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, 
     y_pattern = eval_sh(pattern, order).astype(np.float32)
     pattern_hits = pattern[:bounce_rays]
     disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
-    sss = subsurface_for(subsurface, world.receivers, world.vertex_offsets, samples, samples_are_sources,
-                         world.albedo, disable)  # translucent receivers: after the direct pass and each bounce
+    sss = None if kind == "points" else subsurface_for(  # translucent receivers: after direct and each bounce
+        subsurface, world.receivers, world.vertex_offsets, samples, samples_are_sources, world.albedo, disable)
     if hit_budget is None:
         hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     rays_cast = 0
