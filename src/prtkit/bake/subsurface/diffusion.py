@@ -172,13 +172,13 @@ def diffuse_exit(query_positions, query_transfer, positions, areas, point_transf
     qt = np.asarray(query_transfer, np.float64)
     pos = np.ascontiguousarray(positions, np.float64)
     area = np.ascontiguousarray(areas, np.float64)
-    pt = np.asarray(point_transfer, np.float64)
+    pt = np.asarray(point_transfer, np.float32)  # float32 per sample and node: the armadillo has 5e5 samples
     m, k = len(q), qt.shape[2]
     rho0, rho1 = RHO0 * spacing, RHO1 * spacing
     args = (rho0, rho1, profile.reduced_albedo, profile.sigma_tr, profile.z_r, profile.z_v)
     local = near_field_integral(profile, rho0, rho1)  # (3,)
     out = np.zeros((m, 3, k))
-    av = np.ascontiguousarray(area[:, None, None] * pt)
+    av = np.ascontiguousarray(area.astype(np.float32)[:, None, None] * pt)
     visits = np.full(m, len(pos), np.int64)
     if method == "brute":
         _brute(q, pos, av, *args, out)

@@ -81,11 +81,11 @@ class SubsurfaceTransport:
         self.passes += 1
         total = sum(len(src if rows_of == "sources" else smp) for _, src, smp in self.parts)
         with progress(total, f"subsurface {self.passes} ({rows_of})", "sample", disable=self.disable_progress) as bar:
+            t = np.asarray(irr[:, :, :k], np.float32)
             for surf, src, smp in self.parts:
                 rows = src if rows_of == "sources" else smp
                 if len(rows) == 0:
                     continue
-                t = np.asarray(irr[:, :, :k], np.float64)
                 point_t = surf.from_vertices(t[src]) if from_vertices else surf.from_samples(positions[rows],
                                                                                              t[rows])
                 out[rows] = weight[rows] * surf.exit(positions[rows], t[rows], point_t)

@@ -167,9 +167,9 @@ def _sums(values, area, perm, start, end, child0, nchild, out):
 
 
 def node_sums(tree: Octree, values: np.ndarray, areas: np.ndarray) -> np.ndarray:
-    """(M, c, k) float64: sum over each node's points of area_i * values_i; values (N, c, k)."""
-    v = np.ascontiguousarray(values, np.float64)
-    out = np.zeros((tree.n_nodes,) + v.shape[1:])
+    """(M, c, k) float32: sum over each node's points of area_i * values_i; values (N, c, k)."""
+    v = np.ascontiguousarray(values, np.float32)
+    out = np.zeros((tree.n_nodes,) + v.shape[1:], np.float32)
     _sums(v, np.ascontiguousarray(areas, np.float64), tree.perm, tree.start, tree.end, tree.child0, tree.nchild,
           out)
     return out

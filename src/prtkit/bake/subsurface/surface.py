@@ -39,7 +39,8 @@ class SubsurfaceSettings:
     spacing : float
         Irradiance-sample spacing in units of the shortest diffusion length 1 / sigma_tr.
     max_points : int
-        Cap on irradiance samples per object (memory and time); past it the spacing grows.
+        Cap on irradiance samples per object (memory and time): past it the spacing grows (a mesh with more
+        triangles than that still gets one point per triangle).
     quality : float
         Solid-angle threshold of the hierarchical evaluation (Jensen and Buhler's epsilon).
     method : {"hierarchical", "brute"}
@@ -133,9 +134,6 @@ class SubsurfaceSurface:
         h = max(h, np.sqrt(total / int(settings.max_points)))
         self.target_spacing = h
         self.positions, self.areas, self.tri, self.bary = sample_surface(v, f, h)
-        if len(self.positions) > 2 * int(settings.max_points):
-            # a mesh with more triangles than the cap: keep one point per triangle, areas stay exact
-            pass
         self.spacing = float(np.sqrt(total / max(len(self.positions), 1)))
         self.tree = build_octree(self.positions, self.areas) if settings.method == "hierarchical" else None
         self.visits = None
@@ -147,7 +145,8 @@ class SubsurfaceSurface:
     def from_vertices(self, vertex_transfer: np.ndarray) -> np.ndarray:
         """(N, c, k) irradiance transfer at the samples, barycentric from (V, c, k) vertex values."""
         corners = self.faces[self.tri]
-        return np.einsum("nj,njck->nck", self.bary, vertex_transfer[corners])
+        vt = np.asarray(vertex_transfer, np.float32)
+        return np.einsum("nj,njck->nck", self.bary.astype(np.float32), vt[corners])
 
     def from_samples(self, positions: np.ndarray, transfer: np.ndarray) -> np.ndarray:
         """(N, c, k) irradiance transfer at the samples, inverse-distance from the 4 nearest given samples."""
@@ -158,7 +157,7 @@ class SubsurfaceSurface:
         d, idx = np.atleast_2d(d.T).T, np.atleast_2d(idx.T).T
         w = 1.0 / np.maximum(d, 1e-12 * (self.spacing + 1e-30))
         w /= w.sum(axis=1, keepdims=True)
-        return np.einsum("nj,njck->nck", w, transfer[idx])
+        return np.einsum("nj,njck->nck", w.astype(np.float32), np.asarray(transfer, np.float32)[idx])
 
     def exit(self, query_positions, query_transfer, point_transfer) -> np.ndarray:
         """(m, 3, k) float32 exit transfer (no albedo) at the query points; see `diffusion.diffuse_exit`."""
