@@ -91,8 +91,8 @@ def _brute(query, pos, av, rho0, rho1, alpha, st, zr, zv, out):
 
 
 @njit(cache=True, parallel=True)
-def _hierarchical(query, pos, av, perm, start, end, child0, nchild, node_area, centre, lo, hi, sums, quality, rho0, rho1,
-                  alpha, st, zr, zv, out, visits):
+def _hierarchical(query, pos, av, perm, start, end, child0, nchild, node_area, centre, lo, hi, sums, quality,
+                  rho0, rho1, alpha, st, zr, zv, out, visits):
     ct = av.shape[1]
     for o in prange(query.shape[0]):
         g = np.empty(3)
@@ -184,8 +184,8 @@ def diffuse_exit(query_positions, query_transfer, positions, areas, point_transf
         _brute(q, pos, av, *args, out)
     elif method == "hierarchical":
         sums = node_sums(tree, pt, area)
-        _hierarchical(q, pos, av, tree.perm, tree.start, tree.end, tree.child0, tree.nchild, tree.area, tree.centre, tree.lo,
-                      tree.hi, sums, float(quality), *args, out, visits)
+        _hierarchical(q, pos, av, tree.perm, tree.start, tree.end, tree.child0, tree.nchild, tree.area,
+                      tree.centre, tree.lo, tree.hi, sums, float(quality), *args, out, visits)
     else:
         raise ValueError(f"method must be hierarchical or brute, got {method!r}")
     out += local[None, :, None] * np.broadcast_to(qt, (m, 3, k)) if qt.shape[1] == 1 else local[None, :, None] * qt

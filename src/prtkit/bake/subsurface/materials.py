@@ -117,10 +117,10 @@ def material_from_spec(spec, where: str = "subsurface") -> Material:
     --------
     >>> material_from_spec({"material": "marble", "eta": 1.3}).eta.tolist()
     [1.3, 1.3, 1.3]
-    >>> material_from_spec("marbel")
+    >>> material_from_spec("marbel")                       # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    prtkit.errors.PrtkitError: subsurface: unknown material 'marbel' (known: apple, chicken1, chicken2, cream, ketchup, marble, potato, skimmilk, skin1, skin2, spectralon, wholemilk; or a table with sigma_a, sigma_s_prime, eta)
+    prtkit.errors.PrtkitError: subsurface: unknown material 'marbel' (known: apple, chicken1, ...)
     """
     if isinstance(spec, Material):
         return spec
