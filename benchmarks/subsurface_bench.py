@@ -20,7 +20,8 @@ from prtkit.scene import load_scene
 
 REPO = Path(__file__).resolve().parents[1]
 MESHES = {"bunny (full)": REPO / "tests/data/meshes/bun_zipper.ply",
-          "armadillo": Path("/work/shared/data/scenes/armadillo_libigl.obj")}
+          # the team's shared data set beside the checkout (not in the repository; PRTKIT_SHARED overrides)
+          "armadillo": Path(os.environ.get("PRTKIT_SHARED", REPO.parent / "shared")) / "data/scenes/armadillo_libigl.obj"}
 
 
 def run(name, path, material, scale, subset, order=6):
