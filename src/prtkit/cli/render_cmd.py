@@ -96,11 +96,14 @@ def _exposure(text: str):
               help="What missed rays show: the lighting (probe, or SH of a coefficient file) or black.")
 @click.option("--turntable", default=0, type=click.IntRange(0, 3600),
               help="Frames of a lighting turntable (light yaw 0..360); output .gif or .webp.")
+@click.option("--time-lapse", "time_lapse", default=None, metavar="START/END/FRAMES",
+              help="Frames of the daylight of --light between two ISO times (UTC unless an offset is given), "
+                   "e.g. 2026-06-21T05:00/2026-06-21T21:00/33; output .gif or .webp (docs/sky.md).")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, output):
+               bounce, background, turntable, time_lapse, fps, output):
     """Relight a .prt or .prtc bake and render it from a camera."""
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
@@ -109,12 +112,18 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     from ..render.renderer import View
     from ..render.source import load_transfer, radiance_of
     from ..render.tonemap import auto_exposure
+    from ..render.timelapse import parse_time_lapse, time_lapse_frames
     from ..render.turntable import ANIMATION_SUFFIXES, save_animation, turntable_frames
 
     suffix = output.suffix.lower()
+    if turntable and time_lapse:
+        raise click.BadParameter("use either --turntable or --time-lapse", param_hint="--time-lapse")
+    times = parse_time_lapse(time_lapse) if time_lapse else None
+    if times and suffix not in ANIMATION_SUFFIXES:
+        raise click.BadParameter("a time-lapse is written as .gif or .webp", param_hint="--output")
     if turntable and suffix not in ANIMATION_SUFFIXES:
         raise click.BadParameter("a turntable is written as .gif or .webp", param_hint="--output")
-    if not turntable and suffix not in IMAGE_SUFFIXES:
+    if not turntable and not times and suffix not in IMAGE_SUFFIXES:
         raise click.BadParameter("an image is written as .png or .exr (use --turntable N for .gif/.webp)",
                                  param_hint="--output")
     if not np.isfinite(intensity):
@@ -124,13 +133,21 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     stops = _exposure(exposure)
     t0 = time.perf_counter()
     data = load_transfer(transfer)
-    light = parse_light(light_spec, data.order)
+    light = parse_light(light_spec, data.order, when=times[0] if times else None)   # bad terms fail here
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
     rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
     view = View(data, cam, spp=spp, show_progress=True)
-    if turntable:
+    if times:
+        if rot is not None:
+            raise click.BadParameter("the sky's orientation is set by the time and place", param_hint="--rotate")
+        frames, stops = time_lapse_frames(data, view, light_spec, times, intensity=intensity, bounce=k,
+                                          exposure=stops, curve=curve, background=background != "black",
+                                          show_progress=True)
+        save_animation(output, frames, fps)
+        what = f"{len(times)} frames"
+    elif turntable:
         if stops is None:  # the brightest of 8 frames sets the exposure, so no frame burns out
             R0 = np.eye(3) if R is None else R
             yaws = [rotation_matrix((a, 0.0, 0.0)) @ R0 for a in np.linspace(0.0, 360.0, 8, endpoint=False)]

@@ -18,7 +18,14 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["sun_position", "sun_direction", "parse_time"]
+__all__ = ["sun_position", "sun_direction", "parse_time", "check_place", "sun_irradiance", "SOLAR_ILLUMINANCE", "WAVELENGTHS"]
+
+#: Extraterrestrial solar illuminance, klx (= kcd sr / m^2, the sky model's units times sr): 128 klx is the
+#: illuminance constant of illuminating engineering (IES Lighting Handbook; Darula et al. 2005 give 133.8).
+SOLAR_ILLUMINANCE = 128.0
+#: Wavelengths (micrometres) standing for the R, G, B channels in the transmittance (near the sRGB primaries'
+#: dominant wavelengths).
+WAVELENGTHS = np.array([0.610, 0.550, 0.465])
 
 
 def parse_time(text: str, name: str = "time") -> _dt.datetime:
@@ -39,7 +46,8 @@ def parse_time(text: str, name: str = "time") -> _dt.datetime:
     return t.replace(tzinfo=_dt.timezone.utc) if t.tzinfo is None else t
 
 
-def _check_place(latitude: float, longitude: float) -> tuple[float, float]:
+def check_place(latitude: float, longitude: float) -> tuple[float, float]:
+    """(latitude, longitude) as floats, or a PrtkitError naming the one out of range."""
     lat, lon = float(latitude), float(longitude)
     if not np.isfinite(lat) or not -90.0 <= lat <= 90.0:
         raise PrtkitError(f"latitude {latitude!r} is out of range: it must lie in [-90, 90] degrees")
@@ -75,7 +83,7 @@ def sun_position(when: _dt.datetime | str, latitude: float, longitude: float = 0
     from astral import Observer
     from astral.sun import azimuth, elevation
 
-    lat, lon = _check_place(latitude, longitude)
+    lat, lon = check_place(latitude, longitude)
     t = parse_time(when) if isinstance(when, str) else when
     if not isinstance(t, _dt.datetime):
         raise PrtkitError(f"time must be a datetime or an ISO string, got {when!r}")
@@ -95,3 +103,39 @@ def sun_direction(elevation: float, azimuth: float) -> np.ndarray:
     """
     e, a = np.radians(float(elevation)), np.radians(float(azimuth))
     return np.array([np.sin(a) * np.cos(e), np.sin(e), -np.cos(a) * np.cos(e)])
+
+
+def sun_irradiance(elevation: float, turbidity: float = 3.0) -> np.ndarray:
+    """(3,) float64 RGB illuminance of the sun's disk on a surface facing it, klx, after the atmosphere.
+
+    Direct transmittance per channel, t = exp(-m (tau_R + tau_A)), with
+
+    - m: the relative air mass of Kasten and Young (1989), m = 1 / (cos z + 0.50572 (96.07995 - z)^-1.6364),
+      z the zenith angle in degrees;
+    - tau_R = 0.008569 lambda^-4 (1 + 0.0113 lambda^-2 + 0.00013 lambda^-4): Rayleigh optical depth at sea
+      level (Hansen and Travis 1974's fit), lambda in micrometres;
+    - tau_A = beta lambda^-1.3: Angstrom's aerosol law with Preetham et al. (1999)'s beta = 0.04608 T - 0.04586.
+
+    A broadband approximation: three wavelengths stand for the channels (`WAVELENGTHS`), and ozone and water
+    vapour are left out. Below the horizon the sun gives nothing.
+
+    Examples
+    --------
+    >>> E = sun_irradiance(60.0, 3.0)
+    >>> bool(80 < E[1] < 128 and E[0] > E[2])      # a clear noon sun: about 100 klx, slightly warm
+    True
+    """
+    e = float(elevation)
+    T = float(turbidity)
+    if not np.isfinite(e) or not -90.0 <= e <= 90.0:
+        raise PrtkitError(f"sun elevation {elevation!r} is out of range [-90, 90] degrees")
+    if not np.isfinite(T) or T < 1.0:
+        raise PrtkitError(f"turbidity {turbidity!r} must be >= 1")
+    if e <= 0.0:
+        return np.zeros(3)
+    z = 90.0 - e
+    m = 1.0 / (np.cos(np.radians(z)) + 0.50572 * (96.07995 - z) ** -1.6364)
+    lam = WAVELENGTHS
+    tau_r = 0.008569 * lam ** -4 * (1.0 + 0.0113 * lam ** -2 + 0.00013 * lam ** -4)
+    tau_a = (0.04608 * T - 0.04586) * lam ** -1.3
+    return SOLAR_ILLUMINANCE * np.exp(-m * (tau_r + tau_a))

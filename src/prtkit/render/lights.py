@@ -10,6 +10,10 @@ A specification is one or more terms joined by '+' (their SH coefficients add up
                                   exit radiance of a white diffuse surface facing it, D3DX's normalisation
                                   (prtkit.lighting.analytic.directional_light)
     sky:r,g,b                     constant radiance from every direction
+    daylight:KEY=VALUE,...        the Preetham clear sky plus the sun (prtkit.lighting.sky, sun; docs/sky.md):
+                                  time=ISO (default UTC), lat=, lon= (degrees) or elevation=, azimuth= (degrees
+                                  clockwise from north); turbidity= (3), albedo= (ground, 0.2), sun=1|0 (the
+                                  sun as an SH directional light, on by default). Units: kcd/m^2 and klx.
 
 The background of a render is the first probe term (seen through its own lookup, full resolution), else the
 SH reconstruction of coefficient files; analytic terms alone give a black background.
@@ -27,7 +31,7 @@ from ..io.coeffs import load_coeffs
 from ..lighting.probe import load_probe, project_probe
 from .background import probe_environment, sh_environment
 
-__all__ = ["Light", "parse_light", "BUNDLED"]
+__all__ = ["Light", "parse_light", "parse_daylight", "daylight", "BUNDLED", "DAYLIGHT_KEYS"]
 
 BUNDLED = ("uffizi", "grace")
 
@@ -61,10 +65,70 @@ def _floats(text: str, n: int, what: str) -> np.ndarray:
     return vals
 
 
-def _term(spec: str, order: int):
+DAYLIGHT_KEYS = ("time", "lat", "lon", "elevation", "azimuth", "turbidity", "albedo", "sun")
+
+
+def parse_daylight(text: str) -> dict:
+    """The KEY=VALUE pairs of a daylight term (module docstring) as a dict of strings, keys checked.
+
+    Examples
+    --------
+    >>> parse_daylight("time=2026-06-21T12:00,lat=48.1,lon=11.6")["lat"]
+    '48.1'
+    """
+    out = {}
+    for item in filter(None, (x.strip() for x in text.split(","))):
+        key, eq, value = item.partition("=")
+        key = key.strip().lower()
+        if not eq or key not in DAYLIGHT_KEYS:
+            raise PrtkitError(f"light 'daylight:{text}': {item!r} is not KEY=VALUE with KEY one of "
+                              f"{', '.join(DAYLIGHT_KEYS)}")
+        out[key] = value.strip()
+    if "time" in out and ("elevation" in out or "azimuth" in out):
+        raise PrtkitError(f"light 'daylight:{text}': give either time= (with lat=, lon=) or elevation=, azimuth=")
+    return out
+
+
+def _number(params: dict, key: str, default: float) -> float:
+    try:
+        v = float(params.get(key, default))
+    except ValueError:
+        raise PrtkitError(f"daylight {key}={params[key]!r} is not a number") from None
+    if not np.isfinite(v):
+        raise PrtkitError(f"daylight {key}={params[key]!r} must be finite")
+    return v
+
+
+def daylight(params: dict, order: int, when=None):
+    """(coeffs (order**2, 3), environment, sky) of a daylight term; `when` (datetime) overrides time=."""
+    from ..lighting.analytic import directional_light
+    from ..lighting.sky import PreethamSky, sky_sh
+    from ..lighting.sun import check_place, sun_irradiance, sun_position
+
+    lat, lon = check_place(_number(params, "lat", 0.0), _number(params, "lon", 0.0))
+    turbidity = _number(params, "turbidity", 3.0)
+    albedo = _number(params, "albedo", 0.2)
+    if when is not None or "time" in params:
+        elevation, azimuth = sun_position(when if when is not None else params["time"], lat, lon)
+    else:
+        elevation, azimuth = _number(params, "elevation", 45.0), _number(params, "azimuth", 180.0)
+    with_sun = params.get("sun", "1").lower() not in ("0", "off", "no", "false")
+    E_sun = sun_irradiance(elevation, turbidity) if with_sun else np.zeros(3)
+    sky = PreethamSky(elevation, azimuth, turbidity, albedo, sun_irradiance=E_sun)   # the ground sees the sun
+    coeffs = sky_sh(sky, order)
+    if E_sun.any():
+        # directional_light's colour is the exit radiance of a white diffuse surface facing it: E / pi.
+        coeffs = coeffs + directional_light(sky.sun, E_sun / np.pi, order)
+    return coeffs, (lambda d: np.asarray(sky.radiance(d), dtype=np.float32)), sky
+
+
+def _term(spec: str, order: int, when=None):
     """(coeffs, environment or None, is_probe) for one term."""
     s = spec.strip()
     low = s.lower()
+    if low.startswith("daylight:") or low == "daylight":
+        coeffs, env, _ = daylight(parse_daylight(s[9:]), order, when)
+        return coeffs, env, True
     if low.startswith("sun:"):
         parts = s[4:].split(":")
         if len(parts) > 2:
@@ -87,7 +151,7 @@ def _term(spec: str, order: int):
     path = Path(s)
     if not path.exists():
         raise PrtkitError(f"light {spec!r}: no such file, and not one of {', '.join(BUNDLED)}, "
-                          "sun:dx,dy,dz[:r,g,b] or sky:r,g,b")
+                          "sun:dx,dy,dz[:r,g,b], sky:r,g,b or daylight:...")
     if path.suffix.lower() == ".json":
         coeffs, meta = load_coeffs(path)
         if meta.get("quantity", "radiance") != "radiance":
@@ -97,8 +161,9 @@ def _term(spec: str, order: int):
     return project_probe(probe, order), probe_environment(probe), True
 
 
-def parse_light(spec: str, order: int) -> Light:
-    """Resolve a light specification (module docstring) at SH `order`.
+def parse_light(spec: str, order: int, when=None) -> Light:
+    """Resolve a light specification (module docstring) at SH `order`; `when` (a datetime) sets the time of
+    its daylight terms (a time-lapse frame).
 
     Examples
     --------
@@ -111,7 +176,7 @@ def parse_light(spec: str, order: int) -> Light:
     total = np.zeros((order * order, 3))
     env = env_sh = None
     for term in spec.split("+"):
-        c, e, is_probe = _term(term, order)
+        c, e, is_probe = _term(term, order, when)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
         if is_probe and env is None:
