@@ -17,6 +17,17 @@ export interface Probe {
   id: string; label: string; sh: number[][]; background: ArrayRef | null;
 }
 
+/** The day's sky and sun tables (prtkit.viewer.daylight; docs/sky.md). */
+export interface Daylight {
+  start: string; latitude: number; longitude: number; turbidity: number; albedo: number; stepMinutes: number;
+  /** First elevation, step (degrees) and count of the rows of `sky`. */
+  elevations: [number, number, number];
+  /** (n_times, 6): elevation, azimuth (degrees), sun RGB illuminance (klx), padding. */
+  sun: ArrayRef;
+  /** (n_elevations, order^2, 3): the sky's SH for a sun due north. */
+  sky: ArrayRef;
+}
+
 export interface Manifest {
   format: 'prtkit.view'; version: number; name: string; order: number; albedoApplied: boolean;
   nVertices: number; nFaces: number;
@@ -28,6 +39,7 @@ export interface Manifest {
   sets: TransferSet[]; defaultSet: string;
   probes: Probe[]; defaultProbe: string;
   server?: { probeApi: string };
+  daylight?: Daylight;
   metadata: Record<string, unknown>;
 }
 

@@ -40,6 +40,13 @@ export class Sun {
     this.light.position.set(b.center[0] + 2 * b.radius * d.x, b.center[1] + 2 * b.radius * d.y, b.center[2] + 2 * b.radius * d.z);
   }
 
+  /** Colour of the light from an RGB illuminance (normalised to luminance 1; the intensity is `set`'s). */
+  setColor(rgb: [number, number, number]) {
+    const lum = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    if (lum > 0) this.light.color.setRGB(rgb[0] / lum, rgb[1] / lum, rgb[2] / lum, THREE.LinearSRGBColorSpace);
+    else this.light.color.setRGB(1, 1, 1, THREE.LinearSRGBColorSpace);
+  }
+
   /** On or off, with irradiance `irradiance` (W/m^2 in the probe's units). */
   set(on: boolean, irradiance: number) {
     this.light.visible = on;

@@ -79,6 +79,18 @@ export function bindUi(v: Viewer, exposure: string | null) {
   const sun = () => v.setSun(sunBox.checked, Number(sunSlider.value));
   sunBox.onchange = sun;
   sunSlider.oninput = sun;
+  if (v.daylight) {                                 // the time-of-day slider (prtkit view --daylight)
+    $('timeRow').style.display = '';
+    const slider = $<HTMLInputElement>('time');
+    slider.max = String(v.daylight.minutes);
+    slider.oninput = () => {
+      const minutes = Number(slider.value);
+      v.setTimeOfDay(minutes);
+      const st = v.daylightState!;
+      const t = new Date(Date.parse(v.daylight!.def.start) + minutes * 60000);
+      $('timeValue').textContent = `${t.toISOString().slice(11, 16)} UTC, sun ${st.elevation.toFixed(1)}\u00b0`;
+    };
+  }
   $<HTMLButtonElement>('resetLight').onclick = () => v.setLightRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);
   window.addEventListener('keydown', (e) => {
     if (e.key !== 'c') return;                     // flip between the compressed set and its source

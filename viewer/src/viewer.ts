@@ -3,6 +3,7 @@
 import * as THREE from 'three';
 import { PRTLighting, axisAngle } from 'three-prt';
 import { Loader, type CompressedSet, type Manifest, type Probe } from './data';
+import { DaylightTables, type DaylightState } from './daylight';
 import { Background } from './output';
 import { Sun } from './sun';
 import { Stage } from './stage';
@@ -39,6 +40,9 @@ export class Viewer {
   /** Sun irradiance in units of the sky's mean irradiance (pi x mean radiance). */
   sunScale = 3;
   meanRadiance = 1;
+  /** The day's tables when the manifest has them, and the state the time slider last set (null: a probe). */
+  daylight: DaylightTables | null = null;
+  daylightState: DaylightState | null = null;
   private layout: TexelLayout | null = null;
   private dirty = false;
 
@@ -75,6 +79,7 @@ export class Viewer {
     this.stage.controls.target.set(m.bounds.center[0], m.bounds.center[1], m.bounds.center[2]);
     this.stage.setOrbit(30, 20, this.stage.framingDistance());
 
+    if (m.daylight) this.daylight = await DaylightTables.load(m.daylight, this.loader, m.order);
     this.probes = m.probes.slice();
     this.events.probesChanged(this.probes, m.defaultProbe);
     await this.setProbe(initial.probe ?? m.defaultProbe);
@@ -115,6 +120,7 @@ export class Viewer {
     const base = new Float64Array(order * order * 3);
     for (let i = 0; i < order * order && i < p.sh.length; i++) for (let k = 0; k < 3; k++) base[3 * i + k] = p.sh[i][k];
     this.probe = p;
+    this.daylightState = null;
     if (p.background) {
       const arr = await this.loader.array(p.background) as Float32Array;
       this.background.setImage(arr, p.background.shape[1], p.background.shape[0], 3);
@@ -126,6 +132,22 @@ export class Viewer {
     this.stats.probe = id;
     this.events.selected('probe', id);
     this.timeLightChange(() => this.lighting.setCoefficients(base));
+    this.updateSun();
+  }
+
+  /** Light with the day's sky `minutes` after the daylight tables' start; the sun is the shadow-mapped light. */
+  setTimeOfDay(minutes: number) {
+    if (!this.daylight) throw new Error('this payload has no daylight tables (prtkit view --daylight)');
+    const st = this.daylightState = this.daylight.at(minutes);
+    const e = (st.elevation * Math.PI) / 180;
+    this.sun.dir0.set(0, Math.sin(e), -Math.cos(e));      // due north; R turns it to the azimuth
+    const b = st.sh;
+    this.meanRadiance = Math.max(1e-6, (0.2126 * b[0] + 0.7152 * b[1] + 0.0722 * b[2]) * 0.28209479177387814);
+    this.background.mesh.visible = false;                 // the probe's picture is not this sky
+    const hh = Math.floor(minutes / 60), mm = Math.round(minutes % 60);
+    this.stats.probe = `daylight +${hh}:${String(mm).padStart(2, '0')} (sun ${st.elevation.toFixed(1)} deg)`;
+    this.timeLightChange(() => this.lighting.setCoefficients(b));
+    this.setLightRotation(st.R);
     this.updateSun();
   }
 
@@ -152,7 +174,7 @@ export class Viewer {
 
   setBackgroundVisible(on: boolean) {
     this.showBackground = on;
-    this.background.mesh.visible = on && !!this.probe.background;
+    this.background.mesh.visible = on && !!this.probe.background && !this.daylightState;
     this.requestRender();
   }
 
@@ -163,7 +185,11 @@ export class Viewer {
   }
 
   private updateSun() {
-    this.sun.set(this.sunOn, this.sunScale * Math.PI * this.meanRadiance);
+    const d = this.daylightState;
+    if (d) this.sun.setColor(d.sunRGB);                   // the day's sun: its own illuminance and colour
+    else this.sun.setColor([1, 1, 1]);
+    const lum = d ? 0.2126 * d.sunRGB[0] + 0.7152 * d.sunRGB[1] + 0.0722 * d.sunRGB[2] : 0;
+    this.sun.set(this.sunOn && (!d || lum > 0), d ? lum : this.sunScale * Math.PI * this.meanRadiance);
     this.sun.place(this.lightRot);
     this.requestRender();
   }

@@ -46,6 +46,18 @@ def resolve_lighting(spec: str, order: int) -> tuple[str, np.ndarray]:
                       "nor 'sky'")
 
 
+DAYLIGHT_HELP = ("The page's time-of-day slider: time=DAY (UTC start, e.g. 2026-06-21),lat=,lon=[,turbidity=]"
+                 "[,albedo=]; the Preetham sky and the sun through that day (docs/sky.md).")
+
+
+def _daylight(text: str | None, order: int):
+    if not text:
+        return None
+    from ..viewer.daylight import daylight_tables, parse_daylight_option
+
+    return daylight_tables(order, **parse_daylight_option(text))
+
+
 def _check_port(port: int, host: str = "127.0.0.1") -> None:
     import socket
 
@@ -68,7 +80,8 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster for a .prt.")
 @click.option("--open/--no-open", "open_browser", default=False, help="Open the page in a browser.")
 @click.option("--verbose", is_flag=True, help="Log every request.")
-def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose):
+@click.option("--daylight", default=None, help=DAYLIGHT_HELP)
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, daylight):
     """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
@@ -79,9 +92,10 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
     data = _load(file)
     if port:
         _check_port(port)  # before the compression, which can take a while
+    day = _daylight(daylight, data.order)
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
     payload = build_payload(data, name=file.name, probes=_probes(data.order, probes), clusters=clusters,
-                            vectors=vectors, server_api=PROBE_API)
+                            vectors=vectors, server_api=PROBE_API, daylight=day)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
     click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "
@@ -121,8 +135,9 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
 @click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster when FILE is a .prt.")
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Weight storage in the .glb when FILE is a .prt.")
+@click.option("--daylight", default=None, help="With --web: " + DAYLIGHT_HELP)
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
-               shader_dir, clusters, vectors, weights):
+               shader_dir, clusters, vectors, weights, daylight):
     """Export FILE (.prt or .prtc) for the web and for engines."""
     lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
     if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
@@ -137,7 +152,7 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
         from ..viewer import build_payload, write_web_bundle
 
         payload = build_payload(data, name=file.name, probes=_probes(data.order, ()), clusters=clusters,
-                                vectors=vectors)
+                                vectors=vectors, daylight=_daylight(daylight, data.order))
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
                    f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")

@@ -131,7 +131,7 @@ def _total_label(prt: PRTData) -> str:
 
 def build_payload(data, name: str = "bake", probes: list[dict] | None = None, clusters: int = 64,
                   vectors: int = 8, compress: bool = True, server_api: str | None = None,
-                  show_progress: bool = True, compressed_form=None) -> Payload:
+                  show_progress: bool = True, compressed_form=None, daylight: dict | None = None) -> Payload:
     """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex or texel bake.
 
     Parameters
@@ -149,6 +149,8 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         The URL the page POSTs dropped .hdr files to (set by `prtkit view`).
     compressed_form : PRTCData, optional
         For a .prt: use this compression of it instead of compressing here.
+    daylight : dict, optional
+        From `prtkit.viewer.daylight.daylight_tables` at the bake's order: the page's time slider.
 
     Returns
     -------
@@ -257,6 +259,11 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         "probes": probe_entries, "defaultProbe": probe_entries[0]["id"],
         "metadata": _jsonable(data.metadata),
     }
+    if daylight is not None:
+        entry = {k: v for k, v in daylight.items() if k not in ("sun", "sky")}
+        entry["sun"] = p.add_array("daylight/sun.bin", np.asarray(daylight["sun"], dtype=np.float32))
+        entry["sky"] = p.add_array("daylight/sky.bin", np.asarray(daylight["sky"], dtype=np.float32)[:, : order * order])
+        p.manifest["daylight"] = entry
     if server_api:
         p.manifest["server"] = {"probeApi": server_api}
     return p
