@@ -99,11 +99,15 @@ def _exposure(text: str):
 @click.option("--time-lapse", "time_lapse", default=None, metavar="START/END/FRAMES",
               help="Frames of the daylight of --light between two ISO times (UTC unless an offset is given), "
                    "e.g. 2026-06-21T05:00/2026-06-21T21:00/33; output .gif or .webp (docs/sky.md).")
+@click.option("--sun-split", is_flag=True,
+              help="Light the sun apart (docs/sky.md): PRT of the sky minus the sun (a probe's disk is cut out), "
+                   "the sun's bounces by PRT, its direct light with a ray-traced shadow. --light: one probe or "
+                   "daylight term; the bake must keep its bounce parts.")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, time_lapse, fps, output):
+               bounce, background, turntable, time_lapse, sun_split, fps, output):
     """Relight a .prt or .prtc bake and render it from a camera."""
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
@@ -126,6 +130,9 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     if not turntable and not times and suffix not in IMAGE_SUFFIXES:
         raise click.BadParameter("an image is written as .png or .exr (use --turntable N for .gif/.webp)",
                                  param_hint="--output")
+    if sun_split and (turntable or time_lapse or rotate or bounce != "all"):
+        raise click.BadParameter("goes with one still image, without --turntable, --time-lapse, --rotate or "
+                                 "--bounce", param_hint="--sun-split")
     if not np.isfinite(intensity):
         raise click.BadParameter("must be a finite number", param_hint="--intensity")
     rot = _rotation(rotate)
@@ -133,11 +140,21 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     stops = _exposure(exposure)
     t0 = time.perf_counter()
     data = load_transfer(transfer)
-    light = parse_light(light_spec, data.order, when=times[0] if times else None)   # bad terms fail here
+    if sun_split:
+        from ..render.lights import Light
+        from ..render.sunsplit import split_light, split_radiance
+
+        sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order)
+        light = Light(sky_c, split_env, light_spec + " (sun split)")
+    else:
+        light = parse_light(light_spec, data.order, when=times[0] if times else None)   # bad terms fail here
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
-    rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+    if sun_split:
+        rad = split_radiance(data, light.coeffs, sun_d, sun_E) * np.float32(intensity)
+    else:
+        rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
     view = View(data, cam, spp=spp, show_progress=True)
     if times:
         if rot is not None:
