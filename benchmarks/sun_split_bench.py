@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import tempfile
 import time
 from pathlib import Path
 
@@ -35,18 +34,18 @@ def main():
     ap.add_argument("--rays", type=int, default=512)
     ap.add_argument("--side", type=int, default=20, help="sqrt of Mitsuba's rays per point")
     ap.add_argument("--bake", type=Path, default=None, help="reuse an order-10 demo bake")
+    ap.add_argument("--threshold", type=float, default=0.02, help="find_sun's fraction of the peak")
     a = ap.parse_args()
 
     import mitsuba as mi
     mi.set_variant("scalar_rgb")
     import sys
     sys.path.insert(0, str(REPO / "tests" / "reference"))
-    from conftest import exit_radiance, mitsuba_envmap_directions   # the reference helpers of the test suite
+    from conftest import sun_split_reference   # the reference of the test suite (tests/reference/conftest.py)
 
     from prtkit.bake import bake
     from prtkit.io.prtfile import load_prt, save_prt
     from prtkit.lighting import load_probe, project_probe
-    from prtkit.lighting.envmap import sample_equirect
     from prtkit.lighting.sundisk import remove_sun
     from prtkit.render.source import radiance_of
     from prtkit.render.sunsplit import split_radiance
@@ -55,45 +54,26 @@ def main():
     t0 = time.perf_counter()
     if a.bake and a.bake.exists():
         prt = load_prt(a.bake)
+        a.rays = prt.metadata.get("rays", "?")
     else:
         prt = bake("demo", order=10, rays=a.rays, mode="interreflected", bounces=1, progress=True)
         if a.bake:
             save_prt(a.bake, prt)
     t_bake = time.perf_counter() - t0
     probe = load_probe(REPO / "tests" / "data" / "probes" / "quarry_01_1k.hdr")
-    cut, sun = remove_sun(probe)
+    cut, sun = remove_sun(probe, threshold=a.threshold)
 
-    # the bunny's vertices (above the plane), a fixed random subset
+    # the bunny's vertices (above the plane) that belong to a triangle (the bunny has 1113 loose vertices with
+    # zero transfer), a fixed random subset
     y = prt.positions[:, 1]
-    bunny = np.flatnonzero(y > y.min() + 1e-3)
+    used = np.zeros(len(y), bool)
+    used[np.asarray(prt.mesh_faces).ravel()] = True
+    bunny = np.flatnonzero((y > y.min() + 1e-3) & used)
     pts = np.random.default_rng(1).choice(bunny, size=min(a.points, len(bunny)), replace=False)
 
-    # Mitsuba scene: the bake's mesh, albedo per face from its vertices, the cut probe, the sun
-    import trimesh
-    v, f = np.asarray(prt.mesh_vertices, np.float64), np.asarray(prt.mesh_faces)
-    face_albedo = prt.albedo[f[:, 0]]
-    with tempfile.TemporaryDirectory() as tmp:
-        scene = {"type": "scene"}
-        H, W = 513, 1024
-        env = sample_equirect(cut.pixels, mitsuba_envmap_directions(W, H).reshape(-1, 3)).reshape(H, W, 3)
-        scene["env"] = {"type": "envmap", "bitmap": mi.Bitmap(np.asarray(env, np.float32))}
-        scene["sun"] = {"type": "directional", "direction": [float(x) for x in -sun.direction],
-                        "irradiance": {"type": "rgb", "value": [float(x) for x in sun.irradiance]}}
-        for k, alb in enumerate(np.unique(face_albedo, axis=0)):
-            sel = np.all(face_albedo == alb, axis=1)
-            path = Path(tmp) / f"m{k}.ply"
-            trimesh.Trimesh(v, f[sel], process=False).export(path)
-            scene[f"m{k}"] = {"type": "ply", "filename": str(path), "face_normals": True,
-                              "bsdf": {"type": "diffuse", "reflectance": {"type": "rgb", "value": alb.tolist()}}}
-        sc = mi.load_dict(scene)
-        t1 = time.perf_counter()
-        P, N, A = prt.positions[pts].astype(np.float64), prt.normals[pts].astype(np.float64), prt.albedo[pts]
-        ref = exit_radiance(sc, P, N, A, n_side=a.side, max_depth=2)
-        scale = float(np.abs(v).max())
-        vis = np.array([0.0 if sc.ray_test(mi.Ray3f(mi.Point3f(*(p + 1e-4 * scale * n)), mi.Vector3f(*sun.direction)))
-                        else 1.0 for p, n in zip(P, N)])
-        ref += A / np.pi * sun.irradiance * (np.maximum(N @ sun.direction, 0) * vis)[:, None]
-        t_ref = time.perf_counter() - t1
+    t1 = time.perf_counter()
+    ref = sun_split_reference(prt, cut, sun, pts, n_side=a.side, max_depth=2)
+    t_ref = time.perf_counter() - t1
 
     def rel_mae(x):
         return float(np.abs(x[pts] - ref).mean() / np.abs(ref).mean())

@@ -113,6 +113,45 @@ def exit_radiance(scene, points, normals, albedo, n_side=32, seed=0, eps=1e-4, m
     return out
 
 
+def sun_split_reference(prt, cut_probe, sun, samples, n_side=32, max_depth=2, tmp_path=None):
+    """(k, 3) Mitsuba exit radiance at bake samples under a sun-cut probe plus its sun (docs/sky.md).
+
+    The scene is the bake's mesh (flat-shaded, albedo per face from its first vertex) under an `envmap` of the
+    cut probe (resampled to Mitsuba's texel directions) and a `directional` emitter of the measured sun; a
+    path tracer (max_depth = bounces + 1) gives the sky's light and the sun's bounces (next-event estimation),
+    and the sun's direct light is (rho / pi) E max(n . s, 0) V with V from Mitsuba's own ray test.
+    """
+    import tempfile
+    from pathlib import Path
+
+    import mitsuba as mi
+    import trimesh
+
+    from prtkit.lighting.envmap import sample_equirect
+
+    v, f = np.asarray(prt.mesh_vertices, np.float64), np.asarray(prt.mesh_faces)
+    face_albedo = np.asarray(prt.albedo)[f[:, 0]]
+    H, W = 513, 1024
+    env = sample_equirect(cut_probe.pixels, mitsuba_envmap_directions(W, H).reshape(-1, 3)).reshape(H, W, 3)
+    scene = {"type": "scene", "env": {"type": "envmap", "bitmap": mi.Bitmap(np.asarray(env, np.float32))},
+             "sun": {"type": "directional", "direction": [float(x) for x in -sun.direction],
+                     "irradiance": {"type": "rgb", "value": [float(x) for x in sun.irradiance]}}}
+    with tempfile.TemporaryDirectory(dir=tmp_path) as tmp:
+        for k, alb in enumerate(np.unique(face_albedo, axis=0)):
+            path = Path(tmp) / f"m{k}.ply"
+            trimesh.Trimesh(v, f[np.all(face_albedo == alb, axis=1)], process=False).export(path)
+            scene[f"m{k}"] = {"type": "ply", "filename": str(path), "face_normals": True, "bsdf": diffuse(alb)}
+        sc = mi.load_dict(scene)
+    P = np.asarray(prt.positions, np.float64)[samples]
+    N = np.asarray(prt.normals, np.float64)[samples]
+    A = np.asarray(prt.albedo, np.float64)[samples]
+    ref = exit_radiance(sc, P, N, A, n_side=n_side, max_depth=max_depth)
+    scale = float(np.abs(v).max())
+    vis = np.array([0.0 if sc.ray_test(mi.Ray3f(mi.Point3f(*(p + 1e-4 * scale * n)), mi.Vector3f(*sun.direction)))
+                    else 1.0 for p, n in zip(P, N)])
+    return ref + A / np.pi * sun.irradiance * (np.maximum(N @ sun.direction, 0) * vis)[:, None]
+
+
 def rel_rms(a, b) -> float:
     """||a - b|| / ||b|| over all points and channels."""
     a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
@@ -126,4 +165,5 @@ def mitsuba_ref(mitsuba):
     return types.SimpleNamespace(mi=mitsuba, envmap_bitmap=envmap_bitmap,
                                  mitsuba_envmap_directions=mitsuba_envmap_directions, load_scene=load_scene,
                                  load_mesh_scene=load_mesh_scene, exit_radiance=exit_radiance, rel_rms=rel_rms,
-                                 stratified_cosine=stratified_cosine, frame=frame)
+                                 stratified_cosine=stratified_cosine, frame=frame,
+                                 sun_split_reference=sun_split_reference)

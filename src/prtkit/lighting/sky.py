@@ -269,6 +269,13 @@ def sky_sh(sky: PreethamSky, order: int, nodes: int | None = None) -> np.ndarray
     return eval_sh(d, order).T @ (w[:, None] * sky.radiance(d))
 
 
+def _spline_weights(nodes: np.ndarray, x: float) -> np.ndarray:
+    """(len(nodes),) weights w with f(x) ~ sum_i w_i f(nodes_i) for the not-a-knot cubic spline through them."""
+    from scipy.interpolate import make_interp_spline
+
+    return make_interp_spline(nodes, np.eye(len(nodes)), k=3)(x)
+
+
 def _yaw(azimuth: float) -> np.ndarray:
     """Rotation about +Y taking azimuth 0 (north, -Z) to `azimuth` (clockwise from north): Ry(-azimuth)."""
     a = np.radians(-float(azimuth))
@@ -282,7 +289,7 @@ class SkyTable:
 
     Rotating the sky about the vertical moves the sun's azimuth, so two parameters remain. The coefficients
     are smooth in both (the model is analytic in theta_s and T), so a cubic interpolation (scipy's
-    RegularGridInterpolator, method 'cubic') of a coarse grid reproduces the projection, once the steep
+    make_interp_spline, not-a-knot, per axis) of a coarse grid reproduces the projection, once the steep
     scalar `PreethamSky.luminance_scale` is divided out (it is recomputed exactly at lookup: a few flops, so
     the page does the same). Suns below the horizon use the elevation-0 entry times the twilight fade. The
     interpolation error is measured in benchmarks/sky_bench.py and docs/sky.md.
@@ -329,8 +336,6 @@ class SkyTable:
 
     def __call__(self, sun_elevation: float, sun_azimuth: float = 180.0, turbidity: float = 3.0) -> np.ndarray:
         """(order**2, 3) float64 coefficients interpolated at (turbidity, elevation), turned to the azimuth."""
-        from scipy.interpolate import RegularGridInterpolator
-
         scale = PreethamSky(sun_elevation, 0.0, turbidity, self.ground_albedo).luminance_scale  # checks ranges
         e, t = max(float(sun_elevation), 0.0), float(turbidity)
         if scale == 0.0:
@@ -338,9 +343,10 @@ class SkyTable:
         if not self.turbidities[0] <= t <= self.turbidities[-1]:
             raise PrtkitError(f"turbidity {t} is outside the table's [{self.turbidities[0]}, "
                               f"{self.turbidities[-1]}]")
-        flat = self.coeffs.reshape(len(self.turbidities), len(self.elevations), -1)
-        interp = RegularGridInterpolator((self.turbidities, self.elevations), flat, method="cubic")
-        c = interp([[t, e]])[0].reshape(self.coeffs.shape[2:])
+        # A tensor-product cubic spline is linear in the data: its weights along each axis are the splines of
+        # the identity's columns, so a lookup is two small weight vectors and one contraction.
+        c = np.einsum("i,j,ijkc->kc", _spline_weights(self.turbidities, t), _spline_weights(self.elevations, e),
+                      self.coeffs)
         return scale * rotate_sh(c, _yaw(sun_azimuth))
 
     def save(self, path) -> None:
