@@ -72,3 +72,33 @@ def test_sun_split_cli_errors(tmp_path, closed_form, data_dir, capsys):
         code, err = _run(["render", path, "--sun-split", "--width", 16, "--height", 16, "-o", out, "--light"]
                          + args, capsys)
         assert code == 2 and match in err and not out.exists(), err
+
+
+def test_per_pixel_shadow_agrees_with_per_sample_on_a_fine_plane():
+    from prtkit.io.prtfile import PRTData
+    from prtkit.render.camera import orbit
+    from prtkit.render.renderer import View
+    from prtkit.render.sunsplit import sun_direct_image
+    from prtkit.scene.shapes import plane_mesh
+
+    pv, pf, _ = plane_mesh((4.0, 4.0), 120)
+    box = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
+    box.apply_translation((0, 1.5, 0))
+    box = box.subdivide().subdivide()
+    v = np.concatenate([pv, box.vertices]).astype(np.float32)
+    f = np.concatenate([pf, box.faces + len(pv)]).astype(np.int32)
+    n = np.concatenate([np.tile([0.0, 1.0, 0.0], (len(pv), 1)), box.vertex_normals]).astype(np.float32)
+    alb = np.full((len(v), 3), 0.5, np.float32)
+    prt = PRTData(transfer=np.zeros((len(v), 3, 1), np.float32), order=1, sample_kind="vertices", positions=v,
+                  normals=n, albedo=alb, albedo_applied=True, mesh_vertices=v, mesh_faces=f, metadata={})
+    s, E = np.array([1.0, 1.0, 0.0]) / np.sqrt(2), np.array([2.0, 2.0, 2.0])
+    cam = orbit(0.0, 60.0, bounds=(v.min(0), v.max(0)), width=96, height=96)
+    view = View(prt, cam, spp=4)
+    per_pixel = sun_direct_image(prt, cam, s, E, spp=4)
+    per_sample = view.shade(sun_direct(prt, s, E))
+    lit = 0.5 / np.pi * 2.0 * np.cos(np.radians(45))          # the sunlit plane: (rho / pi) E cos 45
+    assert per_pixel.max() == pytest.approx(lit, rel=0.02) or per_pixel.max() > lit   # box tops are brighter
+    plane_lit = np.isclose(per_pixel[..., 0], lit, rtol=0.02).mean()
+    dark = (per_pixel[..., 0] < 0.02 * lit) & (view.alpha > 0.99)
+    assert plane_lit > 0.1 and dark.mean() > 0.02                 # a lit plane with a shadow in view
+    assert np.abs(per_pixel - per_sample).mean() < 0.03 * np.abs(per_sample).mean() + 1e-3 * lit

@@ -130,9 +130,8 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     if not turntable and not times and suffix not in IMAGE_SUFFIXES:
         raise click.BadParameter("an image is written as .png or .exr (use --turntable N for .gif/.webp)",
                                  param_hint="--output")
-    if sun_split and (turntable or time_lapse or rotate or bounce != "all"):
-        raise click.BadParameter("goes with one still image, without --turntable, --time-lapse, --rotate or "
-                                 "--bounce", param_hint="--sun-split")
+    if sun_split and (turntable or rotate or bounce != "all"):
+        raise click.BadParameter("goes without --turntable, --rotate or --bounce", param_hint="--sun-split")
     if not np.isfinite(intensity):
         raise click.BadParameter("must be a finite number", param_hint="--intensity")
     rot = _rotation(rotate)
@@ -142,9 +141,9 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     data = load_transfer(transfer)
     if sun_split:
         from ..render.lights import Light
-        from ..render.sunsplit import split_light, split_radiance
+        from ..render.sunsplit import split_image, split_light, split_radiance
 
-        sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order)
+        sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order, when=times[0] if times else None)
         light = Light(sky_c, split_env, light_spec + " (sun split)")
     else:
         light = parse_light(light_spec, data.order, when=times[0] if times else None)   # bad terms fail here
@@ -152,7 +151,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
     if sun_split:
-        rad = split_radiance(data, light.coeffs, sun_d, sun_E) * np.float32(intensity)
+        rad = split_radiance(data, light.coeffs, sun_d, sun_E)     # checks the bake's bounce parts first
     else:
         rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
     view = View(data, cam, spp=spp, show_progress=True)
@@ -161,7 +160,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
             raise click.BadParameter("the sky's orientation is set by the time and place", param_hint="--rotate")
         frames, stops = time_lapse_frames(data, view, light_spec, times, intensity=intensity, bounce=k,
                                           exposure=stops, curve=curve, background=background != "black",
-                                          show_progress=True)
+                                          sun_split=sun_split, show_progress=True)
         save_animation(output, frames, fps)
         what = f"{len(times)} frames"
     elif turntable:
@@ -175,7 +174,10 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         save_animation(output, frames, fps)
         what = f"{turntable} frames"
     else:
-        img = view.shade(rad, scaled(rotated(env, R), intensity))
+        if sun_split:
+            img = split_image(data, view, light.coeffs, sun_d, sun_E, env, intensity)
+        else:
+            img = view.shade(rad, scaled(rotated(env, R), intensity))
         if stops is None:
             stops = auto_exposure(img, view.alpha) if view.alpha.any() else auto_exposure(img)
         save_render(output, img, exposure=stops, curve=curve)

@@ -6,7 +6,8 @@
 
 The first term is the bake under a light without the sun; the second uses only the bounce parts of the
 transfer (T - T_0), so the sun's first arrival, which the order-N SH of a delta light blurs and rings, is left
-to the third term, the sharp ray-traced shadow (per sample here; the viewer uses a shadow map). Together they
+to the third term, the sharp ray-traced shadow: per primary ray in the CPU renderer's pictures
+(`sun_direct_image`), per sample for exit radiance at the samples (`sun_direct`); the viewer uses a shadow map. Together they
 are the sun's full transport once (direct + every bounce) plus the sky's (docs/sky.md).
 """
 
@@ -20,7 +21,7 @@ from ..lighting.analytic import directional_light
 from ..scene.raycast import RayCaster
 from .source import radiance_of
 
-__all__ = ["sun_visibility", "sun_direct", "sun_indirect", "split_radiance"]
+__all__ = ["sun_visibility", "sun_direct", "sun_indirect", "split_radiance", "split_light", "sun_direct_image"]
 
 
 def sun_visibility(prt, direction, eps: float | None = None) -> np.ndarray:
@@ -106,3 +107,61 @@ def split_light(spec: str, order: int, when=None):
         raise PrtkitError(f"--sun-split: no such probe {spec!r}")
     cut, sun = remove_sun(load_probe(path))
     return project_probe(cut, order), sun.direction, sun.irradiance, probe_environment(cut)
+
+
+def sun_direct_image(prt, camera, direction, irradiance, spp: int = 4, seed: int = 0) -> np.ndarray:
+    """(H, W, 3) float32 direct sunlight per pixel with a ray-traced shadow per primary ray (vertex bakes).
+
+    The same jittered primary rays as `View(prt, camera, spp, seed)` (same sub-pixel offsets), each hit shaded
+    (rho / pi) E max(n . s, 0) V with rho and the smooth normal n interpolated from the hit triangle's vertices
+    and V a shadow ray from the hit (offset along the geometric normal), then box-filtered: the shadow's edge
+    is as sharp as the pixels, not the bake's sample spacing.
+    """
+    from .renderer import _stratified
+
+    if prt.sample_kind != "vertices":
+        raise PrtkitError("per-pixel sun shadows need a vertex bake (texel bakes: use the per-sample sun_direct)")
+    s = np.asarray(direction, dtype=np.float64)
+    s = s / np.linalg.norm(s)
+    E = np.asarray(irradiance, dtype=np.float64).reshape(3)
+    V = np.asarray(prt.mesh_vertices, dtype=np.float64)
+    F = np.asarray(prt.mesh_faces, dtype=np.int64)
+    eps = 1e-4 * float(np.linalg.norm(V.max(axis=0) - V.min(axis=0)))
+    rc = RayCaster(prt.mesh_vertices, prt.mesh_faces)
+    rng = np.random.default_rng(seed)
+    n_pix = camera.width * camera.height
+    out = np.zeros((n_pix, 3))
+    normals = np.asarray(prt.normals, dtype=np.float64)
+    albedo = np.asarray(prt.albedo, dtype=np.float64)
+    for j in range(int(spp)):
+        o, d = camera.rays(None if spp == 1 else _stratified(j, spp, n_pix, rng))
+        h = rc.intersect(o, d)
+        hit = np.flatnonzero(h.tri >= 0)
+        f = F[h.tri[hit]]
+        u, v = h.u[hit].astype(np.float64), h.v[hit].astype(np.float64)
+        w = np.stack([1.0 - u - v, u, v], axis=1)
+        n = np.einsum("kj,kjc->kc", w, normals[f])
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+        rho = np.einsum("kj,kjc->kc", w, albedo[f])
+        p = np.asarray(o[hit], np.float64) + np.asarray(d[hit], np.float64) * h.t[hit, None].astype(np.float64)
+        ng = np.cross(V[f[:, 1]] - V[f[:, 0]], V[f[:, 2]] - V[f[:, 0]])
+        ng /= np.maximum(np.linalg.norm(ng, axis=1, keepdims=True), 1e-30)
+        ng *= np.where(np.einsum("kc,kc->k", ng, d[hit]) > 0, -1.0, 1.0)[:, None]   # the side the ray came from
+        cos = np.maximum(n @ s, 0.0) * (ng @ s > 0)
+        lit = cos > 0
+        vis = np.zeros(len(hit))
+        vis[lit] = ~rc.occluded(p[lit] + eps * ng[lit], np.broadcast_to(s, (int(lit.sum()), 3)), tmin=eps)
+        out[hit] += rho / np.pi * E * (cos * vis)[:, None] / spp
+    return out.reshape(camera.height, camera.width, 3).astype(np.float32)
+
+
+def split_image(prt, view, sky_coeffs, sun_direction, sun_irradiance, environment=None, intensity: float = 1.0):
+    """(H, W, 3) float32 picture of the split: the PRT terms through `view`, plus the direct sun per pixel
+    (`sun_direct_image`, vertex bakes; texel bakes take it per sample)."""
+    k = np.float32(intensity)
+    if prt.sample_kind != "vertices":
+        return view.shade(split_radiance(prt, sky_coeffs, sun_direction, sun_irradiance) * k, environment)
+    prt_part = radiance_of(prt, sky_coeffs) + sun_indirect(prt, sun_direction, sun_irradiance)
+    env = environment if environment is None or intensity == 1.0 else (lambda d: environment(d) * k)
+    direct = sun_direct_image(prt, view.camera, sun_direction, sun_irradiance, spp=view.spp) * k
+    return view.shade(prt_part * k, env) + direct

@@ -47,7 +47,8 @@ def parse_time_lapse(text: str) -> list[_dt.datetime]:
 
 
 def time_lapse_frames(prt, view, spec: str, times, intensity: float = 1.0, bounce=None, exposure=None,
-                      curve: str = "filmic", background: bool = True, show_progress: bool = False):
+                      curve: str = "filmic", background: bool = True, sun_split: bool = False,
+                      show_progress: bool = False):
     """(frames, exposure): tone-mapped uint8 frames (H, W, 3) of the specification's daylight at each time.
 
     Parameters
@@ -57,18 +58,25 @@ def time_lapse_frames(prt, view, spec: str, times, intensity: float = 1.0, bounc
     times : sequence of datetime
     exposure : float or None; None takes the auto exposure of the brightest frame (the lowest stops)
     background : bool, show the sky behind the object (else black)
+    sun_split : bool, light the sun apart (prtkit.render.sunsplit: sharp ray-traced shadows)
     """
     if "daylight" not in spec.lower():
         raise PrtkitError("--time-lapse needs a daylight:... term in --light (docs/sky.md)")
     images = []
     bar = progress(len(times), "time-lapse", "frame", disable=None if show_progress else True)
     for t in times:
-        light = parse_light(spec, prt.order, when=t)
-        rad = radiance_of(prt, light.coeffs, intensity=intensity, bounce=bounce)
-        env = light.environment if background else None
-        if env is not None and intensity != 1.0:
-            env = (lambda e: (lambda d: e(d) * np.float32(intensity)))(env)
-        images.append(view.shade(rad, env))
+        if sun_split:
+            from .sunsplit import split_image, split_light
+
+            sky, s, E, environment = split_light(spec, prt.order, when=t)
+            images.append(split_image(prt, view, sky, s, E, environment if background else None, intensity))
+        else:
+            light = parse_light(spec, prt.order, when=t)
+            rad = radiance_of(prt, light.coeffs, intensity=intensity, bounce=bounce)
+            env = light.environment if background else None
+            if env is not None and intensity != 1.0:
+                env = (lambda e: (lambda d: e(d) * np.float32(intensity)))(env)
+            images.append(view.shade(rad, env))
         bar.update(1)
     bar.close()
     if exposure is None:    # the brightest frame's exposure; night frames (black) do not count
