@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
+from .params import OUTPUT_FILE
 
 __all__ = ["COMMANDS", "bake_command"]
 
@@ -23,7 +24,7 @@ def _texels(value: str | None):
 
 @click.command("bake")
 @click.argument("scene", metavar="SCENE")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="The .prt file to write.")
 @click.option("--order", "-n", type=int, default=6, show_default=True, help="SH order (bands), 1..16.")
 @click.option("--rays", "-r", type=int, default=1024, show_default=True, help="Directions per sample.")

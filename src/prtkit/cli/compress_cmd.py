@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
+from .params import OUTPUT_FILE
 
 _SWEEP_K = (1, 4, 16, 64, 256)
 _SWEEP_N = (1, 2, 4, 8, 12, 16, 24)
@@ -24,7 +25,7 @@ def _int_list(text: str, name: str) -> list[int]:
 
 @click.command("compress")
 @click.argument("input", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("-o", "--output", type=OUTPUT_FILE,
               help="Output .prtc (or, with --sweep, the PNG plot).")
 @click.option("-k", "--clusters", type=int, default=None, help="Clusters K (default 64; searched with a target).")
 @click.option("-n", "--vectors", type=int, default=None,

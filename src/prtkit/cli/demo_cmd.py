@@ -14,6 +14,8 @@ from pathlib import Path
 import click
 import numpy as np
 
+from .params import OUTPUT_DIR
+
 __all__ = ["COMMANDS", "demo_cmd", "run_demo", "DemoSettings"]
 
 
@@ -158,7 +160,7 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
 
 @click.command("demo")
 @click.option("--output", "-o", "out_dir", default="prtkit-demo", show_default=True,
-              type=click.Path(file_okay=False, path_type=Path), help="Folder to write into.")
+              type=OUTPUT_DIR, help="Folder to write into.")
 def demo_cmd(out_dir):
     """Bake the bunny on a ground plane, light it with the Uffizi probe, write pictures to ./prtkit-demo/."""
     fast = os.environ.get("PRTKIT_DEMO_FAST", "") not in ("", "0")

@@ -2,13 +2,19 @@
 
 Every area registers its commands in a module of its own (cli/<area>_cmd.py exposing `COMMANDS`, a list of
 click commands or groups). User mistakes (PrtkitError / ValueError from our code, click usage errors) end with a
-one-line message on stderr and exit code 2; no traceback.
+one-line message on stderr and exit code 2; no traceback. Ctrl-C and SIGTERM stop the work (the thread pool
+cancels what is queued; atomic writes remove their temporary files) and exit with 130. Any other exception is a
+bug: one line and "please report" with exit code 1, or the full traceback when PRTKIT_DEBUG=1.
 """
 
 from __future__ import annotations
 
+import contextlib
 import importlib
+import os
+import signal
 import sys
+import threading
 
 import click
 
@@ -31,23 +37,62 @@ for _name in COMMAND_MODULES:
         cli.add_command(_cmd)
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; returns the exit code (0 ok, 2 bad input, 1 unexpected failure)."""
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _raise_interrupt(signum, frame):
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM raises KeyboardInterrupt in the main thread (as SIGINT does), so cleanup runs the same way."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
     try:
-        cli.main(args=argv, prog_name="prtkit", standalone_mode=False)
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; returns the exit code (0 ok, 2 bad input, 1 unexpected failure, 130 interrupted)."""
+    debug = os.environ.get("PRTKIT_DEBUG", "") not in ("", "0")
+    try:
+        with _sigterm_as_interrupt():
+            cli.main(args=argv, prog_name="prtkit", standalone_mode=False)
     except click.exceptions.Abort:
         click.echo("prtkit: aborted", err=True)
         return 130
     except click.exceptions.ClickException as e:  # usage errors: bad option, missing argument, bad value
-        click.echo(f"prtkit: error: {e.format_message()}", err=True)
+        click.echo(f"prtkit: error: {_one_line(e.format_message())}", err=True)
         return 2
-    except (PrtkitError, ValueError, FileNotFoundError, IsADirectoryError, PermissionError) as e:
-        msg = str(e) if not isinstance(e, OSError) else f"{e.filename}: {e.strerror}"
-        click.echo(f"prtkit: error: {msg}", err=True)
+    except (PrtkitError, ValueError, FileNotFoundError, IsADirectoryError, NotADirectoryError, PermissionError,
+            RecursionError, MemoryError) as e:
+        if debug and not isinstance(e, PrtkitError):
+            raise
+        if isinstance(e, OSError):
+            msg = f"{e.filename}: {e.strerror}"
+        elif isinstance(e, RecursionError):
+            msg = f"input nested too deeply ({e})"
+        elif isinstance(e, MemoryError):
+            msg = "out of memory (set PRTKIT_MAX_MEMORY lower to be refused earlier)"
+        else:
+            msg = str(e)
+        click.echo(f"prtkit: error: {_one_line(msg)}", err=True)
         return 2
     except KeyboardInterrupt:
         click.echo("prtkit: interrupted", err=True)
         return 130
+    except Exception as e:  # a bug: one line, unless debugging
+        if debug:
+            raise
+        click.echo(f"prtkit: internal error: {type(e).__name__}: {_one_line(e)} (a bug: please report "
+                   "it with the command line; PRTKIT_DEBUG=1 shows the traceback)", err=True)
+        return 1
     return 0
 
 

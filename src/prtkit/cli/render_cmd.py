@@ -8,6 +8,8 @@ from pathlib import Path
 import click
 import numpy as np
 
+from .params import OUTPUT_FILE
+
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
 
@@ -97,7 +99,7 @@ def _exposure(text: str):
 @click.option("--turntable", default=0, type=click.IntRange(0, 3600),
               help="Frames of a lighting turntable (light yaw 0..360); output .gif or .webp.")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
-@click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
                bounce, background, turntable, fps, output):

@@ -10,6 +10,7 @@ import numpy as np
 from .._util import progress
 from ..errors import PrtkitError
 from ..sh import MAX_ORDER, irradiance_from_radiance
+from .params import OUTPUT_FILE
 
 __all__ = ["COMMANDS", "sh"]
 
@@ -42,7 +43,7 @@ def sh() -> None:
 @click.option("--window-width", type=float, default=None, help="Window width (default: the window's own).")
 @click.option("--layout", type=click.Choice(("auto", "equirect", "cross", "cube", "angular")), default="auto",
               show_default=True, help="Probe layout; auto: DDS cube, else 2:1 equirect, 1:1 angular, 4:3/3:4 cross.")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Coefficients JSON file to write (prtkit.sh format).")
 @click.option("--quiet", "-q", is_flag=True, help="Do not print the coefficient table.")
 def project_cmd(probe: str, order: int, window: str, window_width: float | None, layout: str, output: Path,
@@ -112,7 +113,7 @@ def _label(text: str, width: int, height: int = 18) -> np.ndarray:
 @click.option("--width", type=click.IntRange(16, 8192), default=256, show_default=True,
               help="Width of each equirect panel (height = width / 2).")
 @click.option("--exposure", type=float, default=None, help="Linear exposure (default: chosen from the data).")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Picture to write (.png, .jpg; or .exr/.hdr for the raw panels).")
 def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, exposure: float | None,
                 output: Path) -> None:
@@ -168,7 +169,7 @@ def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, e
               help="Radius of the spherical light.")
 @click.option("--normalization", type=click.Choice(("exit", "d3dx", "none")), default="exit", show_default=True,
               help="cone/hemisphere: exit = unit light gives exit radiance 1 on a white diffuse surface facing it.")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True)
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True)
 def light_cmd(kind, order, direction, color, angle, sky, ground, position, radius, normalization, output) -> None:
     """Write the SH coefficients of an analytic light (as DirectXMath's XMSHEval*Light)."""
     from ..io.coeffs import save_coeffs

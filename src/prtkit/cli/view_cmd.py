@@ -13,6 +13,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
+from .params import OUTPUT_DIR, OUTPUT_FILE
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
 
@@ -64,8 +65,10 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--port", type=int, default=None, help="Port on 127.0.0.1 (default: a free one).")
 @click.option("--probe", "probes", multiple=True, type=click.Path(dir_okay=False, exists=True, path_type=Path),
               help="Extra light probe image(s) to offer (any layout prtkit reads).")
-@click.option("--clusters", default=64, show_default=True, help="CPCA clusters for a .prt.")
-@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster for a .prt.")
+@click.option("--clusters", default=64, show_default=True, type=click.IntRange(min=1),
+              help="CPCA clusters for a .prt.")
+@click.option("--vectors", default=8, show_default=True, type=click.IntRange(min=1),
+              help="CPCA vectors per cluster for a .prt.")
 @click.option("--open/--no-open", "open_browser", default=False, help="Open the page in a browser.")
 @click.option("--verbose", is_flag=True, help="Log every request.")
 def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose):
@@ -101,24 +104,26 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
 
 @click.command("export")
 @click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--web", "web_dir", type=click.Path(file_okay=False, path_type=Path),
+@click.option("--web", "web_dir", type=OUTPUT_DIR,
               help="Write the viewer as a static site (index.html + assets + data) into this folder.")
-@click.option("--gltf", "gltf_path", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--gltf", "gltf_path", type=OUTPUT_FILE,
               help="Write a .glb: the mesh with the compressed transfer as vertex attributes.")
 @click.option("--lighting", default=None,
               help="Probe for the lighting files: uffizi, grace, sky, or an image file (default uffizi).")
-@click.option("--threejs-probe", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--threejs-probe", type=OUTPUT_FILE,
               help="three.js LightProbe JSON (ObjectLoader) of the lighting.")
-@click.option("--gltf-ibl", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--gltf-ibl", type=OUTPUT_FILE,
               help="EXT_lights_image_based block (irradianceCoefficients) of the lighting, JSON.")
-@click.option("--unity-sh", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--unity-sh", type=OUTPUT_FILE,
               help="Unity SphericalHarmonicsL2 numbers of the lighting, JSON.")
-@click.option("--filament-sh", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--filament-sh", type=OUTPUT_FILE,
               help="Filament IndirectLight irradiance (cmgen sh.txt lines).")
-@click.option("--shaders", "shader_dir", type=click.Path(file_okay=False, path_type=Path),
+@click.option("--shaders", "shader_dir", type=OUTPUT_DIR,
               help="Copy the GLSL and HLSL decoding shaders into this folder.")
-@click.option("--clusters", default=64, show_default=True, help="CPCA clusters when FILE is a .prt.")
-@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster when FILE is a .prt.")
+@click.option("--clusters", default=64, show_default=True, type=click.IntRange(min=1),
+              help="CPCA clusters when FILE is a .prt.")
+@click.option("--vectors", default=8, show_default=True, type=click.IntRange(min=1),
+              help="CPCA vectors per cluster when FILE is a .prt.")
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Weight storage in the .glb when FILE is a .prt.")
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
@@ -165,10 +170,12 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     if shader_dir:
         from ..export import SHADER_DIR
 
-        shader_dir.mkdir(parents=True, exist_ok=True)
+        from .._util import atomic_path
+
         for f in sorted(SHADER_DIR.iterdir()):
             if f.is_file():
-                shutil.copyfile(f, shader_dir / f.name)
+                with atomic_path(shader_dir / f.name) as tmp:
+                    shutil.copyfile(f, tmp)
         click.echo(f"prtkit export: shaders -> {shader_dir}")
 
 

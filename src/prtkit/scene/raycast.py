@@ -7,7 +7,8 @@ scene (about 2x on two threads, measured). Minimum hit distances are applied by 
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor, as_completed
+import threading
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
 import numpy as np
 from embreex import rtcore_scene as rtcs
@@ -17,6 +18,9 @@ from .._util import n_threads
 from ..errors import PrtkitError
 
 __all__ = ["RayCaster", "Hits", "parallel_chunks"]
+
+#: Seconds the main thread waits at a time for a chunk, so a Ctrl-C is handled promptly.
+_WAIT_S = 0.1
 
 
 class Hits:
@@ -98,16 +102,41 @@ def parallel_chunks(fn, n_items: int, chunk: int, threads: int | None = None, on
 
     `on_done(count)` is called after each chunk (for progress bars). Embree releases the GIL inside `run`,
     so threads give near-linear speed-up without copying the BVH.
+
+    Interruption: the main thread waits in short slices (`_WAIT_S`), so Ctrl-C (KeyboardInterrupt) or any
+    error of a chunk is seen at once; then a cancel flag stops chunks that have not started and the queued
+    ones are dropped, so only the chunks already running (one per thread) are waited for.
+
+    Examples
+    --------
+    >>> parallel_chunks(lambda a, b: b - a, 10, 4, threads=2)
+    [4, 4, 2]
     """
     threads = threads or n_threads()
     bounds = [(s, min(s + chunk, n_items)) for s in range(0, n_items, chunk)]
     results = [None] * len(bounds)
-    with ThreadPoolExecutor(max_workers=threads) as pool:
-        futures = {pool.submit(fn, a, b): i for i, (a, b) in enumerate(bounds)}
-        for fut in as_completed(futures):
-            i = futures[fut]
-            results[i] = fut.result()
-            if on_done is not None:
-                a, b = bounds[i]
-                on_done(b - a)
+    cancel = threading.Event()
+
+    def run(a, b):
+        if cancel.is_set():
+            return None
+        return fn(a, b)
+
+    pool = ThreadPoolExecutor(max_workers=threads)
+    try:
+        futures = {pool.submit(run, a, b): i for i, (a, b) in enumerate(bounds)}
+        pending = set(futures)
+        while pending:
+            done, pending = wait(pending, timeout=_WAIT_S, return_when=FIRST_COMPLETED)
+            for fut in done:
+                i = futures[fut]
+                results[i] = fut.result()
+                if on_done is not None:
+                    a, b = bounds[i]
+                    on_done(b - a)
+    except BaseException:
+        cancel.set()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
     return results

@@ -9,7 +9,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from .._util import atomic_path
+from .._util import atomic_dir
 from ..errors import PrtkitError
 from .payload import Payload, write_payload
 from .server import static_dir
@@ -20,8 +20,9 @@ __all__ = ["write_web_bundle"]
 def write_web_bundle(payload: Payload, folder) -> Path:
     """Write the page and `payload` under `folder`; returns the path of index.html.
 
-    Files are written one by one through atomic renames, so no file is ever half-written; a folder that
-    exists and holds something other than an earlier export is refused.
+    The site is built in a temporary folder beside `folder` and renamed onto it when complete, so a full disk
+    or Ctrl-C leaves nothing (or the earlier export) and a retry works. A folder that exists and holds something
+    other than an earlier export is refused.
 
     Examples
     --------
@@ -36,15 +37,11 @@ def write_web_bundle(payload: Payload, folder) -> Path:
     if payload.manifest.get("server"):
         payload.manifest = {k: v for k, v in payload.manifest.items() if k != "server"}
     static = static_dir()
-    write_payload(payload, folder / "data")
-    shipped = set()
-    for f in sorted(static.rglob("*")):
-        if f.is_file():
-            shipped.add(f.relative_to(static))
-            with atomic_path(folder / f.relative_to(static)) as tmp:
-                shutil.copyfile(f, tmp)
-    # an earlier export's page scripts (other content hashes) are no longer referenced
-    for f in (folder / "assets").glob("*"):
-        if f.is_file() and f.relative_to(folder) not in shipped:
-            f.unlink()
+    with atomic_dir(folder) as tmp:
+        write_payload(payload, tmp / "data")
+        for f in sorted(static.rglob("*")):
+            if f.is_file():
+                dest = tmp / f.relative_to(static)
+                dest.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(f, dest)
     return folder / "index.html"
