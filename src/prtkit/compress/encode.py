@@ -68,8 +68,5 @@ def encode(model: CPCAModel, x: np.ndarray, prt: PRTData, weights: str = "float3
         n_vectors=model.n_vectors.astype(np.int32),
         cluster_ids=model.labels.astype(np.uint8 if k <= 256 else np.uint16),
         weights=wq, weight_scale=scale.astype(np.float32),
-        order=int(prt.order), sample_kind=prt.sample_kind, positions=prt.positions, normals=prt.normals,
-        albedo=prt.albedo, albedo_applied=bool(prt.albedo_applied), mesh_vertices=prt.mesh_vertices,
-        mesh_faces=prt.mesh_faces, mesh_uvs=prt.mesh_uvs, texel_resolution=prt.texel_resolution,
-        texel_coords=prt.texel_coords, object_ids=prt.object_ids, metadata=meta,
+        **{**prt.geometry(), "order": int(prt.order), "albedo_applied": bool(prt.albedo_applied), "metadata": meta},
     )

@@ -1,7 +1,9 @@
 """The container both .prt and .prtc use: a NumPy .npz archive with a JSON header (docs/formats.md).
 
 The header is stored as the uint8 array `header` holding UTF-8 JSON with at least `format` and `version`.
-Writing is atomic; reading names the file in every error and never unpickles.
+Writing is atomic; reading names the file in every error and never unpickles. Before anything is decoded, each
+array's .npy header is read: its dtype must be a plain number type (no strings, objects, complex), the bytes
+it claims must be stored in the archive, and their total must pass `prtkit._util.check_memory`.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._util import atomic_path
+from .._util import atomic_path, check_memory, format_bytes
 from ..errors import PrtkitError
 
 __all__ = ["write_npz", "read_npz"]
@@ -58,6 +60,7 @@ def read_npz(path, fmt: str, version: int, names) -> tuple[dict, dict[str, np.nd
         raise PrtkitError(f"{path}: no such file")
     if not zipfile.is_zipfile(path):
         raise PrtkitError(f"{path}: not a readable {kind} file (not an .npz archive)")
+    _check_array_headers(path, kind, ["header", *names])
     try:
         with np.load(path, allow_pickle=False) as z:
             if "header" not in z.files:
@@ -69,10 +72,44 @@ def read_npz(path, fmt: str, version: int, names) -> tuple[dict, dict[str, np.nd
     except (OSError, ValueError, zipfile.BadZipFile, json.JSONDecodeError, EOFError, KeyError,
             UnicodeDecodeError) as e:
         raise PrtkitError(f"{path}: not a readable {kind} file ({type(e).__name__}: {e})") from None
-    if not isinstance(header, dict) or header.get("format") != fmt:
+    if not isinstance(header, dict):
+        raise PrtkitError(f"{path}: not a prtkit {kind} file (its header is a JSON {type(header).__name__}, "
+                          "not an object)")
+    if header.get("format") != fmt:
         got = header.get("format") if isinstance(header, dict) else None
         raise PrtkitError(f"{path}: not a prtkit {kind} file (format {got!r})")
     if header.get("version") != version:
         raise PrtkitError(f"{path}: {kind} version {header.get('version')} is not supported "
                           f"(this prtkit reads version {version})")
     return header, arrays
+
+
+def _check_array_headers(path: Path, kind: str, names) -> None:
+    """Read the .npy headers of `names` in the archive (not the data) and refuse bad dtypes, sizes the archive
+    does not hold, and a total above the memory limit."""
+    total = 0
+    try:
+        with zipfile.ZipFile(path) as zf:
+            for name in names:
+                try:
+                    info = zf.getinfo(name + ".npy")
+                except KeyError:
+                    continue
+                with zf.open(info) as fh:
+                    version = np.lib.format.read_magic(fh)
+                    shape, _, dtype = (np.lib.format.read_array_header_1_0(fh) if version == (1, 0)
+                                       else np.lib.format.read_array_header_2_0(fh))
+                    header_len = fh.tell()
+                if dtype.hasobject or dtype.kind not in "biuf":
+                    raise PrtkitError(f"{path}: array {name!r} holds {dtype.str} values, not numbers")
+                nbytes = int(np.prod(shape, dtype=object)) * dtype.itemsize
+                if nbytes > info.file_size - header_len:
+                    raise PrtkitError(f"{path}: array {name!r} claims shape {tuple(shape)} ({format_bytes(nbytes)}) "
+                                      f"but the file stores {format_bytes(info.file_size - header_len)} "
+                                      f"(corrupt or truncated {kind} file)")
+                total += nbytes
+    except PrtkitError:
+        raise
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as e:
+        raise PrtkitError(f"{path}: not a readable {kind} file ({type(e).__name__}: {e})") from None
+    check_memory(total, f"{path}: loading its arrays")

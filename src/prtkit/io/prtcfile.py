@@ -12,14 +12,15 @@ Format version: FORMAT_VERSION; loading checks version and shapes.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import PrtkitError
 from .npzfile import read_npz, write_npz
-from .prtfile import PRTData, validate_geometry
+from .prtfile import PRTData
+from .samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
 
 __all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "save_prtc", "load_prtc", "decompress"]
 
@@ -28,9 +29,9 @@ FORMAT_VERSION = 1
 INT16_SCALE = 32767.0
 
 
-@dataclass
-class PRTCData:
-    """CPCA-compressed transfer and the geometry it lives on.
+@dataclass(kw_only=True)
+class PRTCData(SampleGeometry):
+    """CPCA-compressed transfer and the geometry it lives on (the shared fields: SampleGeometry).
 
     Attributes
     ----------
@@ -49,7 +50,7 @@ class PRTCData:
         The factor folded into `basis` (max |w| over the cluster for int16 weights; 1 for float32).
     order, sample_kind, positions, normals, albedo, albedo_applied, mesh_vertices, mesh_faces, mesh_uvs,
     texel_resolution, texel_coords, object_ids :
-        Copied from the source PRTData (see prtkit.io.prtfile.PRTData).
+        Copied from the source PRTData (see prtkit.io.samples.SampleGeometry).
     metadata : dict
         The source metadata plus metadata["compression"]: mode, clusters, vectors, weights, seed, errors, bytes.
 
@@ -66,19 +67,6 @@ class PRTCData:
     cluster_ids: np.ndarray
     weights: np.ndarray
     weight_scale: np.ndarray
-    order: int
-    sample_kind: str
-    positions: np.ndarray
-    normals: np.ndarray
-    albedo: np.ndarray
-    albedo_applied: bool = True
-    mesh_vertices: np.ndarray | None = None
-    mesh_faces: np.ndarray | None = None
-    mesh_uvs: np.ndarray | None = None
-    texel_resolution: tuple[int, int] | None = None
-    texel_coords: np.ndarray | None = None
-    object_ids: np.ndarray | None = None
-    metadata: dict = field(default_factory=dict)
 
     @property
     def n_samples(self) -> int:
@@ -123,9 +111,10 @@ class PRTCData:
         def bad(msg):
             raise PrtkitError(f"{source}: {msg}")
 
-        if not isinstance(self.order, (int, np.integer)) or not 1 <= self.order <= 64:
-            bad(f"order must be an integer in 1..64, got {self.order!r}")
+        self.validate_order(bad)
         n2 = self.order ** 2
+        for name in ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale"):
+            check_real_array(getattr(self, name), name, bad, integer=name in ("n_vectors", "cluster_ids"))
         m = self.means
         if m.ndim != 3 or m.shape[1] not in (1, 3) or m.shape[2] != n2 or m.shape[0] < 1:
             bad(f"means must have shape (K >= 1, 1 or 3, {n2}), got {m.shape}")
@@ -152,7 +141,7 @@ class PRTCData:
             bad(f"weights must be ({n}, {nmax}) float32 or int16, got {w.dtype.name} {w.shape}")
         if self.weight_scale.shape != (k, nmax):
             bad(f"weight_scale must have shape ({k}, {nmax}), got {self.weight_scale.shape}")
-        validate_geometry(self, n, bad)
+        self.validate_geometry(n, bad)
         for name in ("means", "basis", "weight_scale"):
             if not np.all(np.isfinite(getattr(self, name))):
                 bad(f"{name} contains NaN or infinite values")
@@ -184,11 +173,8 @@ def payload_bytes(n_clusters: int, n_vectors, counts, dim: int, weight_kind: str
     return per_cluster + per_sample
 
 
-_ARRAYS = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale", "positions", "normals",
-           "albedo", "mesh_vertices", "mesh_faces", "mesh_uvs", "texel_coords", "object_ids")
+_ARRAYS = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale") + tuple(GEOMETRY_ARRAYS)
 _REQUIRED = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale")
-_DTYPES = {"n_vectors": np.int32, "mesh_faces": np.int32, "texel_coords": np.int32, "object_ids": np.int16}
-_KEEP_DTYPE = ("cluster_ids", "weights")
 
 
 def save_prtc(path, data: PRTCData) -> Path:
@@ -199,20 +185,11 @@ def save_prtc(path, data: PRTCData) -> Path:
     >>> save_prtc("bunny.prtc", compress(load_prt("bunny.prt"), clusters=64, vectors=8))   # doctest: +SKIP
     """
     data.validate()
-    header = {
-        "format": "prtkit.prtc",
-        "version": FORMAT_VERSION,
-        "order": int(data.order),
-        "sample_kind": data.sample_kind,
-        "albedo_applied": bool(data.albedo_applied),
-        "texel_resolution": None if data.texel_resolution is None else [int(x) for x in data.texel_resolution],
-        "metadata": data.metadata,
-    }
-    arrays = {}
-    for name in _ARRAYS:
-        a = getattr(data, name)
-        if a is not None:
-            arrays[name] = np.asarray(a) if name in _KEEP_DTYPE else np.asarray(a, dtype=_DTYPES.get(name, np.float32))
+    header = {"format": "prtkit.prtc", "version": FORMAT_VERSION, **data.header_fields()}
+    arrays = {"means": np.asarray(data.means, np.float32), "basis": np.asarray(data.basis, np.float32),
+              "n_vectors": np.asarray(data.n_vectors, np.int32), "cluster_ids": np.asarray(data.cluster_ids),
+              "weights": np.asarray(data.weights), "weight_scale": np.asarray(data.weight_scale, np.float32)}
+    arrays.update(data.geometry_arrays())
     return write_npz(path, header, arrays)
 
 
@@ -222,17 +199,8 @@ def load_prtc(path) -> PRTCData:
     missing = [name for name in _REQUIRED if name not in arrays]
     if missing:
         raise PrtkitError(f"{path}: .prtc file lacks the array(s) {', '.join(missing)}")
-    try:
-        res = header.get("texel_resolution")
-        data = PRTCData(
-            order=int(header["order"]), sample_kind=header["sample_kind"],
-            albedo_applied=bool(header.get("albedo_applied", True)),
-            texel_resolution=None if res is None else (int(res[0]), int(res[1])),
-            metadata=header.get("metadata", {}),
-            **{name: arrays.get(name) for name in _ARRAYS},
-        )
-    except (KeyError, TypeError, ValueError) as e:
-        raise PrtkitError(f"{path}: .prtc header is incomplete ({type(e).__name__}: {e})") from None
+    fields = SampleGeometry.fields_from_header(header, path, ".prtc")
+    data = PRTCData(**fields, **{name: arrays.get(name) for name in _ARRAYS})
     return data.validate(str(path))
 
 
@@ -269,10 +237,4 @@ def decompress(prtc: PRTCData) -> PRTData:
         nv = int(prtc.n_vectors[j])
         out[idx] = means[j] + w[idx, :nv].astype(np.float64) @ basis[j, :nv]
     meta = dict(prtc.metadata)
-    return PRTData(
-        transfer=out.reshape(-1, c, n2), order=int(prtc.order), sample_kind=prtc.sample_kind,
-        positions=prtc.positions, normals=prtc.normals, albedo=prtc.albedo, albedo_applied=prtc.albedo_applied,
-        bounces=None, mesh_vertices=prtc.mesh_vertices, mesh_faces=prtc.mesh_faces, mesh_uvs=prtc.mesh_uvs,
-        texel_resolution=prtc.texel_resolution, texel_coords=prtc.texel_coords, object_ids=prtc.object_ids,
-        metadata=meta,
-    )
+    return PRTData(**{**prtc.geometry(), "metadata": meta}, transfer=out.reshape(-1, c, n2), bounces=None)

@@ -29,11 +29,12 @@ def file_format(path) -> str:
         raise PrtkitError(f"{path}: not a file")
     try:
         with np.load(path, allow_pickle=False) as z:
-            if "header" in z.files:
-                fmt = json.loads(bytes(z["header"]).decode("utf-8")).get("format", "")
+            if "header" in z.files and z["header"].dtype == np.uint8 and z["header"].size < 1 << 24:
+                header = json.loads(bytes(z["header"]).decode("utf-8"))
+                fmt = header.get("format", "") if isinstance(header, dict) else ""
                 if fmt in ("prtkit.prt", "prtkit.prtc"):
                     return fmt.split(".")[1]
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError, UnicodeDecodeError):
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError, UnicodeDecodeError, RecursionError):
         pass
     if path.suffix.lower() in (".prt", ".prtc"):
         return path.suffix.lower()[1:]  # let the loader name the problem

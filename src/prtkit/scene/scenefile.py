@@ -50,7 +50,11 @@ _OBJECT_KEYS = {"name", "mesh", "shape", "role", "albedo", "orient", "scale", "r
 
 
 def _albedo_value(value, where: str) -> np.ndarray:
-    a = np.asarray(value, dtype=np.float64).ravel()
+    try:
+        a = np.asarray(value, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        raise PrtkitError(f"{where}: albedo must be one number or three numbers in [0, 1] (linear RGB), "
+                          f"got {value!r}") from None
     if a.size == 1:
         a = np.repeat(a, 3)
     if a.size != 3 or not np.all(np.isfinite(a)) or a.min() < 0 or a.max() > 1:
@@ -75,7 +79,12 @@ def object_from_arrays(name, vertices, faces, *, normals=None, uvs=None, albedo=
     """
     if role not in ROLES:
         raise PrtkitError(f"object {name!r}: role must be one of {', '.join(ROLES)}, got {role!r}")
-    v, f, n, active, repairs = repair_mesh(vertices, faces, normals, name=str(name), orient=orient)
+    # errors name the file (full path) when the object came from one
+    if not source or source.startswith("shape:"):
+        label = f"object {name!r}"
+    else:
+        label = source if str(name) == Path(source).stem else f"{source} ({name})"
+    v, f, n, active, repairs = repair_mesh(vertices, faces, normals, name=label, orient=orient)
     repairs = list(notes) + repairs
     nv = len(v)
     tex = None
@@ -113,6 +122,8 @@ def _transform(spec: dict, where: str) -> np.ndarray:
     except (ValueError, TypeError):
         raise PrtkitError(f"{where}: scale, rotate and translate must be numbers (rotate, translate: 3 each)") \
             from None
+    if not (np.all(np.isfinite(s)) and np.all(np.isfinite(t)) and np.all(np.isfinite([rx, ry, rz]))):
+        raise PrtkitError(f"{where}: scale, rotate and translate must be finite numbers")
     if np.any(s == 0):
         raise PrtkitError(f"{where}: scale must not be zero")
     cx, sx, cy, sy, cz, sz = np.cos(rx), np.sin(rx), np.cos(ry), np.sin(ry), np.cos(rz), np.sin(rz)
@@ -190,6 +201,8 @@ def _read_scene_file(path: Path) -> dict:
         return tomllib.loads(text) if path.suffix.lower() == ".toml" else json.loads(text)
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as e:
         raise PrtkitError(f"{path}: not a valid {path.suffix[1:].upper()} scene file ({e})") from None
+    except RecursionError:
+        raise PrtkitError(f"{path}: nested too deeply to be a scene file") from None
 
 
 def load_scene(path) -> Scene:
@@ -231,7 +244,12 @@ def load_scene(path) -> Scene:
     for i, entry in enumerate(spec["objects"]):
         if not isinstance(entry, dict):
             raise PrtkitError(f"{path}: objects[{i}] must be a table")
-        objs.extend(_objects_from_entry(entry, path.parent, f"{path}: objects[{i}]"))
+        where = f"{path}: objects[{i}]" + (f" ({entry['name']!r})" if isinstance(entry.get("name"), str) else "")
+        try:
+            objs.extend(_objects_from_entry(entry, path.parent, where))
+        except PrtkitError as e:
+            msg = str(e)
+            raise PrtkitError(msg if msg.startswith(where) else f"{where}: {msg}") from None
     try:
         return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
     except PrtkitError as e:

@@ -6,11 +6,53 @@ seen from the side the surface faces (outward for the closed box and sphere unle
 
 from __future__ import annotations
 
+import numbers
+
 import numpy as np
 
+from .._util import check_memory
 from ..errors import PrtkitError
 
 __all__ = ["plane_mesh", "box_mesh", "sphere_mesh", "disk_mesh", "SHAPES"]
+
+#: Peak bytes per grid vertex while a plane or box is built and repaired into a scene object (coordinates, UVs,
+#: index arithmetic, two triangles per quad; tracemalloc on a 1000 x 1000 plane: 628 B, rounded up).
+_BYTES_PER_GRID_VERTEX = 700
+
+
+def _sizes(shape: str, name: str, value, n: int) -> tuple[float, ...]:
+    """`value` as n finite numbers > 0 (one number is repeated); refuse booleans, strings, NaN, <= 0."""
+    items = [value] if isinstance(value, numbers.Number) or np.isscalar(value) else list(np.ravel(value))
+    if len(items) == 1:
+        items = items * n
+    if len(items) != n or not all(isinstance(x, numbers.Real) and not isinstance(x, bool) for x in items) \
+            or not all(np.isfinite(x) and x > 0 for x in items):
+        what = "a finite number > 0" if n == 1 else f"one or {n} numbers, each finite and > 0"
+        raise PrtkitError(f"{shape}: {name} must be {what}, got {value!r}")
+    return tuple(float(x) for x in items)
+
+
+def _counts(shape: str, name: str, value, n: int, lo: int, hi: int | None = None) -> tuple[int, ...]:
+    """`value` as n integers in lo..hi (one is repeated); refuse 2.5, True, "8"."""
+    items = [value] if not isinstance(value, (list, tuple, np.ndarray)) else list(value)
+    if len(items) == 1:
+        items = items * n
+    ok = len(items) == n and all(isinstance(x, numbers.Integral) and not isinstance(x, bool) for x in items)
+    if not ok or not all(lo <= x and (hi is None or x <= hi) for x in items):
+        span = f"{lo}..{hi}" if hi is not None else f">= {lo}"
+        raise PrtkitError(f"{shape}: {name} must be {'an integer' if n == 1 else f'one or {n} integers'} "
+                          f"{span}, got {value!r}")
+    return tuple(int(x) for x in items)
+
+
+def _flag(shape: str, name: str, value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise PrtkitError(f"{shape}: {name} must be true or false, got {value!r}")
+    return bool(value)
+
+
+def _check_grid(shape: str, vertices: int) -> None:
+    check_memory(vertices * _BYTES_PER_GRID_VERTEX, f"{shape}: {vertices:,} vertices (divisions)")
 
 
 def plane_mesh(size=(1.0, 1.0), divisions=(64, 64)):
@@ -33,10 +75,9 @@ def plane_mesh(size=(1.0, 1.0), divisions=(64, 64)):
     >>> v.shape, f.shape
     ((25, 3), (32, 3))
     """
-    sx, sz = (float(size), float(size)) if np.isscalar(size) else (float(size[0]), float(size[1]))
-    dx, dz = (int(divisions), int(divisions)) if np.isscalar(divisions) else map(int, divisions)
-    if dx < 1 or dz < 1 or sx <= 0 or sz <= 0:
-        raise PrtkitError(f"plane: size must be > 0 and divisions >= 1, got {size}, {divisions}")
+    sx, sz = _sizes("plane", "size", size, 2)
+    dx, dz = _counts("plane", "divisions", divisions, 2, 1)
+    _check_grid("plane", (dx + 1) * (dz + 1))
     u = np.linspace(0.0, 1.0, dx + 1)
     w = np.linspace(0.0, 1.0, dz + 1)
     uu, ww = np.meshgrid(u, w)  # rows along z
@@ -60,8 +101,11 @@ def box_mesh(size=(1.0, 1.0, 1.0), divisions=1, inward=False):
     >>> v.shape, f.shape
     ((54, 3), (48, 3))
     """
-    s = np.broadcast_to(np.asarray(size, dtype=np.float64), (3,))
-    pv, pf, _ = plane_mesh((1.0, 1.0), divisions)  # facing +Y at y = 0
+    s = np.array(_sizes("box", "size", size, 3))
+    (d,) = _counts("box", "divisions", divisions, 1, 1)
+    inward = _flag("box", "inward", inward)
+    _check_grid("box", 6 * (d + 1) ** 2)
+    pv, pf, _ = plane_mesh((1.0, 1.0), d)  # facing +Y at y = 0
     pv = pv + (0.0, 0.5, 0.0)
     # rotations taking +Y to each face normal
     rots = [np.eye(3), np.diag([1.0, -1.0, -1.0]),
@@ -88,9 +132,9 @@ def sphere_mesh(radius=1.0, subdivisions=3):
     """
     import trimesh
 
-    if not 0 <= int(subdivisions) <= 7:
-        raise PrtkitError(f"sphere: subdivisions must be in 0..7, got {subdivisions}")
-    m = trimesh.creation.icosphere(subdivisions=int(subdivisions), radius=float(radius))
+    (r,) = _sizes("sphere", "radius", radius, 1)
+    (k,) = _counts("sphere", "subdivisions", subdivisions, 1, 0, 7)
+    m = trimesh.creation.icosphere(subdivisions=k, radius=r)
     return np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int32), None
 
 
@@ -103,6 +147,8 @@ def disk_mesh(radius=1.0, segments=256, facing=-1.0):
     >>> v.shape, f.shape
     ((9, 3), (8, 3))
     """
+    (radius,) = _sizes("disk", "radius", radius, 1)
+    (segments,) = _counts("disk", "segments", segments, 1, 3, 1 << 20)
     t = 2.0 * np.pi * np.arange(int(segments)) / int(segments)
     rim = np.stack([radius * np.cos(t), np.zeros_like(t), radius * np.sin(t)], axis=-1)
     v = np.concatenate([np.zeros((1, 3)), rim])
