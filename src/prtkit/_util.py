@@ -335,8 +335,9 @@ def check_memory(nbytes: float, what: str) -> None:
     """
     limit, source = memory_limit()
     if nbytes > limit:
+        how = "PRTKIT_MAX_MEMORY" if source == "PRTKIT_MAX_MEMORY" else f"{source}; PRTKIT_MAX_MEMORY changes it"
         raise PrtkitError(f"{what}: needs about {format_bytes(nbytes)} of memory, over the limit of "
-                          f"{format_bytes(limit)} ({source}; set PRTKIT_MAX_MEMORY to change it)")
+                          f"{format_bytes(limit)} ({how})")
 
 
 def progress(total: int, desc: str, unit: str = "it", disable: bool | None = None) -> tqdm:

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
-from .params import OUTPUT_FILE
+from .params import FINITE, OUTPUT_FILE
 
 __all__ = ["COMMANDS", "bake_command"]
 
@@ -32,7 +32,7 @@ def _texels(value: str | None):
               show_default=True, help="Transport to simulate.")
 @click.option("--bounces", "-b", type=int, default=2, show_default=True,
               help="Interreflection bounces after the direct light.")
-@click.option("--tolerance", type=float, default=None,
+@click.option("--tolerance", type=FINITE, default=None,
               help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
 @click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
@@ -41,8 +41,8 @@ def _texels(value: str | None):
 @click.option("--albedo-apart", is_flag=True, help="Keep the albedo out of the transfer (better for compression).")
 @click.option("--direct", type=click.Choice(("shadowed", "unshadowed")), default="shadowed", show_default=True,
               help="Direct light that the bounces start from (interreflected mode).")
-@click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
-@click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--tmin", type=FINITE, default=None, help="Ignore hits closer than this (world units).")
+@click.option("--tmax", type=FINITE, default=None, help="Ignore hits farther than this (nearby occluders only).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
                  albedo_apart, direct, tmin, tmax, quiet):

@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
-from .params import OUTPUT_FILE
+from .params import FINITE, OUTPUT_FILE
 
 _SWEEP_K = (1, 4, 16, 64, 256)
 _SWEEP_N = (1, 2, 4, 8, 12, 16, 24)
@@ -35,7 +35,7 @@ def _int_list(text: str, name: str) -> list[int]:
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Per-sample weight storage; int16 is D3DX's normalised layout (N=4: one short4 + 1 byte id).")
 @click.option("--uneven", is_flag=True, help="Spread the K*N vectors over clusters by eigenvalue.")
-@click.option("--max-error", type=float, default=None, help="Target relative RMS error (searches K and N).")
+@click.option("--max-error", type=FINITE, default=None, help="Target relative RMS error (searches K and N).")
 @click.option("--max-bytes", type=int, default=None, help="Target payload bytes (searches K and N).")
 @click.option("--seed", type=int, default=0, show_default=True, help="k-means++ seed.")
 @click.option("--max-iter", type=int, default=30, show_default=True, help="Iterative rounds at most.")

@@ -16,7 +16,7 @@ import click
 from .._util import check_writable
 from ..errors import PrtkitError
 
-__all__ = ["OutputPath", "FiniteFloat", "OUTPUT_FILE", "OUTPUT_DIR"]
+__all__ = ["OutputPath", "FiniteFloat", "FINITE", "OUTPUT_FILE", "OUTPUT_DIR"]
 
 
 class OutputPath(click.Path):
@@ -68,6 +68,8 @@ class FiniteFloat(click.FloatRange):
         return super().convert(value, param, ctx)
 
 
+#: Any finite float (click's `float` accepts "nan" and "inf").
+FINITE = FiniteFloat()
 #: Shared instances for `-o/--output` options.
 OUTPUT_FILE = OutputPath()
 OUTPUT_DIR = OutputPath(is_dir=True)

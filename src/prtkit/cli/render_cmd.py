@@ -8,7 +8,8 @@ from pathlib import Path
 import click
 import numpy as np
 
-from .params import OUTPUT_FILE
+from ..errors import PrtkitError
+from .params import FINITE, OUTPUT_FILE
 
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
@@ -82,10 +83,10 @@ def _exposure(text: str):
               help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
                    "join terms with '+'.")
 @click.option("--rotate", default=None, help="Turn the lighting: yaw,pitch,roll degrees or 9 numbers (row-major).")
-@click.option("--intensity", default=1.0, show_default=True, type=float, help="Linear light scale.")
+@click.option("--intensity", default=1.0, show_default=True, type=FINITE, help="Linear light scale.")
 @click.option("--camera", default=None, help="Orbit camera az,el[,dist] in degrees (default 30,20, auto-framed).")
 @click.option("--look-at", default=None, help="Camera ex,ey,ez,tx,ty,tz.")
-@click.option("--fov", default=35.0, show_default=True, type=float, help="Vertical field of view, degrees.")
+@click.option("--fov", default=35.0, show_default=True, type=FINITE, help="Vertical field of view, degrees.")
 @click.option("--width", default=512, show_default=True, type=click.IntRange(1, 16384))
 @click.option("--height", default=512, show_default=True, type=click.IntRange(1, 16384))
 @click.option("--spp", default=4, show_default=True, type=click.IntRange(1, 1024), help="Rays per pixel.")
@@ -130,7 +131,11 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
-    rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, as one line
+        rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+    if not np.all(np.isfinite(rad)):
+        raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the exit radiance overflows "
+                          "float32; the lighting is too bright")
     view = View(data, cam, spp=spp, show_progress=True)
     if turntable:
         if stops is None:  # the brightest of 8 frames sets the exposure, so no frame burns out
@@ -143,7 +148,11 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         save_animation(output, frames, fps)
         what = f"{turntable} frames"
     else:
-        img = view.shade(rad, scaled(rotated(env, R), intensity))
+        with np.errstate(over="ignore", invalid="ignore"):
+            img = view.shade(rad, scaled(rotated(env, R), intensity))
+        if not np.all(np.isfinite(img)):
+            raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the image overflows "
+                              "float32; the lighting is too bright")
         if stops is None:
             stops = auto_exposure(img, view.alpha) if view.alpha.any() else auto_exposure(img)
         save_render(output, img, exposure=stops, curve=curve)

@@ -10,7 +10,7 @@ import numpy as np
 from .._util import progress
 from ..errors import PrtkitError
 from ..sh import MAX_ORDER, irradiance_from_radiance
-from .params import OUTPUT_FILE
+from .params import FINITE, FiniteFloat, OUTPUT_FILE
 
 __all__ = ["COMMANDS", "sh"]
 
@@ -40,7 +40,7 @@ def sh() -> None:
               help="Number of SH bands (order 3 = 9 coefficients).")
 @click.option("--window", type=click.Choice(_WINDOWS), default="none", show_default=True,
               help="Ringing window applied after projection.")
-@click.option("--window-width", type=float, default=None, help="Window width (default: the window's own).")
+@click.option("--window-width", type=FINITE, default=None, help="Window width (default: the window's own).")
 @click.option("--layout", type=click.Choice(("auto", "equirect", "cross", "cube", "angular")), default="auto",
               show_default=True, help="Probe layout; auto: DDS cube, else 2:1 equirect, 1:1 angular, 4:3/3:4 cross.")
 @click.option("--output", "-o", type=OUTPUT_FILE, required=True,
@@ -112,7 +112,7 @@ def _label(text: str, width: int, height: int = 18) -> np.ndarray:
               show_default=True)
 @click.option("--width", type=click.IntRange(16, 8192), default=256, show_default=True,
               help="Width of each equirect panel (height = width / 2).")
-@click.option("--exposure", type=float, default=None, help="Linear exposure (default: chosen from the data).")
+@click.option("--exposure", type=FINITE, default=None, help="Linear exposure (default: chosen from the data).")
 @click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Picture to write (.png, .jpg; or .exr/.hdr for the raw panels).")
 def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, exposure: float | None,
@@ -156,16 +156,16 @@ def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, e
 @sh.command("light", short_help="SH coefficients of an analytic light (JSON).")
 @click.argument("kind", type=click.Choice(("directional", "cone", "hemisphere", "spherical")))
 @click.option("--order", "-n", type=click.IntRange(1, MAX_ORDER), default=3, show_default=True)
-@click.option("--direction", type=float, nargs=3, default=(0.0, 1.0, 0.0), show_default=True,
+@click.option("--direction", type=FINITE, nargs=3, default=(0.0, 1.0, 0.0), show_default=True,
               help="Towards the light (directional, cone) or the sky's zenith (hemisphere).")
-@click.option("--color", type=float, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
-@click.option("--angle", type=click.FloatRange(0.0, 180.0), default=10.0, show_default=True,
+@click.option("--color", type=FINITE, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
+@click.option("--angle", type=FiniteFloat(0.0, 180.0, unit="degrees"), default=10.0, show_default=True,
               help="Cone half-angle in degrees.")
-@click.option("--sky", type=float, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
-@click.option("--ground", type=float, nargs=3, default=(0.0, 0.0, 0.0), show_default=True)
-@click.option("--position", type=float, nargs=3, default=(0.0, 10.0, 0.0), show_default=True,
+@click.option("--sky", type=FINITE, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
+@click.option("--ground", type=FINITE, nargs=3, default=(0.0, 0.0, 0.0), show_default=True)
+@click.option("--position", type=FINITE, nargs=3, default=(0.0, 10.0, 0.0), show_default=True,
               help="Centre of the spherical light, relative to the lit point.")
-@click.option("--radius", type=click.FloatRange(0.0, min_open=True), default=1.0, show_default=True,
+@click.option("--radius", type=FiniteFloat(0.0, min_open=True), default=1.0, show_default=True,
               help="Radius of the spherical light.")
 @click.option("--normalization", type=click.Choice(("exit", "d3dx", "none")), default="exit", show_default=True,
               help="cone/hemisphere: exit = unit light gives exit radiance 1 on a white diffuse surface facing it.")

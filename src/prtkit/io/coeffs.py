@@ -25,6 +25,9 @@ VERSION = 1
 CONVENTION = "real-orthonormal-condon-shortley, +Y up"
 _QUANTITIES = ("radiance", "irradiance")
 _RESERVED = ("format", "version", "order", "convention", "quantity", "coefficients")
+#: Largest coefficient magnitude read: relighting sums order**2 products in float32 (max 3.4e38), so larger
+#: values overflow to infinity there; real radiance is many orders of magnitude below.
+MAX_COEFFICIENT = 1e30
 
 
 def save_coeffs(path: str | Path, coeffs, quantity: str = "radiance", **meta) -> Path:
@@ -107,7 +110,9 @@ def load_coeffs(path: str | Path) -> tuple[np.ndarray, dict]:
     try:
         doc = json.loads(path.read_text())
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise PrtkitError(f"{path}: not valid JSON ({e})") from e
+        raise PrtkitError(f"{path}: not valid JSON ({e})") from None
+    except RecursionError:
+        raise PrtkitError(f"{path}: JSON nested too deeply to be a coefficients file") from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise PrtkitError(f"{path}: not a prtkit.sh coefficients file (\"format\" is not \"{FORMAT}\")")
     if doc.get("version") != VERSION:
@@ -123,6 +128,9 @@ def load_coeffs(path: str | Path) -> tuple[np.ndarray, dict]:
         raise PrtkitError(f"{path}: \"coefficients\" has shape {c.shape}, expected ({order}**2, 3) for order {order!r}")
     if not np.all(np.isfinite(c)):
         raise PrtkitError(f"{path}: coefficients contain NaN or infinite values")
+    if np.abs(c).max() > MAX_COEFFICIENT:
+        raise PrtkitError(f"{path}: coefficient {np.abs(c).max():.3g} is beyond {MAX_COEFFICIENT:.0e}; lighting "
+                          "and images are computed in float32, where it overflows")
     if doc.get("quantity", "radiance") not in _QUANTITIES:
         raise PrtkitError(f"{path}: unknown quantity {doc.get('quantity')!r}")
     meta = {k: v for k, v in doc.items() if k != "coefficients"}

@@ -165,9 +165,31 @@ def _normalise_obj(text: str) -> str:
     return "\n".join(out) + "\n"
 
 
+def _stl_bytes(data: bytes) -> bytes:
+    """An STL as trimesh can read it without charset_normalizer: ASCII STL text re-encoded as UTF-8 (bytes that
+    are not UTF-8, e.g. a Latin-1 name on the `solid` line, become U+FFFD); binary STL unchanged."""
+    n = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
+    if len(data) == 84 + 50 * n or not data.lstrip().lower().startswith(b"solid"):
+        return data  # binary (its size matches its triangle count), or not ASCII STL at all
+    return data.decode("utf-8", errors="replace").encode("utf-8")
+
+
+def _check_gltf_json(path: Path) -> None:
+    import json
+
+    try:
+        doc = json.loads(path.read_bytes())
+    except (ValueError, RecursionError) as e:
+        raise PrtkitError(f"{path}: not a readable GLTF mesh (not valid JSON: {e})") from None
+    if not isinstance(doc, dict) or "asset" not in doc:
+        raise PrtkitError(f"{path}: not a readable GLTF mesh (no glTF `asset` object)")
+
+
 def _load_trimesh(path: Path, suffix: str):
     import trimesh
 
+    if suffix == ".stl":  # trimesh decodes ASCII STL with charset_normalizer when it is not UTF-8
+        return trimesh.load(io.BytesIO(_stl_bytes(path.read_bytes())), file_type="stl", process=False)
     if suffix != ".obj":
         return trimesh.load(str(path), process=False, force=None)
     text = path.read_text(encoding="utf-8", errors="replace")
@@ -210,6 +232,10 @@ def load_mesh_file(path) -> list[MeshPart]:
     if suffix not in MESH_SUFFIXES:
         raise PrtkitError(f"{path}: unknown mesh format {suffix or '(no suffix)'!r} "
                           f"(known: {', '.join(MESH_SUFFIXES)})")
+    if path.stat().st_size == 0:
+        raise PrtkitError(f"{path}: the file is empty (0 bytes), not a {suffix[1:].upper()} mesh")
+    if suffix == ".gltf":  # trimesh reports broken glTF JSON as "FileNotFoundError: model.gltf"
+        _check_gltf_json(path)
     try:
         loaded = _load_trimesh(path, suffix)
     except Exception as e:  # trimesh raises many types on corrupt input; all mean "unreadable"

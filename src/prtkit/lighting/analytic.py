@@ -32,6 +32,9 @@ __all__ = ["directional_light", "cone_light", "hemisphere_light", "spherical_lig
 NORMALIZATIONS = ("exit", "d3dx", "none")
 
 
+#: How far above pi a cone radius may be: 8 float32 ulps at pi (float32(pi) = pi + 8.74e-8).
+PI_TOLERANCE = 8 * float(np.spacing(np.float32(np.pi)))
+
 def _color(color, name: str = "color") -> np.ndarray:
     c = np.asarray(color, dtype=np.float64)
     if c.ndim == 0:
@@ -118,7 +121,8 @@ def cone_light(direction, radius: float, color, order: int, normalization: str =
     Parameters
     ----------
     direction : (3,) array
-    radius : float, in [0, pi]; below 1e-4 the light is the directional light (as D3DX)
+    radius : float, in [0, pi] (up to pi + PI_TOLERANCE, so pi stored as float32, 3.1415927, is accepted as
+        DirectXSH accepts it; the cap is clamped to pi); below 1e-4 the light is the directional light (as D3DX)
     color : (3,) array or float
     order : int
     normalization : {"exit", "d3dx", "none"}
@@ -135,11 +139,13 @@ def cone_light(direction, radius: float, color, order: int, normalization: str =
     >>> c = cone_light([0, 1, 0], np.pi, 1.0, 2, normalization="none")   # the whole sphere at radiance 1
     >>> round(float(c[0, 0]), 6), bool(np.allclose(c[1:], 0.0))     # 2 sqrt(pi): Y00 = 1 / (2 sqrt(pi))
     (3.544908, True)
+    >>> bool(np.allclose(cone_light([0, 1, 0], float(np.float32(np.pi)), 1.0, 2, "none"), c))
+    True
     """
     order = check_order(order)
     _check_norm(normalization)
-    if not np.isfinite(radius) or not (0.0 <= radius <= np.pi * (1 + 1e-9)):
-        raise PrtkitError(f"cone radius must be between 0 and pi radians, got {float(radius):g}")
+    if not np.isfinite(radius) or not (0.0 <= radius <= np.pi + PI_TOLERANCE):
+        raise PrtkitError(f"cone radius must be between 0 and pi radians, got {float(radius):.9g}")
     a, col = _axis(direction), _color(color)
     if radius < 1e-4 and normalization != "none":
         return directional_light(a, col, order)

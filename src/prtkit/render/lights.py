@@ -85,7 +85,7 @@ def _term(spec: str, order: int):
 
         s = str(bundled_probe(low))
     path = Path(s)
-    if not path.exists():
+    if not path.is_file():
         raise PrtkitError(f"light {spec!r}: no such file, and not one of {', '.join(BUNDLED)}, "
                           "sun:dx,dy,dz[:r,g,b] or sky:r,g,b")
     if path.suffix.lower() == ".json":
@@ -111,6 +111,9 @@ def parse_light(spec: str, order: int) -> Light:
     total = np.zeros((order * order, 3))
     env = env_sh = None
     for term in spec.split("+"):
+        if not term.strip():
+            raise PrtkitError(f"light {spec!r}: empty term (join a probe, a coefficient .json, sun:... and "
+                              "sky:... with '+')")
         c, e, is_probe = _term(term, order)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
