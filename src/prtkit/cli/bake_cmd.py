@@ -7,10 +7,47 @@ from pathlib import Path
 
 import click
 
+from .._util import check_memory
 from ..errors import PrtkitError
 from .params import FINITE, OUTPUT_FILE
 
 __all__ = ["COMMANDS", "bake_command"]
+
+
+#: Bytes per sample besides its transfer (positions, normals, albedo, frames, offsets, ids), and per texel of the
+#: W x H layout while it is rasterised (distance, face and barycentrics: 20 B; nonzero indices of the covered).
+_BYTES_PER_SAMPLE = 256
+_BYTES_PER_LAYOUT_TEXEL = 40
+
+
+def estimate_bake_bytes(scene, order: int, mode: str, bounces: int, tolerance, texels, bounce_order) -> int:
+    """Upper estimate of a bake's peak memory, before it starts (texel bakes: every texel covered).
+
+    Per sample p the baker keeps the direct part and each bounce part (c = 3 channels, order**2 float32 each)
+    and their sum; per bounce-source vertex the direct and the previous bounce's transfer. The Embree hit store
+    has its own budget (a quarter of the memory) and is not counted.
+
+    Examples
+    --------
+    >>> from prtkit.scene import demo_scene
+    >>> estimate_bake_bytes(demo_scene(), 6, "interreflected", 2, None, (8192, 8192), None) > 100 * 2 ** 30
+    True
+    """
+    from ..bake.api import MAX_BOUNCES
+
+    n2 = order * order
+    nb2 = (bounce_order or order) ** 2
+    n_bounces = 0 if mode != "interreflected" else (MAX_BOUNCES if tolerance is not None else bounces)
+    sources = sum(o.n_vertices for o in scene.objects)
+    if texels is not None:
+        layout = texels[0] * texels[1]
+        n = layout
+    else:
+        layout = 0
+        n = sum(o.n_vertices for o in scene.receivers)
+    per_sample = 3 * n2 * 4 * (n_bounces + 2) + n2 * 4 + _BYTES_PER_SAMPLE
+    per_source = (n2 + 3 * 3 * nb2) * 4 + _BYTES_PER_SAMPLE if n_bounces else 0
+    return n * per_sample + sources * per_source + layout * _BYTES_PER_LAYOUT_TEXEL
 
 
 def _texels(value: str | None):
@@ -56,6 +93,9 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         raise PrtkitError(f"{output}: the output file must end in .prt")
     tex = _texels(texels)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
+    what = f"--texels {tex[0]}x{tex[1]}" if tex is not None else f"{scene}"
+    check_memory(estimate_bake_bytes(sc, order, mode, bounces, tolerance, tex, bounce_order),
+                 f"bake of {what} at order {order} with {bounces} bounce(s)")
     if not quiet:
         for obj in sc.objects:
             for note in obj.repairs:

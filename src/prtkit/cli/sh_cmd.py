@@ -45,16 +45,18 @@ def sh() -> None:
               show_default=True, help="Probe layout; auto: DDS cube, else 2:1 equirect, 1:1 angular, 4:3/3:4 cross.")
 @click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Coefficients JSON file to write (prtkit.sh format).")
+@click.option("--max-pixels", type=click.IntRange(min=1), default=None,
+              help="Refuse larger images before decoding [default: PRTKIT_MAX_PIXELS, else 8192 x 8192].")
 @click.option("--quiet", "-q", is_flag=True, help="Do not print the coefficient table.")
 def project_cmd(probe: str, order: int, window: str, window_width: float | None, layout: str, output: Path,
-                quiet: bool) -> None:
+                max_pixels: int | None, quiet: bool) -> None:
     """Project a light probe (.hdr, .exr, .pfm, .png, .dds, .float) or a bundled probe name onto SH."""
     from ..io.coeffs import save_coeffs
     from ..lighting import load_probe, project_probe, sh_minimum
     from ..lighting.probe import apply_window
 
     path = _resolve_probe(probe)
-    p = load_probe(path, layout=layout)
+    p = load_probe(path, layout=layout, max_pixels=max_pixels)
     with progress(p.n_pixels, "projecting", "px") as bar:
         coeffs = project_probe(p, order, progress_bar=bar)
     min_before = sh_minimum(coeffs)

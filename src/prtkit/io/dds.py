@@ -23,7 +23,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["DDSImage", "read_dds", "is_dds"]
+__all__ = ["DDSImage", "read_dds", "is_dds", "dds_size"]
 
 _MAGIC = b"DDS "
 _DDSCAPS2_CUBEMAP = 0x200
@@ -60,6 +60,15 @@ class DDSImage:
 def is_dds(head: bytes) -> bool:
     """True when the first bytes of a file are the DDS magic."""
     return head[:4] == _MAGIC
+
+
+def dds_size(head: bytes, path="DDS file") -> tuple[int, int, int]:
+    """(width, height, faces) from the first 128 bytes of a DDS file (faces: 6 for a cube map, else 1)."""
+    if len(head) < 128 or not is_dds(head):
+        raise PrtkitError(f"{path}: not a DDS file (no 'DDS ' magic or header too short)")
+    height, width = struct.unpack_from("<2I", head, 12)
+    caps2 = struct.unpack_from("<I", head, 112)[0]
+    return int(width), int(height), 6 if caps2 & _DDSCAPS2_CUBEMAP else 1
 
 
 def read_dds(path: str | Path) -> DDSImage:

@@ -11,11 +11,14 @@ Every reader returns (H, W, 3) float32, row 0 at the top, linear values:
     DDS (2-D float textures)                    prtkit.io.dds (cube maps: prtkit.lighting.load_probe)
 
 The format is found from the file's first bytes, then its extension. Unknown, corrupt or non-finite data
-raise PrtkitError naming the file.
+raise PrtkitError naming the file. Before decoding, the pixel count is read from the header (`image_size`) and
+an image above `max_pixels()` is refused: MAX_PIXELS by default (an 8192 x 8192 image, 768 MiB as float32 RGB),
+PRTKIT_MAX_PIXELS or a reader's `max_pixels` argument (`prtkit sh project --max-pixels`) to change it.
 """
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -23,15 +26,19 @@ import numpy as np
 
 from .._util import atomic_path
 from ..errors import PrtkitError
-from .dds import is_dds, read_dds
+from .dds import dds_size, is_dds, read_dds
 
-__all__ = ["load_image", "save_image", "image_format", "srgb_to_linear", "linear_to_srgb", "READ_EXTENSIONS",
+__all__ = ["load_image", "save_image", "image_format", "image_size", "max_pixels", "check_pixel_count", "MAX_PIXELS", "srgb_to_linear", "linear_to_srgb", "READ_EXTENSIONS",
            "WRITE_EXTENSIONS"]
 
 READ_EXTENSIONS = (".hdr", ".pic", ".exr", ".pfm", ".png", ".jpg", ".jpeg", ".float", ".raw", ".dds")
 WRITE_EXTENSIONS = (".png", ".jpg", ".jpeg", ".exr", ".hdr", ".pfm")
 
 _EXR_MAGIC = b"\x76\x2f\x31\x01"
+_RGBE_RESOLUTION = re.compile(rb"\n\r?\n([-+][XY]) +(\d+) +([-+][XY]) +(\d+)\r?\n")
+_PFM_HEADER = re.compile(rb"(P[Ff])\s+(\d+)\s+(\d+)\s+([-+0-9.eE]+)\s")
+#: Default limit on the pixels of an image read (all faces of a cube map together): 8192 x 8192.
+MAX_PIXELS = 1 << 26
 _LDR_MAGICS = (b"\x89PNG", b"\xff\xd8\xff", b"BM", b"GIF8", b"II*\x00", b"MM\x00*")
 
 
@@ -72,13 +79,96 @@ def image_format(path: str | Path, head: bytes | None = None) -> str:
     raise PrtkitError(f"{path}: unknown image format (readable: {', '.join(READ_EXTENSIONS)})")
 
 
-def load_image(path: str | Path) -> np.ndarray:
+def max_pixels(override: int | None = None) -> int:
+    """The pixel-count limit: `override` if given, else PRTKIT_MAX_PIXELS, else MAX_PIXELS."""
+    if override is not None:
+        return int(override)
+    env = os.environ.get("PRTKIT_MAX_PIXELS")
+    if env:
+        try:
+            return int(float(env))
+        except ValueError:
+            raise PrtkitError(f"PRTKIT_MAX_PIXELS: expected a pixel count, got {env!r}") from None
+    return MAX_PIXELS
+
+
+def image_size(path: str | Path, fmt: str | None = None) -> tuple[int, int, int]:
+    """(width, height, faces) read from the file's header only, without decoding the pixels.
+
+    Examples
+    --------
+    >>> from prtkit.lighting import bundled_probe
+    >>> image_size(bundled_probe("uffizi"))
+    (256, 128, 1)
+    """
+    path = Path(path)
+    fmt = fmt or image_format(path)
+    with open(path, "rb") as fh:
+        head = fh.read(65536)
+    if fmt == "rgbe":
+        m = _RGBE_RESOLUTION.search(head)
+        if m is None:
+            raise PrtkitError(f"{path}: corrupt Radiance header (no resolution line after the header)")
+        a, b = int(m.group(2)), int(m.group(4))
+        return (b, a, 1) if m.group(1)[1:] == b"Y" else (a, b, 1)
+    if fmt == "pfm":
+        m = _PFM_HEADER.match(head)
+        if m is None:
+            raise PrtkitError(f"{path}: corrupt PFM header")
+        return int(m.group(2)), int(m.group(3)), 1
+    if fmt == "dds":
+        return dds_size(head, path)
+    if fmt == "exr":
+        import OpenEXR
+
+        with OpenEXR.File(str(path), header_only=True) as f:
+            (x0, y0), (x1, y1) = f.header()["dataWindow"]
+        return int(x1) - int(x0) + 1, int(y1) - int(y0) + 1, 1
+    if fmt == "ldr":
+        from PIL import Image
+
+        with Image.open(path) as im:  # lazy: reads the header only
+            return int(im.size[0]), int(im.size[1]), 1
+    n = int(round(np.sqrt(path.stat().st_size / 12.0)))
+    return n, n, 1
+
+
+def check_pixel_count(path: str | Path, fmt: str | None = None, limit: int | None = None) -> tuple[int, int, int]:
+    """Refuse (PrtkitError naming the file and the limit) an image whose header claims more than the limit.
+
+    Examples
+    --------
+    >>> from prtkit.lighting import bundled_probe
+    >>> check_pixel_count(bundled_probe("grace"), limit=1000)       # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    prtkit.errors.PrtkitError: ...: 256 x 128 pixels (32,768) is above the limit of 1,000 pixels ...
+    """
+    try:
+        w, h, faces = image_size(path, fmt)
+    except PrtkitError:
+        raise
+    except Exception as e:  # a library's own error on a corrupt header
+        raise PrtkitError(f"{path}: cannot read the image header ({type(e).__name__}: {e})") from None
+    lim = max_pixels(limit)
+    n = w * h * faces
+    if n > lim:
+        size = f"{w} x {h}" + (f" x {faces} faces" if faces > 1 else "")
+        raise PrtkitError(f"{path}: {size} pixels ({n:,}) is above the limit of {lim:,} pixels (about "
+                          f"{n * 12 / 2 ** 30:.1f} GiB as float32 RGB); downsample it first, or raise the limit "
+                          f"with --max-pixels or PRTKIT_MAX_PIXELS")
+    return w, h, faces
+
+
+def load_image(path: str | Path, max_pixels: int | None = None) -> np.ndarray:
     """Read an image file as linear radiance.
 
     Parameters
     ----------
     path : str or Path
         .hdr, .exr, .pfm, .png, .jpg, .float/.raw (square RGB float32), or a 2-D float .dds.
+    max_pixels : int, optional
+        Refuse images with more pixels (default: PRTKIT_MAX_PIXELS, else MAX_PIXELS); checked before decoding.
 
     Returns
     -------
@@ -99,6 +189,7 @@ def load_image(path: str | Path) -> np.ndarray:
     if not path.is_file():
         raise PrtkitError(f"{path}: no such file")
     fmt = image_format(path)
+    check_pixel_count(path, fmt, max_pixels)
     try:
         if fmt == "rgbe":
             img = _read_rgbe(path)
@@ -147,7 +238,7 @@ def _read_rgbe(path: Path) -> np.ndarray:
 
     data = path.read_bytes()
     # Radiance headers name the pixel order; the standard is "-Y H +X W" (rows top to bottom).
-    m = re.search(rb"\n\r?\n([-+][XY]) +(\d+) +([-+][XY]) +(\d+)\r?\n", data[:65536])
+    m = _RGBE_RESOLUTION.search(data[:65536])
     if m is None:
         raise PrtkitError(f"{path}: corrupt Radiance header (no resolution line after the header)")
     if (m.group(1), m.group(3)) != (b"-Y", b"+X"):
@@ -174,7 +265,7 @@ def _read_exr(path: Path) -> np.ndarray:
 def _read_pfm(path: Path) -> np.ndarray:
     """Portable float map: 'PF' (RGB) or 'Pf' (grey), 'W H', scale (< 0: little endian), rows bottom to top."""
     data = path.read_bytes()
-    m = re.match(rb"(P[Ff])\s+(\d+)\s+(\d+)\s+([-+0-9.eE]+)\s", data)
+    m = _PFM_HEADER.match(data)
     if m is None:
         raise PrtkitError(f"{path}: corrupt PFM header")
     channels = 3 if m.group(1) == b"PF" else 1

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.dds import read_dds
-from ..io.images import image_format, load_image
+from ..io.images import check_pixel_count, image_format, load_image
 from ..sh import eval_sh
 from ..sh.basis import check_order
 from .angular import angular_directions, sample_angular
@@ -110,7 +110,7 @@ class Probe:
         return self.lookup(equirect_directions(width, height))
 
 
-def load_probe(path: str | Path, layout: str = "auto") -> Probe:
+def load_probe(path: str | Path, layout: str = "auto", max_pixels: int | None = None) -> Probe:
     """Read a light probe file.
 
     Parameters
@@ -120,6 +120,8 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
     layout : {"auto", "equirect", "cross", "cube", "angular"}
         "auto": a DDS cube map is "cube"; otherwise by aspect ratio: 2:1 equirect, 1:1 angular,
         4:3 or 3:4 cross.
+    max_pixels : int, optional
+        Refuse larger images before decoding (default: prtkit.io.images.max_pixels()).
 
     Returns
     -------
@@ -143,6 +145,7 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
     if not path.is_file():
         raise PrtkitError(f"{path}: no such file")
     if image_format(path) == "dds":
+        check_pixel_count(path, "dds", max_pixels)
         dds = read_dds(path)
         if dds.is_cube:
             if layout not in ("auto", "cube"):
@@ -151,7 +154,7 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
             return probe
         img = _checked(dds.faces[0], path)
     else:
-        img = load_image(path)
+        img = load_image(path, max_pixels=max_pixels)
     h, w = img.shape[:2]
     if layout == "auto":
         if w == 2 * h:

@@ -21,7 +21,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy import ndimage
 
-from .._util import n_threads, progress
+from .._util import check_memory, n_threads, progress
 from ..errors import PrtkitError
 from ..scene.raycast import RayCaster, parallel_chunks
 from .camera import Camera
@@ -29,6 +29,12 @@ from .camera import Camera
 __all__ = ["View", "render", "texel_index_map"]
 
 _CHUNK = 1 << 16
+#: Peak bytes of `View` per pixel and per (ray, barycentric corner): the sparse weights are built as int64 rows,
+#: int64 columns and float64 values, then copied into CSR; per pixel: camera rays, hits, misses, the image.
+#: Fitted to tracemalloc peaks on the demo bake (15% of rays hit; 256^2 at 4 spp: 280 B/pixel, 512^2 at 1 spp:
+#: 174 B/pixel): about 78 B per hit corner and 139 B per pixel; the estimate assumes every ray hits.
+_BYTES_PER_HIT_CORNER = 80
+_BYTES_PER_PIXEL = 160
 
 
 def texel_index_map(texel_coords, resolution) -> tuple[np.ndarray, np.ndarray]:
@@ -101,6 +107,9 @@ class View:
         self.camera, self.spp, self.n_samples = camera, spp, int(prt.n_samples)
         W, H = camera.width, camera.height
         n_pix = W * H
+        corners = 4 if prt.sample_kind == "texels" else 3
+        check_memory(n_pix * (spp * corners * _BYTES_PER_HIT_CORNER + _BYTES_PER_PIXEL),
+                     f"a {W}x{H} render at {spp} rays per pixel (--width, --height, --spp)")
         rng = np.random.default_rng(seed)
         caster = RayCaster(prt.mesh_vertices, prt.mesh_faces)
         faces = np.asarray(prt.mesh_faces, dtype=np.int64)
