@@ -1,12 +1,20 @@
-"""numba kernels behind k-means: row-wise nearest center and per-cluster sums (parallel over samples)."""
+"""numba kernels behind k-means: row-wise nearest center and per-cluster sums (parallel over samples).
+
+The argmin loops start from the first candidate, not from np.inf, and use LLVM's fast-math flags without
+`nnan` / `ninf`: with those flags an infinity or a NaN anywhere is undefined behaviour (numba's fastmath=True
+includes them), and the inputs here are only checked finite upstream.
+"""
 
 from __future__ import annotations
 
 import numba as nb
 import numpy as np
 
+#: fastmath=True minus nnan and ninf (which make any inf or NaN operand undefined behaviour).
+_FAST = {"nsz", "arcp", "contract", "afn", "reassoc"}
 
-@nb.njit(fastmath=True, cache=True, nogil=True)
+
+@nb.njit(fastmath=_FAST, cache=True, nogil=True)
 def nearest_from_products(g, c2, x2, labels, dist2):
     """labels[p] = argmin_k |c_k|^2 - 2 g[p, k]; dist2[p] = that + |x_p|^2 (clipped at 0).
 
@@ -15,9 +23,9 @@ def nearest_from_products(g, c2, x2, labels, dist2):
     """
     m, k = g.shape
     for p in range(m):  # serial: callers run one block per thread (the GIL is released)
-        best = np.inf
+        best = c2[0] - 2.0 * g[p, 0]
         arg = 0
-        for j in range(k):
+        for j in range(1, k):
             v = c2[j] - 2.0 * g[p, j]
             if v < best:
                 best = v
@@ -46,7 +54,7 @@ def cluster_sums(x, labels, k, n_chunks):
     return part.sum(axis=0), cnt.sum(axis=0)
 
 
-@nb.njit(fastmath=True, cache=True, nogil=True)
+@nb.njit(fastmath=_FAST, cache=True, nogil=True)
 def best_subspace_from_products(p, n1, const, bmu, nvec, x2, labels, err):
     """E step of iterative CPCA for one block of samples (serial; callers run blocks on threads).
 
@@ -58,7 +66,7 @@ def best_subspace_from_products(p, n1, const, bmu, nvec, x2, labels, err):
     m = p.shape[0]
     k_count = const.shape[0]
     for s in range(m):
-        best = np.inf
+        best = 0.0
         arg = 0
         for k in range(k_count):
             base = k * n1
@@ -66,7 +74,7 @@ def best_subspace_from_products(p, n1, const, bmu, nvec, x2, labels, err):
             for i in range(nvec[k]):
                 v = p[s, base + 1 + i]
                 e += v * (2.0 * bmu[k, i] - v)
-            if e < best:
+            if k == 0 or e < best:
                 best = e
                 arg = k
         labels[s] = arg

@@ -25,7 +25,7 @@ from threadpoolctl import threadpool_limits
 from .._util import n_threads
 from ..errors import PrtkitError
 from ._kernels import best_subspace_from_products
-from .kmeans import kmeans
+from .kmeans import kmeans, reseed_empty
 
 __all__ = ["CPCAModel", "fit_subspaces", "allocate_vectors", "assign_subspaces", "static_cpca",
            "iterative_cpca"]
@@ -282,12 +282,7 @@ def iterative_cpca(x: np.ndarray, start: CPCAModel, vectors: int, uneven: bool =
     history = list(start.history) if start.history else [start.sse]
     for it in range(1, max_iter + 1):
         labels, err = assign_subspaces(x, best)
-        counts = np.bincount(labels, minlength=k)
-        empty = np.flatnonzero(counts == 0)
-        if empty.size:  # a lost cluster takes the worst-fit samples as fresh seeds (this lowers the error)
-            worst = np.argsort(err)[::-1]
-            worst = worst[counts[labels[worst]] > 1][: empty.size]
-            labels[worst] = empty[: worst.size]
+        labels = reseed_empty(labels, err, k)
         model = fit_subspaces(x, labels, k, vectors, uneven=uneven, cap=cap)
         if on_iter is not None:
             on_iter(it, model.sse)

@@ -17,7 +17,7 @@ from threadpoolctl import threadpool_limits
 from .._util import n_threads
 from ._kernels import cluster_sums, nearest_from_products
 
-__all__ = ["KMeansResult", "kmeans", "kmeans_plus_plus", "assign_nearest"]
+__all__ = ["KMeansResult", "kmeans", "kmeans_plus_plus", "assign_nearest", "reseed_empty"]
 
 _BLOCK = 4096  # at most this many samples per distance block; blocks of ~1M products stay in cache
 
@@ -178,6 +178,41 @@ def kmeans(x: np.ndarray, k: int, seed: int = 0, max_iter: int = 300, tol: float
         return _lloyd(x, k, seed, max_iter, tol, on_iter, pool)
 
 
+def reseed_empty(labels: np.ndarray, err: np.ndarray, k: int) -> np.ndarray:
+    """Give every empty cluster one of the worst-fit samples as a fresh seed (this lowers the error).
+
+    Samples are taken worst first, each only from a cluster that still has more than one sample *after* the
+    moves made so far (the counts are updated per move), so reseeding never empties another cluster.
+
+    Parameters
+    ----------
+    labels : (n,) int64 cluster of each sample (changed in place and returned)
+    err : (n,) float64 each sample's fitting error
+    k : int
+
+    Examples
+    --------
+    >>> reseed_empty(np.array([0, 0, 1, 1, 1]), np.array([9.0, 8.0, 1.0, 2.0, 3.0]), 4).tolist()
+    [2, 0, 1, 1, 3]
+    """
+    counts = np.bincount(labels, minlength=k)
+    empty = np.flatnonzero(counts == 0)
+    if not empty.size:
+        return labels
+    targets = iter(empty)
+    target = next(targets)
+    for p in np.argsort(err, kind="stable")[::-1]:
+        src = labels[p]
+        if counts[src] > 1:
+            counts[src] -= 1
+            labels[p] = target
+            counts[target] += 1
+            target = next(targets, None)
+            if target is None:
+                break
+    return labels
+
+
 def _lloyd(x, k, seed, max_iter, tol, on_iter, pool) -> KMeansResult:
     n = x.shape[0]
     rng = np.random.default_rng(seed)
@@ -191,9 +226,7 @@ def _lloyd(x, k, seed, max_iter, tol, on_iter, pool) -> KMeansResult:
         means, counts = _centroids(x, new_labels, k)
         empty = np.flatnonzero(counts == 0)
         if empty.size:  # re-seed on the worst-fit samples, which lowers the error
-            far = np.argsort(dist2)[::-1][: empty.size]
-            means[empty] = x[far]
-            new_labels[far] = empty
+            new_labels = reseed_empty(new_labels, dist2, k)
             means, counts = _centroids(x, new_labels, k)
         shift = float(np.sum((means - centers) ** 2))
         centers = means.astype(np.float32)

@@ -8,6 +8,9 @@ eq. 7; talk text "Precomputed Lighting", sec. "Diffuse transfer"):
 where L (order**2, 3) are the radiance coefficients of the distant lighting and R turns the lighting
 (g(d) = f(R^T d), docs/conventions.md). Turning the light by R is the same as turning the object by R^T,
 which is why only the 3-channel light is rotated, never the (n, c, order**2) transfer.
+
+`exit_radiance` is the one public entry for both formats: a PRTData is relit by the dot product above, a
+PRTCData (.prtc) from its compressed form (`prtkit.compress.exit_radiance`, the CPCA kernel).
 """
 
 from __future__ import annotations
@@ -115,14 +118,15 @@ def transfer_of(prt: PRTData, bounce=None) -> np.ndarray:
     return prt.bounces[k]
 
 
-def exit_radiance(prt: PRTData, light, rotation=None, intensity: float = 1.0, bounce=None) -> np.ndarray:
-    """Exit radiance of every sample under SH lighting (eq. at the top of this module).
+def exit_radiance(prt, light, rotation=None, intensity: float = 1.0, bounce=None) -> np.ndarray:
+    """Exit radiance of every sample under SH lighting (eq. at the top of this module), for .prt and .prtc data.
 
     Parameters
     ----------
-    prt : PRTData
-        The bake. Monochrome transfer (c = 1) is applied to each light channel; albedo is multiplied in when
-        the bake keeps it apart (`albedo_applied` False).
+    prt : PRTData or PRTCData
+        The bake, or its CPCA compression (relit without decompressing; only the total transfer, so `bounce`
+        must be None or 'all'). Monochrome transfer (c = 1) is applied to each light channel; albedo is
+        multiplied in when the bake keeps it apart (`albedo_applied` False).
     light : (m, 3) array_like
         Radiance SH coefficients (any order; fitted to the bake's, see `prepare_light`).
     rotation : None, (3, 3) or (yaw, pitch, roll) degrees
@@ -141,6 +145,12 @@ def exit_radiance(prt: PRTData, light, rotation=None, intensity: float = 1.0, bo
     >>> rad = exit_radiance(prt, coeffs, rotation=(90, 0, 0))      # doctest: +SKIP
     """
     L = prepare_light(light, prt.order, rotation, intensity)
+    if not isinstance(prt, PRTData):
+        from ..compress import exit_radiance as cpca_exit_radiance   # compress < render: a downward import
+
+        if bounce is not None and not (isinstance(bounce, str) and bounce.lower() in ("all", "total")):
+            raise PrtkitError("a compressed .prtc holds only the total transfer; per-bounce images need the .prt")
+        return np.ascontiguousarray(cpca_exit_radiance(prt, L), dtype=np.float32)
     T = transfer_of(prt, bounce)
     if T.shape[1] == 3:
         out = np.einsum("pci,ic->pc", T, L.astype(np.float32), optimize=True)

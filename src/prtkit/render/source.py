@@ -1,8 +1,8 @@
 """What the renderer draws from: a .prt bake or a .prtc compressed bake, told apart by the file itself.
 
 Both carry the same geometry fields (mesh, UVs, texel layout, albedo); they differ in how exit radiance is
-computed: a dot product with the stored transfer (`relight.exit_radiance`) or the CPCA reconstruction
-(`prtkit.compress.exit_radiance`, which the compression area owns).
+computed, and `prtkit.render.exit_radiance` dispatches on the type: a dot product with the stored transfer, or
+the CPCA reconstruction (`prtkit.compress.exit_radiance`, which the compression area owns).
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData, load_prt
-from .relight import exit_radiance, prepare_light
+from .relight import exit_radiance
 
 __all__ = ["load_transfer", "radiance_of", "file_format"]
 
@@ -51,12 +51,5 @@ def load_transfer(path):
 
 
 def radiance_of(data, light, rotation=None, intensity: float = 1.0, bounce=None) -> np.ndarray:
-    """(n_samples, 3) float32 exit radiance of a PRTData or PRTCData under SH `light` (see exit_radiance)."""
-    if isinstance(data, PRTData):
-        return exit_radiance(data, light, rotation=rotation, intensity=intensity, bounce=bounce)
-    if bounce is not None and not (isinstance(bounce, str) and bounce.lower() == "all"):
-        raise PrtkitError("a compressed .prtc holds only the total transfer; per-bounce images need the .prt")
-    from ..compress import exit_radiance as cpca_exit_radiance
-
-    L = prepare_light(light, data.order, rotation, intensity)
-    return np.ascontiguousarray(cpca_exit_radiance(data, L), dtype=np.float32)
+    """(n_samples, 3) float32 exit radiance of a PRTData or PRTCData: `prtkit.render.exit_radiance`."""
+    return exit_radiance(data, light, rotation=rotation, intensity=intensity, bounce=bounce)
