@@ -45,8 +45,11 @@ cat <<'DOC'
 - **Scene files.** Shape parameters are checked by type: sizes and radii are finite numbers > 0, `divisions`,
   `subdivisions` and `segments` are integers, `inward` is `true` or `false`. A JSON or TOML file nested too
   deeply to be a scene is refused.
-- **Interruption.** Ctrl-C or SIGTERM stops a bake or render within about a second (the thread pool drops the
-  chunks that have not started; only the running ones finish), removes the temporary file, and exits with 130.
+- **Interruption.** Ctrl-C or SIGTERM stops a bake or render within a second (the thread pool drops the
+  chunks that have not started and does not wait for the running ones), removes the temporary file, and exits
+  with 130.
+- **Large probes.** `prtkit sh project --downsample N` box-filters the probe by N (each pixel weighted by its
+  solid angle, so the light's integral is kept) before projecting.
 
 This page is generated from the commands' own help (`make cli-docs`).
 DOC

@@ -143,7 +143,7 @@ def test_ctrl_c_and_sigterm_stop_a_bake_within_a_second(tmp_path, sig):
     p.wait(timeout=60)
     elapsed = time.perf_counter() - t0
     assert p.returncode == 130, rest
-    assert elapsed < 3.0, f"exit took {elapsed:.2f} s"   # < 1 s idle; slack for a loaded 2-core machine
+    assert elapsed < 2.0, f"exit took {elapsed:.2f} s"   # 0.05-0.2 s measured at load 11; slack for noise
     assert b"Traceback" not in rest
     assert list(tmp_path.iterdir()) == []                # no output, no temporary file
 

@@ -68,3 +68,20 @@ def test_prt_data_types_are_checked():
         PRTData(transfer=np.zeros((n, 1, 4), np.float32), **{**base, "positions": np.full((n, 3), np.nan)}).validate()
     with pytest.raises(PrtkitError, match="metadata must be a JSON object"):
         PRTData(transfer=np.zeros((n, 1, 4), np.float32), **base, metadata=None).validate()
+
+
+@pytest.mark.parametrize("probe_file, layout", [("grace_latlong_256x128.hdr", "equirect"),
+                                                 ("rnl_cross.dds", "cube"), ("grace_probe.float", "angular")])
+def test_downsampled_probe_keeps_low_order_sh(data_dir, probe_file, layout):
+    """Solid-angle-weighted box filtering keeps the light's integral (c00, to rounding) and order-3 SH within 1%
+    of the full image at half resolution."""
+    from prtkit.lighting import load_probe, project_probe
+
+    p = load_probe(data_dir / "probes" / probe_file)
+    assert p.layout == layout
+    full = project_probe(p, 3)
+    small = project_probe(p.downsampled(2), 3)
+    np.testing.assert_allclose(small[0], full[0], rtol=1e-4)
+    assert np.abs(small - full).max() <= 0.01 * np.abs(full).max()
+    with pytest.raises(PrtkitError, match="does not divide"):
+        p.downsampled(3)

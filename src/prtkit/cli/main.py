@@ -58,15 +58,25 @@ def _sigterm_as_interrupt():
         signal.signal(signal.SIGTERM, previous)
 
 
+def _interrupted(argv) -> int:
+    """Exit code 130; as the `prtkit` command (argv None), exit at once: temporary files are already removed
+    (during the unwinding), and worker threads still inside a ray-casting call need not be joined."""
+    if argv is None and threading.active_count() > 1:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    return 130
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 2 bad input, 1 unexpected failure, 130 interrupted)."""
     debug = os.environ.get("PRTKIT_DEBUG", "") not in ("", "0")
     try:
         with _sigterm_as_interrupt():
             cli.main(args=argv, prog_name="prtkit", standalone_mode=False)
-    except click.exceptions.Abort:
-        click.echo("prtkit: aborted", err=True)
-        return 130
+    except click.exceptions.Abort:  # click's name for a KeyboardInterrupt inside a command
+        click.echo("prtkit: interrupted", err=True)
+        return _interrupted(argv)
     except click.exceptions.ClickException as e:  # usage errors: bad option, missing argument, bad value
         click.echo(f"prtkit: error: {_one_line(e.format_message())}", err=True)
         return 2
@@ -86,7 +96,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         click.echo("prtkit: interrupted", err=True)
-        return 130
+        return _interrupted(argv)
     except Exception as e:  # a bug: one line, unless debugging
         if debug:
             raise

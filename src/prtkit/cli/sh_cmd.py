@@ -47,16 +47,19 @@ def sh() -> None:
               help="Coefficients JSON file to write (prtkit.sh format).")
 @click.option("--max-pixels", type=click.IntRange(min=1), default=None,
               help="Refuse larger images before decoding [default: PRTKIT_MAX_PIXELS, else 8192 x 8192].")
+@click.option("--downsample", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Box-filter the probe by this factor (solid-angle weighted) before projecting: a quarter of "
+                   "the work per halving; SH of low order barely change.")
 @click.option("--quiet", "-q", is_flag=True, help="Do not print the coefficient table.")
 def project_cmd(probe: str, order: int, window: str, window_width: float | None, layout: str, output: Path,
-                max_pixels: int | None, quiet: bool) -> None:
+                max_pixels: int | None, downsample: int, quiet: bool) -> None:
     """Project a light probe (.hdr, .exr, .pfm, .png, .dds, .float) or a bundled probe name onto SH."""
     from ..io.coeffs import save_coeffs
     from ..lighting import load_probe, project_probe, sh_minimum
     from ..lighting.probe import apply_window
 
     path = _resolve_probe(probe)
-    p = load_probe(path, layout=layout, max_pixels=max_pixels)
+    p = load_probe(path, layout=layout, max_pixels=max_pixels).downsampled(downsample)
     with progress(p.n_pixels, "projecting", "px") as bar:
         coeffs = project_probe(p, order, progress_bar=bar)
     min_before = sh_minimum(coeffs)
@@ -65,6 +68,8 @@ def project_cmd(probe: str, order: int, window: str, window_width: float | None,
         coeffs, info = apply_window(coeffs, window, window_width)
     min_after = sh_minimum(coeffs)
     meta = {"source": str(path), "layout": p.layout, "window": info.get("kind", window)}
+    if downsample > 1:
+        meta["downsample"] = downsample
     if info.get("width") is not None:
         meta["window_width"] = float(info["width"])
     save_coeffs(output, coeffs, **meta)

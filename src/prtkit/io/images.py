@@ -155,8 +155,8 @@ def check_pixel_count(path: str | Path, fmt: str | None = None, limit: int | Non
     if n > lim:
         size = f"{w} x {h}" + (f" x {faces} faces" if faces > 1 else "")
         raise PrtkitError(f"{path}: {size} pixels ({n:,}) is above the limit of {lim:,} pixels (about "
-                          f"{n * 12 / 2 ** 30:.1f} GiB as float32 RGB); downsample it first, or raise the limit "
-                          f"with --max-pixels or PRTKIT_MAX_PIXELS")
+                          f"{n * 12 / 2 ** 30:.1f} GiB as float32 RGB); raise the limit with --max-pixels or "
+                          f"PRTKIT_MAX_PIXELS (sh project --downsample N then cuts the work), or downsample the file")
     return w, h, faces
 
 

@@ -95,6 +95,42 @@ class Probe:
         else:
             raise PrtkitError(f"unknown probe layout {self.layout!r}")
 
+    def downsampled(self, factor: int) -> "Probe":
+        """The probe box-filtered by an integer `factor`, each pixel weighted by its solid angle.
+
+        Block (i, j) gets sum(L dw) / sum(dw) over its factor x factor pixels, so the integral of the light over
+        each block, and hence every SH coefficient up to the resolution's own error, is kept. `factor` must
+        divide the image size.
+
+        Examples
+        --------
+        >>> p = Probe("equirect", np.ones((64, 128, 3), np.float32), "white")
+        >>> q = p.downsampled(4)
+        >>> q.pixels.shape, bool(np.allclose(q.pixels, 1.0))
+        ((16, 32, 3), True)
+        """
+        f = int(factor)
+        if f < 1:
+            raise PrtkitError(f"downsampling factor must be an integer >= 1, got {factor!r}")
+        if f == 1:
+            return self
+        px = self.pixels
+        h, w = px.shape[-3], px.shape[-2]
+        if h % f or w % f:
+            raise PrtkitError(f"{self.source}: downsampling factor {f} does not divide the {w} x {h} image")
+        if self.layout == "equirect":
+            dw = np.broadcast_to(equirect_row_solid_angles(w, h)[:, None], (h, w))
+        elif self.layout == "cube":
+            dw = np.broadcast_to(cube_texel_solid_angles(h)[None], px.shape[:-1])
+        else:
+            dw = angular_directions(h)[1]
+        lead = px.shape[:-3]
+        blocks = lead + (h // f, f, w // f, f)
+        num = (px * dw[..., None]).reshape(blocks + (3,)).sum(axis=(-4, -2))
+        den = np.asarray(dw).reshape(blocks).sum(axis=(-3, -1))
+        out = np.where(den[..., None] > 0, num / np.maximum(den, 1e-300)[..., None], 0.0).astype(np.float32)
+        return Probe(self.layout, out, self.source, {**self.meta, "downsampled": f})
+
     def lookup(self, directions) -> np.ndarray:
         """Radiance (..., 3) float32 seen along world directions (bilinear for equirect, nearest otherwise)."""
         if self.layout == "equirect":

@@ -104,8 +104,9 @@ def parallel_chunks(fn, n_items: int, chunk: int, threads: int | None = None, on
     so threads give near-linear speed-up without copying the BVH.
 
     Interruption: the main thread waits in short slices (`_WAIT_S`), so Ctrl-C (KeyboardInterrupt) or any
-    error of a chunk is seen at once; then a cancel flag stops chunks that have not started and the queued
-    ones are dropped, so only the chunks already running (one per thread) are waited for.
+    error of a chunk is seen at once; then a cancel flag stops chunks that have not started, the queued ones
+    are dropped, and the exception propagates without waiting for the chunks already running (one per thread,
+    finishing in the background; the `prtkit` command then exits without joining them).
 
     Examples
     --------
@@ -135,8 +136,10 @@ def parallel_chunks(fn, n_items: int, chunk: int, threads: int | None = None, on
                     a, b = bounds[i]
                     on_done(b - a)
     except BaseException:
+        # Do not wait for the chunks already running (an Embree call cannot be stopped; under load one takes
+        # seconds): they finish in the background and their results are dropped.
         cancel.set()
+        pool.shutdown(wait=False, cancel_futures=True)
         raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    pool.shutdown(wait=True)
     return results
