@@ -32,8 +32,8 @@ def test_bake_texels_scene_file(tmp_path, capsys):
 
 @pytest.mark.parametrize("args, message", [
     (["missing.ply"], "missing.ply: no such file"),
-    (["{mesh}", "--order", "0"], "order must be between 1 and 16"),
-    (["{mesh}", "--rays", "0"], "rays must be between"),
+    (["{mesh}", "--order", "0"], "Invalid value for '--order'"),
+    (["{mesh}", "--rays", "0"], "Invalid value for '--rays'"),
     (["{mesh}", "--texels", "64x64"], "has no UVs"),
     (["{mesh}", "--texels", "big"], "--texels"),
     (["{mesh}", "--mode", "glossy"], "glossy"),

@@ -9,7 +9,7 @@ import click
 
 from .._util import check_memory
 from ..errors import PrtkitError
-from .params import FINITE, OUTPUT_FILE
+from .params import OUTPUT_FILE, FiniteFloat
 
 __all__ = ["COMMANDS", "bake_command"]
 
@@ -56,30 +56,35 @@ def _texels(value: str | None):
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", value)
     if not m:
         raise click.BadParameter(f"expected WxH (e.g. 512x512), got {value!r}", param_hint="--texels")
-    return int(m.group(1)), int(m.group(2))
+    w, h = int(m.group(1)), int(m.group(2))
+    if not (1 <= w <= 8192 and 1 <= h <= 8192):
+        raise click.BadParameter(f"W and H must be in 1..8192, got {value!r}", param_hint="--texels")
+    return w, h
 
 
 @click.command("bake")
 @click.argument("scene", metavar="SCENE")
 @click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="The .prt file to write.")
-@click.option("--order", "-n", type=int, default=6, show_default=True, help="SH order (bands), 1..16.")
-@click.option("--rays", "-r", type=int, default=1024, show_default=True, help="Directions per sample.")
+@click.option("--order", "-n", type=click.IntRange(1, 16), default=6, show_default=True, help="SH order (bands).")
+@click.option("--rays", "-r", type=click.IntRange(1, 1 << 20), default=1024, show_default=True,
+              help="Directions per sample.")
 @click.option("--mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")), default="interreflected",
               show_default=True, help="Transport to simulate.")
-@click.option("--bounces", "-b", type=int, default=2, show_default=True,
+@click.option("--bounces", "-b", type=click.IntRange(0, 64), default=2, show_default=True,
               help="Interreflection bounces after the direct light.")
-@click.option("--tolerance", type=FINITE, default=None,
+@click.option("--tolerance", type=FiniteFloat(0.0, 1.0, min_open=True, max_open=True), default=None,
               help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
 @click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
-@click.option("--bounce-rays", type=int, default=None, help="Rays per sample for the bounces [default: rays/4].")
-@click.option("--bounce-order", type=int, default=None, help="SH order of the bounces [default: order].")
+@click.option("--seed", type=click.IntRange(0, 2 ** 32 - 1), default=0, show_default=True,
+              help="Seed of the ray pattern.")
+@click.option("--bounce-rays", type=click.IntRange(min=1), default=None, help="Rays per sample for the bounces [default: rays/4].")
+@click.option("--bounce-order", type=click.IntRange(1, 16), default=None, help="SH order of the bounces [default: order].")
 @click.option("--albedo-apart", is_flag=True, help="Keep the albedo out of the transfer (better for compression).")
 @click.option("--direct", type=click.Choice(("shadowed", "unshadowed")), default="shadowed", show_default=True,
               help="Direct light that the bounces start from (interreflected mode).")
-@click.option("--tmin", type=FINITE, default=None, help="Ignore hits closer than this (world units).")
-@click.option("--tmax", type=FINITE, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--tmin", type=FiniteFloat(0.0), default=None, help="Ignore hits closer than this (world units).")
+@click.option("--tmax", type=FiniteFloat(0.0, min_open=True), default=None, help="Ignore hits farther than this (nearby occluders only).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
                  albedo_apart, direct, tmin, tmax, quiet):
