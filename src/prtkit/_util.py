@@ -115,7 +115,7 @@ def check_writable(path, is_dir: bool = False) -> Path:
         raise PrtkitError(f"{path}: cannot write ({folder} is not a directory)")
     try:
         read_only = bool(os.statvfs(folder).f_flag & os.ST_RDONLY)
-    except OSError:
+    except (OSError, AttributeError):  # no statvfs (Windows): the write itself will tell
         read_only = False
     if read_only:
         raise PrtkitError(f"{path}: cannot write ({folder} is on a read-only file system)")
@@ -305,7 +305,10 @@ def _parse_bytes(text: str) -> int:
 
 
 def _physical_memory() -> int:
-    total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    try:
+        total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (AttributeError, ValueError, OSError):  # no sysconf (Windows): psutil is not a dependency; assume 16 GiB
+        total = 16 * 2 ** 30
     with contextlib.suppress(OSError, ValueError):  # a container's cgroup v2 limit, when smaller
         text = Path("/sys/fs/cgroup/memory.max").read_text().strip()
         if text != "max":
