@@ -70,7 +70,7 @@ def read_npz(path, fmt: str, version: int, names) -> tuple[dict, dict[str, np.nd
     except PrtkitError:
         raise
     except (OSError, ValueError, zipfile.BadZipFile, json.JSONDecodeError, EOFError, KeyError,
-            UnicodeDecodeError) as e:
+            UnicodeDecodeError, RecursionError) as e:
         raise PrtkitError(f"{path}: not a readable {kind} file ({type(e).__name__}: {e})") from None
     if not isinstance(header, dict):
         raise PrtkitError(f"{path}: not a prtkit {kind} file (its header is a JSON {type(header).__name__}, "
