@@ -62,6 +62,9 @@ def bad_inputs(tmp_path):
         "red.toml": "shape='plane'\nalbedo='red'",
         "nan_mesh.toml": "mesh='sub/nan.obj'",
         "plane.toml": "shape='plane'\ndivisions=2",
+        "mesh_int.toml": "mesh=5",
+        "matrix_str.toml": "shape='plane'\nmatrix='x'",
+        "albedo_bool.toml": "shape='plane'\nalbedo=true",
     }
     for name, body in scenes.items():
         (d / name).write_text(f"[[objects]]\nname='thing'\n{body}\n")

@@ -50,6 +50,9 @@ CASES = [
     (["bake", "empty.gltf", "-q", "-o", "t.prt"], ["empty.gltf", "empty"]),
     (["render", "good.prt", "--light", "huge_coeffs.json", "-o", "r.png"], ["huge_coeffs.json", "coefficient"]),
     (["render", "good.prt", "--light", "sky:1,1,1", "--fov", "inf", "-o", "r.png"], ["--fov", "finite"]),
+    (["bake", "mesh_int.toml", "-q", "-o", "t.prt"], ["mesh_int.toml", "`mesh` must be a string"]),
+    (["bake", "matrix_str.toml", "-q", "-o", "t.prt"], ["matrix_str.toml", "matrix"]),
+    (["bake", "albedo_bool.toml", "-q", "-o", "t.prt"], ["albedo_bool.toml", "albedo", "True"]),
     # bake options are checked before the scene is read (no repair notes before the error)
     (["bake", "plane.toml", "--order", "0", "-o", "t.prt"], ["--order"]),
     (["bake", "plane.toml", "--tmin", "-1", "-o", "t.prt"], ["--tmin"]),

@@ -50,6 +50,9 @@ _OBJECT_KEYS = {"name", "mesh", "shape", "role", "albedo", "orient", "scale", "r
 
 
 def _albedo_value(value, where: str) -> np.ndarray:
+    if isinstance(value, bool) or (isinstance(value, (list, tuple)) and any(isinstance(x, bool) for x in value)):
+        raise PrtkitError(f"{where}: albedo must be one number or three numbers in [0, 1] (linear RGB), "
+                          f"got {value!r}")
     try:
         a = np.asarray(value, dtype=np.float64).ravel()
     except (TypeError, ValueError):
@@ -111,7 +114,10 @@ def object_from_arrays(name, vertices, faces, *, normals=None, uvs=None, albedo=
 def _transform(spec: dict, where: str) -> np.ndarray:
     """4x4 matrix of an object entry: `matrix`, or translate * Rz * Ry * Rx * scale."""
     if "matrix" in spec:
-        m = np.asarray(spec["matrix"], dtype=np.float64)
+        try:
+            m = np.asarray(spec["matrix"], dtype=np.float64)
+        except (TypeError, ValueError):
+            m = np.zeros(0)
         if m.shape != (4, 4) or not np.all(np.isfinite(m)):
             raise PrtkitError(f"{where}: matrix must be 4x4 numbers (row-major)")
         return m
@@ -152,6 +158,9 @@ def _objects_from_entry(spec: dict, base: Path, where: str) -> list[SceneObject]
     if unknown:
         raise PrtkitError(f"{where}: unknown key(s) {', '.join(sorted(unknown))} "
                           f"(known: {', '.join(sorted(_OBJECT_KEYS))})")
+    for key in ("name", "mesh", "shape", "role", "orient"):
+        if key in spec and not isinstance(spec[key], str):
+            raise PrtkitError(f"{where}: `{key}` must be a string, got {spec[key]!r}")
     role = spec.get("role", "receiver")
     # built-in shapes wind as documented (a box with inward = true faces in); only files need the auto test
     orient = spec.get("orient", "keep" if "shape" in spec else "auto")
@@ -249,6 +258,8 @@ def load_scene(path) -> Scene:
             objs.extend(_objects_from_entry(entry, path.parent, where))
         except PrtkitError as e:
             msg = str(e)
+            own = f"object {entry.get('name')!r}: "   # the object is already named in `where`
+            msg = msg[len(own):] if msg.startswith(own) and isinstance(entry.get("name"), str) else msg
             raise PrtkitError(msg if msg.startswith(where) else f"{where}: {msg}") from None
     try:
         return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
