@@ -10,6 +10,7 @@ import numpy as np
 from .._util import progress
 from ..errors import PrtkitError
 from ..sh import MAX_ORDER, irradiance_from_radiance
+from .params import FINITE, FiniteFloat, OUTPUT_FILE
 
 __all__ = ["COMMANDS", "sh"]
 
@@ -39,21 +40,26 @@ def sh() -> None:
               help="Number of SH bands (order 3 = 9 coefficients).")
 @click.option("--window", type=click.Choice(_WINDOWS), default="none", show_default=True,
               help="Ringing window applied after projection.")
-@click.option("--window-width", type=float, default=None, help="Window width (default: the window's own).")
+@click.option("--window-width", type=FINITE, default=None, help="Window width (default: the window's own).")
 @click.option("--layout", type=click.Choice(("auto", "equirect", "cross", "cube", "angular")), default="auto",
               show_default=True, help="Probe layout; auto: DDS cube, else 2:1 equirect, 1:1 angular, 4:3/3:4 cross.")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Coefficients JSON file to write (prtkit.sh format).")
+@click.option("--max-pixels", type=click.IntRange(min=1), default=None,
+              help="Refuse larger images before decoding [default: PRTKIT_MAX_PIXELS, else 8192 x 8192].")
+@click.option("--downsample", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Box-filter the probe by this factor (solid-angle weighted) before projecting: a quarter of "
+                   "the work per halving; SH of low order barely change.")
 @click.option("--quiet", "-q", is_flag=True, help="Do not print the coefficient table.")
 def project_cmd(probe: str, order: int, window: str, window_width: float | None, layout: str, output: Path,
-                quiet: bool) -> None:
+                max_pixels: int | None, downsample: int, quiet: bool) -> None:
     """Project a light probe (.hdr, .exr, .pfm, .png, .dds, .float) or a bundled probe name onto SH."""
     from ..io.coeffs import save_coeffs
     from ..lighting import load_probe, project_probe, sh_minimum
     from ..lighting.probe import apply_window
 
     path = _resolve_probe(probe)
-    p = load_probe(path, layout=layout)
+    p = load_probe(path, layout=layout, max_pixels=max_pixels).downsampled(downsample)
     with progress(p.n_pixels, "projecting", "px") as bar:
         coeffs = project_probe(p, order, progress_bar=bar)
     min_before = sh_minimum(coeffs)
@@ -62,6 +68,8 @@ def project_cmd(probe: str, order: int, window: str, window_width: float | None,
         coeffs, info = apply_window(coeffs, window, window_width)
     min_after = sh_minimum(coeffs)
     meta = {"source": str(path), "layout": p.layout, "window": info.get("kind", window)}
+    if downsample > 1:
+        meta["downsample"] = downsample
     if info.get("width") is not None:
         meta["window_width"] = float(info["width"])
     save_coeffs(output, coeffs, **meta)
@@ -111,8 +119,8 @@ def _label(text: str, width: int, height: int = 18) -> np.ndarray:
               show_default=True)
 @click.option("--width", type=click.IntRange(16, 8192), default=256, show_default=True,
               help="Width of each equirect panel (height = width / 2).")
-@click.option("--exposure", type=float, default=None, help="Linear exposure (default: chosen from the data).")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--exposure", type=FINITE, default=None, help="Linear exposure (default: chosen from the data).")
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="Picture to write (.png, .jpg; or .exr/.hdr for the raw panels).")
 def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, exposure: float | None,
                 output: Path) -> None:
@@ -155,20 +163,20 @@ def preview_cmd(coeffs_file: Path, probe: str | None, layout: str, width: int, e
 @sh.command("light", short_help="SH coefficients of an analytic light (JSON).")
 @click.argument("kind", type=click.Choice(("directional", "cone", "hemisphere", "spherical")))
 @click.option("--order", "-n", type=click.IntRange(1, MAX_ORDER), default=3, show_default=True)
-@click.option("--direction", type=float, nargs=3, default=(0.0, 1.0, 0.0), show_default=True,
+@click.option("--direction", type=FINITE, nargs=3, default=(0.0, 1.0, 0.0), show_default=True,
               help="Towards the light (directional, cone) or the sky's zenith (hemisphere).")
-@click.option("--color", type=float, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
-@click.option("--angle", type=click.FloatRange(0.0, 180.0), default=10.0, show_default=True,
+@click.option("--color", type=FINITE, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
+@click.option("--angle", type=FiniteFloat(0.0, 180.0, unit="degrees"), default=10.0, show_default=True,
               help="Cone half-angle in degrees.")
-@click.option("--sky", type=float, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
-@click.option("--ground", type=float, nargs=3, default=(0.0, 0.0, 0.0), show_default=True)
-@click.option("--position", type=float, nargs=3, default=(0.0, 10.0, 0.0), show_default=True,
+@click.option("--sky", type=FINITE, nargs=3, default=(1.0, 1.0, 1.0), show_default=True)
+@click.option("--ground", type=FINITE, nargs=3, default=(0.0, 0.0, 0.0), show_default=True)
+@click.option("--position", type=FINITE, nargs=3, default=(0.0, 10.0, 0.0), show_default=True,
               help="Centre of the spherical light, relative to the lit point.")
-@click.option("--radius", type=click.FloatRange(0.0, min_open=True), default=1.0, show_default=True,
+@click.option("--radius", type=FiniteFloat(0.0, min_open=True), default=1.0, show_default=True,
               help="Radius of the spherical light.")
 @click.option("--normalization", type=click.Choice(("exit", "d3dx", "none")), default="exit", show_default=True,
               help="cone/hemisphere: exit = unit light gives exit radiance 1 on a white diffuse surface facing it.")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True)
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True)
 def light_cmd(kind, order, direction, color, angle, sky, ground, position, radius, normalization, output) -> None:
     """Write the SH coefficients of an analytic light (as DirectXMath's XMSHEval*Light)."""
     from ..io.coeffs import save_coeffs

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.dds import read_dds
-from ..io.images import image_format, load_image
+from ..io.images import check_pixel_count, image_format, load_image
 from ..sh import eval_sh
 from ..sh.basis import check_order
 from .angular import angular_directions, sample_angular
@@ -95,6 +95,42 @@ class Probe:
         else:
             raise PrtkitError(f"unknown probe layout {self.layout!r}")
 
+    def downsampled(self, factor: int) -> "Probe":
+        """The probe box-filtered by an integer `factor`, each pixel weighted by its solid angle.
+
+        Block (i, j) gets sum(L dw) / sum(dw) over its factor x factor pixels, so the integral of the light over
+        each block, and hence every SH coefficient up to the resolution's own error, is kept. `factor` must
+        divide the image size.
+
+        Examples
+        --------
+        >>> p = Probe("equirect", np.ones((64, 128, 3), np.float32), "white")
+        >>> q = p.downsampled(4)
+        >>> q.pixels.shape, bool(np.allclose(q.pixels, 1.0))
+        ((16, 32, 3), True)
+        """
+        f = int(factor)
+        if f < 1:
+            raise PrtkitError(f"downsampling factor must be an integer >= 1, got {factor!r}")
+        if f == 1:
+            return self
+        px = self.pixels
+        h, w = px.shape[-3], px.shape[-2]
+        if h % f or w % f:
+            raise PrtkitError(f"{self.source}: downsampling factor {f} does not divide the {w} x {h} image")
+        if self.layout == "equirect":
+            dw = np.broadcast_to(equirect_row_solid_angles(w, h)[:, None], (h, w))
+        elif self.layout == "cube":
+            dw = np.broadcast_to(cube_texel_solid_angles(h)[None], px.shape[:-1])
+        else:
+            dw = angular_directions(h)[1]
+        lead = px.shape[:-3]
+        blocks = lead + (h // f, f, w // f, f)
+        num = (px * dw[..., None]).reshape(blocks + (3,)).sum(axis=(-4, -2))
+        den = np.asarray(dw).reshape(blocks).sum(axis=(-3, -1))
+        out = np.where(den[..., None] > 0, num / np.maximum(den, 1e-300)[..., None], 0.0).astype(np.float32)
+        return Probe(self.layout, out, self.source, {**self.meta, "downsampled": f})
+
     def lookup(self, directions) -> np.ndarray:
         """Radiance (..., 3) float32 seen along world directions (bilinear for equirect, nearest otherwise)."""
         if self.layout == "equirect":
@@ -110,7 +146,7 @@ class Probe:
         return self.lookup(equirect_directions(width, height))
 
 
-def load_probe(path: str | Path, layout: str = "auto") -> Probe:
+def load_probe(path: str | Path, layout: str = "auto", max_pixels: int | None = None) -> Probe:
     """Read a light probe file.
 
     Parameters
@@ -120,6 +156,8 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
     layout : {"auto", "equirect", "cross", "cube", "angular"}
         "auto": a DDS cube map is "cube"; otherwise by aspect ratio: 2:1 equirect, 1:1 angular,
         4:3 or 3:4 cross.
+    max_pixels : int, optional
+        Refuse larger images before decoding (default: prtkit.io.images.max_pixels()).
 
     Returns
     -------
@@ -143,6 +181,7 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
     if not path.is_file():
         raise PrtkitError(f"{path}: no such file")
     if image_format(path) == "dds":
+        check_pixel_count(path, "dds", max_pixels)
         dds = read_dds(path)
         if dds.is_cube:
             if layout not in ("auto", "cube"):
@@ -151,7 +190,7 @@ def load_probe(path: str | Path, layout: str = "auto") -> Probe:
             return probe
         img = _checked(dds.faces[0], path)
     else:
-        img = load_image(path)
+        img = load_image(path, max_pixels=max_pixels)
     h, w = img.shape[:2]
     if layout == "auto":
         if w == 2 * h:
