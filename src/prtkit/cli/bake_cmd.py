@@ -87,7 +87,7 @@ def _texels(value: str | None):
 @click.option("--tmax", type=FiniteFloat(0.0, min_open=True), default=None, help="Ignore hits farther than this (nearby occluders only).")
 @click.option("--subsurface", default=None, metavar="MATERIAL|file.toml",
               help="Make every receiver translucent: a measured material (marble, skin1, ...) or a TOML table.")
-@click.option("--scale", type=FiniteFloat(0.0, min_open=True), default=1000.0, show_default=True, metavar="MM_PER_UNIT",
+@click.option("--scale", type=float, default=1000.0, show_default=True, metavar="MM_PER_UNIT",
               help="Millimetres per scene unit, for the subsurface coefficients (per mm).")
 @click.option("--single-scattering", is_flag=True,
               help="Add the subsurface single-scattering term (diffusely averaged; docs/subsurface.md).")
