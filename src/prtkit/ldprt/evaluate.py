@@ -1,0 +1,241 @@
+"""Shading an LDPRT model under distant SH lighting: full evaluation and light-specialised band tables.
+
+Exit radiance of channel ch at sample p, light L (order**2, 3) in the world frame (Sloan et al. 2005, sec. 5;
+the talk, "LDPRT Rendering"):
+
+    L_o[p, ch] = sum_k sum_l z_pkl s_l sum_m Y_lm(a_pk) L_lm,ch      s_l = sqrt(4 pi / (2l+1))          (8)
+
+(+ the explicit linears dotted with bands 0 and 1, times the albedo when it is kept apart).
+
+*Full evaluation* computes Y(a_pk) for every lobe: O(n^2) per lobe for order n. *Light-specialised* evaluation
+fills, once per frame, a table per band of the lit band sum
+
+    f_l(d) = s_l sum_m Y_lm(d) L_lm                                                                    (9)
+
+over directions, after which (8) is sum_k sum_l z_pkl f_l(a_pk): one lookup per band, O(n) per lobe. The talk
+suggests a 64x32 latitude-longitude table (no border needed: it wraps in longitude, and its first and last rows
+sit on the poles, where every column holds the same value, so bilinear lookup is exact there) or small cube maps
+with a one-texel border (each face of R x R texels stored as (R+2) x (R+2), the border holding the values just
+beyond the face edge, so bilinear lookup never reads across faces).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from ..errors import PrtkitError
+from ..sh import eval_sh
+from ..sh._kernels import _eval_sh_row, legendre_tables
+from .zhfit import band_scale
+
+__all__ = ["prepare", "full_radiance", "latlong_tables", "cube_tables", "table_radiance", "radiance"]
+
+
+def _light(light, order: int) -> np.ndarray:
+    L = np.asarray(light, dtype=np.float64)
+    if L.ndim != 2 or L.shape[1] != 3 or int(round(np.sqrt(L.shape[0]))) ** 2 != L.shape[0]:
+        raise PrtkitError(f"lighting must have shape (order**2, 3), got {L.shape}")
+    out = np.zeros((order * order, 3))
+    m = min(order * order, L.shape[0])
+    out[:m] = L[:m]
+    return out
+
+
+def prepare(model, frames=None) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """World lobe axes (n, N, 3) float64, ZH (n, N, c, order) float64 and world linears (n, c, 4) or None."""
+    F = model.frames() if frames is None else frames
+    return model.world_axes(F), np.ascontiguousarray(model.zh, np.float64), model.world_linear(F)
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _full_kernel(axes, zh, L, order, pmm, sq, a, ab, scale, out):
+    n_s, N = axes.shape[0], axes.shape[1]
+    c = zh.shape[2]
+    n = order * order
+    chunk = 256
+    for ci in nb.prange((n_s + chunk - 1) // chunk):
+        y = np.empty((N, n))
+        for p in range(ci * chunk, min(n_s, (ci + 1) * chunk)):
+            for ch in range(3):
+                out[p, ch] = 0.0
+            for k in range(N):
+                _eval_sh_row(axes[p], k, order, pmm, sq, a, ab, y)
+                for l in range(order):
+                    for ch in range(3):
+                        cz = ch if c == 3 else 0
+                        zs = zh[p, k, cz, l] * scale[l]
+                        acc = 0.0
+                        for i in range(l * l, (l + 1) * (l + 1)):
+                            acc += y[k, i] * L[i, ch]
+                        out[p, ch] += zs * acc
+
+
+def _finish(model, rad, linear, L):
+    if linear is not None:
+        c = linear.shape[1]
+        lin = np.einsum("pci,ik->pck", linear, L[:4])
+        rad += lin[:, np.arange(3) if c == 3 else np.zeros(3, int), np.arange(3)]
+    if not model.albedo_applied:
+        rad *= model.albedo
+    return rad.astype(np.float32)
+
+
+def full_radiance(model, light, frames=None) -> np.ndarray:
+    """(n, 3) float32 exit radiance by full evaluation of (8) (compiled, all cores).
+
+    Parameters
+    ----------
+    model : LDPRTData
+    light : (m, 3) radiance SH coefficients (bands beyond the model's order dropped, missing ones zero)
+    frames : (n, 3, 3), optional
+        Posed sample frames (default: rest).
+    """
+    axes, zh, lin = prepare(model, frames)
+    L = _light(light, model.order)
+    pmm, sq, a, ab = legendre_tables(model.order)
+    out = np.empty((len(axes), 3))
+    _full_kernel(np.ascontiguousarray(axes), zh, L, model.order, pmm, sq, a, ab, band_scale(model.order), out)
+    return _finish(model, out, lin, L)
+
+
+def _lit_bands(dirs: np.ndarray, L: np.ndarray, order: int) -> np.ndarray:
+    """(..., order, 3) f_l(d) of eq. (9) at directions (..., 3)."""
+    y = eval_sh(dirs.reshape(-1, 3), order)
+    out = np.empty((len(y), order, 3))
+    s = band_scale(order)
+    for l in range(order):
+        sl = slice(l * l, (l + 1) * (l + 1))
+        out[:, l] = s[l] * (y[:, sl] @ L[sl])
+    return out.reshape(dirs.shape[:-1] + (order, 3))
+
+
+def latlong_tables(light, order: int, width: int = 64, height: int = 32) -> np.ndarray:
+    """(height, width, order, 3) float32 band tables (9) on a lat-long grid, +Y up (docs/conventions.md).
+
+    Row j is at polar angle theta = pi j / (height - 1) from +Y (rows 0 and height-1 on the poles), column i at
+    azimuth phi = 2 pi i / width, d = (sin theta cos phi, cos theta, sin theta sin phi); longitude wraps.
+    """
+    L = _light(light, order)
+    th = np.pi * np.arange(height) / (height - 1)
+    ph = 2 * np.pi * np.arange(width) / width
+    st, ct = np.sin(th)[:, None], np.cos(th)[:, None]
+    d = np.stack([st * np.cos(ph)[None], np.broadcast_to(ct, (height, width)), st * np.sin(ph)[None]], axis=-1)
+    return _lit_bands(d, L, order).astype(np.float32)
+
+
+#: Cube faces: (major axis, u axis, v axis) for +X, -X, +Y, -Y, +Z, -Z; d = major + u_coord u + v_coord v.
+_FACES = np.array([
+    [[1, 0, 0], [0, 0, -1], [0, -1, 0]], [[-1, 0, 0], [0, 0, 1], [0, -1, 0]],
+    [[0, 1, 0], [1, 0, 0], [0, 0, 1]], [[0, -1, 0], [1, 0, 0], [0, 0, -1]],
+    [[0, 0, 1], [1, 0, 0], [0, -1, 0]], [[0, 0, -1], [-1, 0, 0], [0, -1, 0]]], dtype=np.float64)
+
+
+def cube_tables(light, order: int, size: int = 16) -> np.ndarray:
+    """(6, size+2, size+2, order, 3) float32 band tables (9) on a cube with a one-texel border.
+
+    Texel (i, j) of a face, i, j = 0..size+1, is centred at face coordinates u = -1 + (i - 0.5) 2/size (row j
+    likewise for v): i = 0 and size+1 lie just beyond the face edge and hold the function there (the border).
+    """
+    L = _light(light, order)
+    c = -1.0 + (np.arange(size + 2) - 0.5) * 2.0 / size
+    uu, vv = np.meshgrid(c, c, indexing="xy")                # [j, i]
+    d = (_FACES[:, 0, None, None, :] + uu[None, :, :, None] * _FACES[:, 1, None, None, :]
+         + vv[None, :, :, None] * _FACES[:, 2, None, None, :])
+    d /= np.linalg.norm(d, axis=-1, keepdims=True)
+    return _lit_bands(d, L, order).astype(np.float32)
+
+
+@nb.njit(cache=True, inline="always")
+def _latlong_lookup(tab, x, y, z, l, ch):
+    H, W = tab.shape[0], tab.shape[1]
+    th = np.arccos(min(1.0, max(-1.0, y)))
+    ph = np.arctan2(z, x)
+    if ph < 0.0:
+        ph += 2.0 * np.pi
+    fy = th / np.pi * (H - 1)
+    fx = ph / (2.0 * np.pi) * W
+    j0 = min(int(fy), H - 2)
+    i0 = int(fx) % W
+    ty = fy - j0
+    tx = fx - np.floor(fx)
+    i1 = (i0 + 1) % W
+    return ((1 - ty) * ((1 - tx) * tab[j0, i0, l, ch] + tx * tab[j0, i1, l, ch])
+            + ty * ((1 - tx) * tab[j0 + 1, i0, l, ch] + tx * tab[j0 + 1, i1, l, ch]))
+
+
+@nb.njit(cache=True, inline="always")
+def _cube_lookup(tab, x, y, z, l, ch):
+    size = tab.shape[1] - 2
+    ax, ay, az = abs(x), abs(y), abs(z)
+    if ax >= ay and ax >= az:
+        if x > 0:
+            f, u, v = 0, -z / ax, -y / ax
+        else:
+            f, u, v = 1, z / ax, -y / ax
+    elif ay >= az:
+        if y > 0:
+            f, u, v = 2, x / ay, z / ay
+        else:
+            f, u, v = 3, x / ay, -z / ay
+    else:
+        if z > 0:
+            f, u, v = 4, x / az, -y / az
+        else:
+            f, u, v = 5, -x / az, -y / az
+    fx = (u + 1.0) * 0.5 * size + 0.5
+    fy = (v + 1.0) * 0.5 * size + 0.5
+    i0 = min(int(fx), size)
+    j0 = min(int(fy), size)
+    tx = fx - i0
+    ty = fy - j0
+    return ((1 - ty) * ((1 - tx) * tab[f, j0, i0, l, ch] + tx * tab[f, j0, i0 + 1, l, ch])
+            + ty * ((1 - tx) * tab[f, j0 + 1, i0, l, ch] + tx * tab[f, j0 + 1, i0 + 1, l, ch]))
+
+
+def _make_table_kernel(lookup):
+    @nb.njit(cache=True, parallel=True, boundscheck=False)
+    def kernel(axes, zh, tab, out):
+        n_s, N = axes.shape[0], axes.shape[1]
+        c = zh.shape[2]
+        order = zh.shape[3]
+        for p in nb.prange(n_s):
+            for ch in range(3):
+                cz = ch if c == 3 else 0
+                acc = 0.0
+                for k in range(N):
+                    x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
+                    for l in range(order):
+                        acc += zh[p, k, cz, l] * lookup(tab, x, y, z, l, ch)
+                out[p, ch] = acc
+    return kernel
+
+
+_latlong_kernel = _make_table_kernel(_latlong_lookup)
+_cube_kernel = _make_table_kernel(_cube_lookup)
+
+
+def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:
+    """(n, 3) float32 exit radiance from band tables (`latlong_tables` or `cube_tables`): O(n) per lobe.
+
+    `light` is needed only for the explicit linears (four coefficients, dotted directly).
+    """
+    axes, zh, lin = prepare(model, frames)
+    tab = np.ascontiguousarray(tables, dtype=np.float32)
+    cube = tab.ndim == 5
+    if tab.shape[-2] != model.order:
+        raise PrtkitError(f"tables hold {tab.shape[-2]} bands, the model {model.order}")
+    out = np.empty((len(axes), 3))
+    (_cube_kernel if cube else _latlong_kernel)(np.ascontiguousarray(axes), zh, tab, out)
+    return _finish(model, out, lin, _light(light, model.order))
+
+
+def radiance(model, light, frames=None, method: str = "full") -> np.ndarray:
+    """(n, 3) float32 exit radiance: method "full", "latlong" (64x32) or "cube" (16x16 with borders)."""
+    if method == "full":
+        return full_radiance(model, light, frames)
+    if method == "latlong":
+        return table_radiance(model, latlong_tables(light, model.order), light, frames)
+    if method == "cube":
+        return table_radiance(model, cube_tables(light, model.order), light, frames)
+    raise PrtkitError(f"evaluation must be full, latlong or cube, got {method!r}")

@@ -1,0 +1,244 @@
+"""Several ZH lobes per sample: least squares over the axes and the ZH coefficients (Sloan et al. 2005, sec. 4.2).
+
+The model of a transfer vector t (c channels, order**2 coefficients) with N lobes is
+
+    t_lc ~ sum_k z_klc u_l(a_k),      u_l(a) = sqrt(4 pi / (2l+1)) Y_l(a)   (unit band vectors, `zhfit` eq. 1)
+
+For fixed axes A the coefficients are linear and decouple over bands and channels: band l solves the N x N ridge
+system
+
+    (G_l + lambda I) z_l = U_l t_l,   G_l[j, k] = u_l(a_j) . u_l(a_k) = P_l(a_j . a_k)                 (5)
+
+(addition theorem), U_l = [u_l(a_1) ... u_l(a_N)]^T. The objective minimised over the axes is the variable
+projection (Golub & Pereyra 1973)
+
+    f(A) = min_z sum_l sum_c ||t_lc - U_l^T z_lc||^2 + lambda ||z||^2                                    (6)
+
+and by the envelope theorem its gradient is that of the inner objective at the optimal z, with z held fixed:
+
+    df/da_k = -2 sum_l sum_c z_klc (d u_l(a_k) / d a_k)^T r_lc,    r_lc = t_lc - U_l^T z_lc              (7)
+
+where d u_l / d a comes from `prtkit.sh.eval_sh_grad` (analytic). Axes are parametrised per lobe by two numbers
+in the tangent plane of the start axis a0 (a = normalise(a0 + u e1 + v e2)), which covers the hemisphere about
+a0 without a pole; a lobe and its antipode are the same model (z_l -> (-1)^l z_l).
+
+lambda > 0 is the regularised fit: it keeps nearly parallel lobes from getting large, cancelling coefficients
+that blow up after rounding to half floats. `bands` drops bands from (6), for explicitly stored linears.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import PrtkitError
+from ..sh import band_of, eval_sh, eval_sh_grad
+from .bfgs import bfgs_batch
+from .frames import orthonormal_tangent
+from .zhfit import band_scale, linear_axis
+
+__all__ = ["lobe_objective", "solve_zh", "fit_axes", "fit_axes_scipy", "best_single_axis", "fit_lobes",
+           "lobes_to_sh", "hemisphere_directions"]
+
+
+def hemisphere_directions(k: int = 24) -> np.ndarray:
+    """(k, 3) float64 unit directions spread over the upper (+z) hemisphere (Fibonacci spiral): the candidate
+    lobe axes of a greedy start (a lobe about a and about -a are the same model)."""
+    i = np.arange(k) + 0.5
+    z = 1.0 - i / k
+    r = np.sqrt(1.0 - z * z)
+    phi = np.pi * (3.0 - np.sqrt(5.0)) * i
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def _bands(order: int, bands) -> list[int]:
+    return list(range(order)) if bands is None else [int(l) for l in bands if 0 <= l < order]
+
+
+def lobe_objective(t, dirs, bands=None, lam: float = 0.0, grad: bool = True):
+    """Objective (6), its gradient (7) and the optimal ZH coefficients for every sample.
+
+    Parameters
+    ----------
+    t : (B, c, order**2) float
+    dirs : (B, N, 3) float
+        Lobe axes, not necessarily unit (the gradient is with respect to these vectors).
+    bands : iterable of int, optional
+        Bands in the objective (default all).
+    lam : float
+        Ridge weight lambda of (5)-(6).
+    grad : bool
+
+    Returns
+    -------
+    f : (B,) float64, g : (B, N, 3) float64 or None, z : (B, N, c, order) float64 (0 outside `bands`)
+
+    Examples
+    --------
+    >>> from prtkit.sh import zh_to_sh
+    >>> t = zh_to_sh([1.0, 0.5, 0.2], [0.0, 0.6, 0.8])[None, None]
+    >>> f, g, z = lobe_objective(t, np.array([[[0.0, 1.2, 1.6]]]))
+    >>> bool(f[0] < 1e-20), z[0, 0, 0].round(6).tolist()
+    (True, [1.0, 0.5, 0.2])
+    """
+    from ..sh._kernels import legendre_tables
+    from ._kernels import lobe_objective_kernel
+
+    t = np.ascontiguousarray(t, dtype=np.float64)
+    d = np.ascontiguousarray(dirs, dtype=np.float64)
+    B, N, _ = d.shape
+    order = int(round(np.sqrt(t.shape[2])))
+    use = np.zeros(order, dtype=np.bool_)
+    use[_bands(order, bands)] = True
+    f = np.empty(B)
+    g = np.empty((B, N, 3))
+    z = np.empty((B, N, t.shape[1], order))
+    pmm, sq, a, ab = legendre_tables(order)
+    lobe_objective_kernel(t, d, use, float(lam), pmm, sq, a, ab, band_scale(order), bool(grad), f, g, z)
+    if not grad:
+        g = None
+    return f, g, z
+
+
+def solve_zh(t, axes, bands=None, lam: float = 0.0) -> np.ndarray:
+    """(B, N, c, order) float64 optimal ZH coefficients (5) for given axes (B, N, 3)."""
+    return lobe_objective(t, axes, bands, lam, grad=False)[2]
+
+
+def lobes_to_sh(axes, zh) -> np.ndarray:
+    """(B, c, order**2) float64 SH coefficients of lobes, eq. (1) summed over lobes.
+
+    Parameters
+    ----------
+    axes : (B, N, 3) float, zh : (B, N, c, order) float
+    """
+    a = np.asarray(axes, dtype=np.float64)
+    z = np.asarray(zh, dtype=np.float64)
+    B, N, c, order = z.shape
+    U = eval_sh(a.reshape(-1, 3), order).reshape(B, N, -1) * band_scale(order)[band_of(order)]
+    return np.einsum("bkcm,bkm->bcm", z[:, :, :, band_of(order)], U)
+
+
+def _tangent_basis(a0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    e1 = orthonormal_tangent(a0.reshape(-1, 3)).reshape(a0.shape)
+    return e1, np.cross(a0, e1)
+
+
+def fit_axes(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 40):
+    """Optimise N lobe axes per sample from `axes0` (B, N, 3) by batched BFGS on (6) with gradient (7).
+
+    Returns
+    -------
+    axes : (B, N, 3) float64 unit, f : (B,) float64 objective, converged : (B,) bool
+
+    The iterate starts at axes0 and BFGS only accepts decreasing steps, so f never exceeds f(axes0).
+    """
+    t = np.asarray(t, dtype=np.float64)
+    a0 = np.asarray(axes0, dtype=np.float64)
+    a0 = a0 / np.linalg.norm(a0, axis=-1, keepdims=True)
+    B, N, _ = a0.shape
+    e1, e2 = _tangent_basis(a0)
+
+    def dirs_of(x, rows):
+        uv = x.reshape(len(rows), N, 2)
+        return a0[rows] + uv[:, :, :1] * e1[rows] + uv[:, :, 1:] * e2[rows]
+
+    def fg(x, rows):
+        f, g, _ = lobe_objective(t[rows], dirs_of(x, rows), bands, lam)
+        gx = np.stack([(g * e1[rows]).sum(-1), (g * e2[rows]).sum(-1)], axis=-1)
+        return f, gx.reshape(len(rows), 2 * N)
+
+    x, f, ok = bfgs_batch(fg, np.zeros((B, 2 * N)), max_iter=max_iter)
+    d = dirs_of(x, np.arange(B))
+    return d / np.linalg.norm(d, axis=-1, keepdims=True), f, ok
+
+
+def fit_axes_scipy(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 200):
+    """The same optimisation as `fit_axes` for one sample, with `scipy.optimize.minimize(method="BFGS")`.
+
+    t : (c, order**2), axes0 : (N, 3). Returns axes (N, 3) unit and the objective. The reference the batched
+    BFGS is tested against; too slow (a Python call per sample) for whole meshes.
+    """
+    from scipy.optimize import minimize
+
+    t = np.asarray(t, dtype=np.float64)[None]
+    a0 = np.asarray(axes0, dtype=np.float64)[None]
+    a0 = a0 / np.linalg.norm(a0, axis=-1, keepdims=True)
+    N = a0.shape[1]
+    e1, e2 = _tangent_basis(a0)
+
+    def dirs(x):
+        uv = x.reshape(1, N, 2)
+        return a0 + uv[:, :, :1] * e1 + uv[:, :, 1:] * e2
+
+    def fg(x):
+        f, g, _ = lobe_objective(t, dirs(x), bands, lam)
+        return f[0], np.stack([(g * e1).sum(-1), (g * e2).sum(-1)], axis=-1).ravel()
+
+    res = minimize(fg, np.zeros(2 * N), jac=True, method="BFGS", options={"maxiter": max_iter, "gtol": 1e-12})
+    d = dirs(res.x)[0]
+    return d / np.linalg.norm(d, axis=-1, keepdims=True), float(res.fun)
+
+
+def best_single_axis(t, bands=None, lam: float = 0.0, fallback=None, candidates: int = 24):
+    """(B, 3) the best start axis for one lobe: the linear axis (if band 1 counts) or the best of `candidates`
+    hemisphere directions, by objective (6)."""
+    t = np.asarray(t, dtype=np.float64)
+    B = len(t)
+    order = int(round(np.sqrt(t.shape[2])))
+    cand = [np.broadcast_to(hemisphere_directions(candidates), (B, candidates, 3))]
+    if 1 in _bands(order, bands):
+        cand.insert(0, linear_axis(t, fallback)[:, None, :])
+    cand = np.concatenate(cand, axis=1)
+    K = cand.shape[1]
+    f = lobe_objective(np.repeat(t, K, axis=0), cand.reshape(-1, 1, 3), bands, lam, grad=False)[0].reshape(B, K)
+    return cand[np.arange(B), np.argmin(f, axis=1)]
+
+
+def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, max_iter: int = 40,
+              seed: int = 0, fallback=None):
+    """Fit `n_lobes` lobes to every transfer vector: greedy start, joint BFGS, several starts, best kept.
+
+    Greedy start (the talk: "iteratively approximate a single lobe, compute residual, repeat"): lobe k is the
+    best single lobe (start `best_single_axis`, then `fit_axes`) of the residual left by lobes 1..k-1. The joint
+    optimisation of all axes then starts from the greedy axes, and from `starts - 1` random perturbations of
+    them (about 30 degrees, seeded), to escape local minima; each sample keeps its best result.
+
+    Parameters
+    ----------
+    t : (B, c, order**2) float
+    n_lobes : int, 1..8
+    bands, lam : see `lobe_objective`
+    starts : int >= 1
+    max_iter : int
+        BFGS iterations per optimisation.
+    seed : int
+    fallback : (B, 3), optional
+        Axis where a transfer vector has no linear part (the normal).
+
+    Returns
+    -------
+    axes : (B, N, 3) float64, zh : (B, N, c, order) float64, f : (B,) objective (6), converged : (B,) bool
+    """
+    if not 1 <= n_lobes <= 8:
+        raise PrtkitError(f"lobes must be between 1 and 8, got {n_lobes}")
+    t = np.asarray(t, dtype=np.float64)
+    B = len(t)
+    res = t.copy()
+    greedy = []
+    for k in range(n_lobes):
+        a0 = best_single_axis(res, bands, lam, fallback if k == 0 else None)
+        a, _, _ = fit_axes(res, a0[:, None], bands, lam, max_iter)
+        z = solve_zh(res, a, bands, lam)
+        res -= lobes_to_sh(a, z)
+        greedy.append(a[:, 0])
+    A = np.stack(greedy, axis=1)
+    best_a, best_f, best_ok = fit_axes(t, A, bands, lam, max_iter)
+    if n_lobes > 1:
+        rng = np.random.default_rng(seed)
+        for _ in range(starts - 1):
+            jitter = A + 0.55 * rng.standard_normal(A.shape)
+            a, f, ok = fit_axes(t, jitter, bands, lam, max_iter)
+            better = f < best_f
+            best_a[better], best_f[better], best_ok[better] = a[better], f[better], ok[better]
+    z = solve_zh(t, best_a, bands, lam)
+    return best_a, z, best_f, best_ok
