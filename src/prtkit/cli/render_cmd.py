@@ -176,8 +176,14 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt or .prtc file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
+    """Describe a .prt, .prtc or .ldprt file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
+
+    from .ldprt_cmd import describe_ldprt, is_ldprt
+
+    if is_ldprt(transfer):
+        click.echo(describe_ldprt(transfer))
+        return
 
     from ..io.prtfile import PRTData
     from ..render.source import load_transfer

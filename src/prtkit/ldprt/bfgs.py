@@ -22,7 +22,7 @@ __all__ = ["bfgs_batch"]
 
 
 def bfgs_batch(fun_grad: Callable, x0: np.ndarray, max_iter: int = 40, gtol: float = 1e-10,
-               ftol: float = 1e-10, step0: float = 0.25) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+               ftol: float = 1e-12, step0: float = 0.25) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Minimise B independent functions by BFGS, all in one vectorised loop.
 
     Parameters
@@ -111,8 +111,14 @@ def bfgs_batch(fun_grad: Callable, x0: np.ndarray, max_iter: int = 40, gtol: flo
             A = eye - rho[:, None, None] * s[upd, :, None] * yv[upd, None, :]
             Ha[upd] = A @ Hu @ A.transpose(0, 2, 1) + rho[:, None, None] * s[upd, :, None] * s[upd, None, :]
         fresh[act[upd]] = False
-        flat = ((fa - f_new) <= ftol * (np.abs(fa) + 1e-30)) & ~first
+        # a failed quasi-Newton step restarts from steepest descent; a failed steepest-descent step means the
+        # minimum is reached to working precision
+        retry = stuck & ~first
+        Ha[retry] = eye
+        fresh[act[retry]] = True
+        flat = ((fa - f_new) <= ftol * (np.abs(fa) + 1e-30)) & ~first & ~stuck
         x[act], f[act], g[act], H[act] = x_new, f_new, g_new, Ha
-        converged[act[stuck | flat]] = True
-        done[act[stuck | flat]] = True
+        stop = (stuck & first) | flat
+        converged[act[stop]] = True
+        done[act[stop]] = True
     return x, f, converged

@@ -23,7 +23,7 @@ __all__ = ["FitSettings", "fit_ldprt", "fit_transfer", "relative_rms", "MAX_LOBE
 
 MAX_LOBES = 4
 #: Ridge weight of the regularised fit (relative to the unit-diagonal band Gram matrices of `lobes` eq. 5).
-REGULARISE_LAMBDA = 1e-2
+REGULARISE_LAMBDA = 1e-4
 #: Samples per block of the non-linear fit (bounds memory; one progress step each).
 BLOCK = 4096
 

@@ -133,8 +133,24 @@ def fit_axes(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 40):
     The iterate starts at axes0 and BFGS only accepts decreasing steps, so f never exceeds f(axes0).
     """
     t = np.asarray(t, dtype=np.float64)
-    a0 = np.asarray(axes0, dtype=np.float64)
-    a0 = a0 / np.linalg.norm(a0, axis=-1, keepdims=True)
+    a = np.asarray(axes0, dtype=np.float64)
+    a = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    B, N, _ = a.shape
+    f = np.full(B, np.inf)
+    ok = np.zeros(B, dtype=bool)
+    rows = np.arange(B)
+    # far from a0 the tangent-plane chart stretches (gradients shrink like 1/|d|): samples that moved more than
+    # ~17 degrees are re-centred on their new axes and optimised again (at most 3 rounds)
+    for _round in range(3):
+        a_r, f_r, ok_r, moved = _fit_axes_chart(t[rows], a[rows], bands, lam, max_iter)
+        a[rows], f[rows], ok[rows] = a_r, f_r, ok_r
+        rows = rows[moved]
+        if len(rows) == 0:
+            break
+    return a, f, ok
+
+
+def _fit_axes_chart(t, a0, bands, lam, max_iter):
     B, N, _ = a0.shape
     e1, e2 = _tangent_basis(a0)
 
@@ -149,7 +165,8 @@ def fit_axes(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 40):
 
     x, f, ok = bfgs_batch(fg, np.zeros((B, 2 * N)), max_iter=max_iter)
     d = dirs_of(x, np.arange(B))
-    return d / np.linalg.norm(d, axis=-1, keepdims=True), f, ok
+    moved = np.abs(x).max(axis=1) > 0.3
+    return d / np.linalg.norm(d, axis=-1, keepdims=True), f, ok, moved
 
 
 def fit_axes_scipy(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 200):
@@ -179,13 +196,49 @@ def fit_axes_scipy(t, axes0, bands=None, lam: float = 0.0, max_iter: int = 200):
     return d / np.linalg.norm(d, axis=-1, keepdims=True), float(res.fun)
 
 
-def best_single_axis(t, bands=None, lam: float = 0.0, fallback=None, candidates: int = 24):
-    """(B, 3) the best start axis for one lobe: the linear axis (if band 1 counts) or the best of `candidates`
-    hemisphere directions, by objective (6)."""
+def data_frames(t, fallback=None) -> np.ndarray:
+    """(B, 3, 3) float64 rotation-equivariant frames of transfer vectors (columns x, y, z): z the linear axis,
+    x the principal axis of the band-2 quadratic form d^T Q d = sum_m t_2m Y_2m(d) in the plane orthogonal to z,
+    its sign fixed by the band-3 cubic form (positive at x). Starts defined in these frames make the fit of
+    R t the rotation by R of the fit of t; degenerate cases fall back to `orthonormal_tangent`."""
     t = np.asarray(t, dtype=np.float64)
     B = len(t)
     order = int(round(np.sqrt(t.shape[2])))
-    cand = [np.broadcast_to(hemisphere_directions(candidates), (B, candidates, 3))]
+    s = t.sum(axis=1)
+    z = linear_axis(t, fallback)
+    x = orthonormal_tangent(z)
+    if order >= 3:
+        e = np.eye(3)
+        pairs = [(0, 1), (0, 2), (1, 2)]
+        dirs = np.concatenate([e, np.array([(e[i] + e[j]) / np.sqrt(2) for i, j in pairs])])
+        f2 = s[:, 4:9] @ eval_sh(dirs, 3)[:, 4:9].T                     # (B, 6)
+        Q = np.zeros((B, 3, 3))
+        for i in range(3):
+            Q[:, i, i] = f2[:, i]
+        for k, (i, j) in enumerate(pairs):
+            Q[:, i, j] = Q[:, j, i] = f2[:, 3 + k] - 0.5 * (f2[:, i] + f2[:, j])
+        u, v = x, np.cross(z, x)
+        a = np.einsum("bi,bij,bj->b", u, Q, u)
+        c = np.einsum("bi,bij,bj->b", v, Q, v)
+        b = np.einsum("bi,bij,bj->b", u, Q, v)
+        ok = np.hypot(a - c, 2 * b) > 1e-9 * (np.abs(s).max(axis=1) + 1e-300)
+        ang = 0.5 * np.arctan2(2 * b, a - c)                            # principal axis of the 2x2 form
+        xp = np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * v
+        if order >= 4:
+            f3 = np.einsum("bm,bm->b", s[:, 9:16], eval_sh(xp, 4)[:, 9:16])
+            xp[f3 < 0] *= -1.0
+        x = np.where(ok[:, None], xp, x)
+    return np.stack([x, np.cross(z, x), z], axis=2)
+
+
+def best_single_axis(t, bands=None, lam: float = 0.0, fallback=None, candidates: int = 24, frames=None):
+    """(B, 3) the best start axis for one lobe: the linear axis (if band 1 counts) or the best of `candidates`
+    hemisphere directions (in `frames`, default `data_frames(t)`), by objective (6)."""
+    t = np.asarray(t, dtype=np.float64)
+    B = len(t)
+    order = int(round(np.sqrt(t.shape[2])))
+    D = data_frames(t, fallback) if frames is None else frames
+    cand = [np.einsum("bij,kj->bki", D, hemisphere_directions(candidates))]
     if 1 in _bands(order, bands):
         cand.insert(0, linear_axis(t, fallback)[:, None, :])
     cand = np.concatenate(cand, axis=1)
@@ -201,7 +254,8 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
     Greedy start (the talk: "iteratively approximate a single lobe, compute residual, repeat"): lobe k is the
     best single lobe (start `best_single_axis`, then `fit_axes`) of the residual left by lobes 1..k-1. The joint
     optimisation of all axes then starts from the greedy axes, and from `starts - 1` random perturbations of
-    them (about 30 degrees, seeded), to escape local minima; each sample keeps its best result.
+    them (about 30 degrees, seeded, in the sample's `data_frames`), to escape local minima; each sample keeps
+    its best result.
 
     Parameters
     ----------
@@ -222,11 +276,11 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
     if not 1 <= n_lobes <= 8:
         raise PrtkitError(f"lobes must be between 1 and 8, got {n_lobes}")
     t = np.asarray(t, dtype=np.float64)
-    B = len(t)
     res = t.copy()
     greedy = []
+    D = data_frames(t, fallback)          # candidates and jitter live in it: the fit is rotation-equivariant
     for k in range(n_lobes):
-        a0 = best_single_axis(res, bands, lam, fallback if k == 0 else None)
+        a0 = best_single_axis(res, bands, lam, fallback if k == 0 else None, frames=D)
         a, _, _ = fit_axes(res, a0[:, None], bands, lam, max_iter)
         z = solve_zh(res, a, bands, lam)
         res -= lobes_to_sh(a, z)
@@ -236,7 +290,8 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
     if n_lobes > 1:
         rng = np.random.default_rng(seed)
         for _ in range(starts - 1):
-            jitter = A + 0.55 * rng.standard_normal(A.shape)
+            jitter = A + 0.55 * np.einsum("bij,bkj->bki", D, rng.standard_normal(A.shape[1:])[None].repeat(
+                len(A), axis=0))
             a, f, ok = fit_axes(t, jitter, bands, lam, max_iter)
             better = f < best_f
             best_a[better], best_f[better], best_ok[better] = a[better], f[better], ok[better]
