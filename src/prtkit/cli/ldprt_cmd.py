@@ -107,4 +107,99 @@ def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, st
                f"quantisation; {100 * f['converged']:.1f}% converged; {f['time_s']:.1f} s")
 
 
+def render_ldprt(path, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
+                 background, fps, animation, anim_time, frames, evaluation, output):
+    """`prtkit render FILE.ldprt`: one posed frame (.png/.exr) or `--frames N` of an animation (.gif/.webp)."""
+    import time
+
+    import numpy as np
+
+    from ..ldprt.model import load_ldprt
+    from ..render.background import rotated, scaled
+    from ..render.ldprt import ldprt_frame, ldprt_sequence, posed
+    from ..render.lights import parse_light
+    from ..render.output import IMAGE_SUFFIXES, save_render
+    from ..render.relight import rotation_matrix
+    from ..render.turntable import ANIMATION_SUFFIXES, save_animation
+    from ..sh import rotate_sh
+    from .render_cmd import _exposure, _rotation, make_camera
+
+    t0 = time.perf_counter()
+    suffix = output.suffix.lower()
+    if frames and suffix not in ANIMATION_SUFFIXES:
+        raise click.BadParameter("an animation is written as .gif or .webp", param_hint="--output")
+    if not frames and suffix not in IMAGE_SUFFIXES:
+        raise click.BadParameter("an image is written as .png or .exr (use --frames N for .gif/.webp)",
+                                 param_hint="--output")
+    model = load_ldprt(path)
+    if (animation is not None or frames) and model.skin is None:
+        raise PrtkitError(f"{path}: this .ldprt has no skin (fit it with --skin CHARACTER.glb)")
+    if frames and animation is None:
+        raise click.BadParameter("name the animation to play", param_hint="--animation")
+    light = parse_light(light_spec, model.order)
+    R = rotation_matrix(_rotation(rotate))
+    L = light.coeffs if R is None else rotate_sh(light.coeffs, R)
+    env = None if background == "black" else scaled(rotated(light.environment, R), intensity)
+    m, _ = posed(model, animation, anim_time if animation else 0.0)
+    cam = make_camera(m, camera, look_at, fov, width, height)
+    stops = _exposure(exposure)
+    if frames:
+        imgs, stops = ldprt_sequence(model, L, cam, animation, frames, evaluation, env, spp, stops, curve,
+                                     intensity, show_progress=True)
+        save_animation(output, imgs, fps)
+        what = f"{frames} frames of {animation}"
+    else:
+        img, alpha = ldprt_frame(model, L, cam, animation, anim_time, evaluation, env, spp, intensity)
+        if stops is None:
+            stops = auto_exposure_of(img, alpha)
+        save_render(output, img, exposure=stops, curve=curve)
+        what = f"{width}x{height}" + (f", {animation} at {anim_time:.3g} s" if animation else "")
+    click.echo(f"wrote {output} ({what}, {evaluation} evaluation, exposure {stops:+.2f} stops, "
+               f"{time.perf_counter() - t0:.1f} s)")
+    del np
+
+
+def auto_exposure_of(img, alpha):
+    from ..render.tonemap import auto_exposure
+
+    return auto_exposure(img, alpha) if alpha.any() else auto_exposure(img)
+
+
+@ldprt_group.command("bake")
+@click.argument("character", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help="The .prt file to write (vertex samples in the glTF's vertex order).")
+@click.option("--animation", default=None, help="Bake this animation's pose instead of the rest pose.")
+@click.option("--time", "anim_time", default=0.0, show_default=True, type=float, help="Seconds into --animation.")
+@click.option("--order", "-n", default=6, show_default=True, type=int)
+@click.option("--rays", "-r", default=512, show_default=True, type=int)
+@click.option("--mode", default="shadowed", show_default=True,
+              type=click.Choice(("unshadowed", "shadowed", "interreflected")))
+@click.option("--bounces", default=1, show_default=True, type=int)
+@click.option("--tmax", type=float, default=None, help="Only occluders within this distance count (local shadows).")
+@click.option("--parts", "parts_depth", type=int, default=None,
+              help="Bake part by part (the joint `DEPTH` below the top joint names a part): parts do not "
+                   "shadow each other.")
+@click.option("--quiet", "-q", is_flag=True)
+def bake_cmd(character, output, animation, anim_time, order, rays, mode, bounces, tmax, parts_depth, quiet):
+    """Bake a skinned glTF CHARACTER (.glb) in its rest pose (or a pose) for `prtkit ldprt fit --skin`."""
+    from ..io.prtfile import save_prt
+    from ..ldprt.gltfskin import load_skinned_mesh
+    from ..ldprt.skinning import bake_skinned
+
+    if output.suffix.lower() != ".prt":
+        raise PrtkitError(f"{output}: the output file must end in .prt")
+    mesh = load_skinned_mesh(character)
+    if animation is not None:
+        mesh.skin.duration(animation)                          # names a missing animation
+    prt = bake_skinned(mesh, animation, anim_time, parts_depth, progress=not quiet, order=order, rays=rays,
+                       mode=mode, bounces=bounces, tmax=tmax)
+    save_prt(output, prt)
+    if not quiet:
+        click.echo(f"baked {prt.n_samples} vertices of {character} ({animation or 'rest pose'}"
+                   + (f" at {anim_time:.3g} s" if animation else "") + f"), {mode}, order {order}"
+                   + (f", {prt.metadata['parts']['count']} parts" if parts_depth is not None else "")
+                   + f" -> {output}")
+
+
 COMMANDS = [ldprt_group]

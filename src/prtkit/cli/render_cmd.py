@@ -97,11 +97,26 @@ def _exposure(text: str):
 @click.option("--turntable", default=0, type=click.IntRange(0, 3600),
               help="Frames of a lighting turntable (light yaw 0..360); output .gif or .webp.")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
+@click.option("--animation", default=None, help=".ldprt with a skin: the glTF animation to pose.")
+@click.option("--time", "anim_time", default=0.0, show_default=True, type=float,
+              help=".ldprt: seconds into --animation.")
+@click.option("--frames", default=0, type=click.IntRange(0, 3600),
+              help=".ldprt: frames of the whole --animation (output .gif or .webp).")
+@click.option("--evaluation", default="full", show_default=True, type=click.Choice(["full", "latlong", "cube"]),
+              help=".ldprt: full O(n^2) evaluation or light-specialised tables (64x32 lat-long, 16x16 cube).")
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, output):
-    """Relight a .prt or .prtc bake and render it from a camera."""
+               bounce, background, turntable, fps, animation, anim_time, frames, evaluation, output):
+    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
+    from .ldprt_cmd import is_ldprt, render_ldprt
+
+    if is_ldprt(transfer):
+        render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,
+                     curve, background, fps, animation, anim_time, frames, evaluation, output)
+        return
+    if animation is not None or frames:
+        raise click.BadParameter("only an .ldprt file has animations", param_hint="--animation")
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
     from ..render.output import IMAGE_SUFFIXES, save_render
