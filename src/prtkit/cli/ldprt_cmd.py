@@ -202,4 +202,22 @@ def bake_cmd(character, output, animation, anim_time, order, rays, mode, bounces
                    + f" -> {output}")
 
 
+@ldprt_group.command("export")
+@click.argument("model_path", metavar="MODEL", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help="The .glb to write (_LDPRT_* vertex attributes, skin and animations).")
+def export_cmd(model_path, output):
+    """Write an .ldprt vertex model as glTF (.glb) for engines; shaders in prtkit/export/shaders/ldprt.*"""
+    from ..export.gltf_ldprt import write_ldprt_glb
+    from ..ldprt.model import load_ldprt
+
+    if output.suffix.lower() != ".glb":
+        raise PrtkitError(f"{output}: the output file must end in .glb")
+    model = load_ldprt(model_path)
+    write_ldprt_glb(output, model)
+    click.echo(f"wrote {output} ({model.n_samples} vertices, {model.n_lobes} lobe(s), order {model.order}"
+               + (f", {model.skin.n_joints} joints, {len(model.skin.animations)} animations" if model.skin else "")
+               + f", {output.stat().st_size / 1e6:.2f} MB)")
+
+
 COMMANDS = [ldprt_group]

@@ -1,0 +1,107 @@
+"""LDPRT speed: closed-form single lobe on 1M samples, the 3-lobe fit of the demo bake, and shading by full
+evaluation against light-specialised tables (error and speed), each beside a baseline timed in the same run.
+
+    .venv/bin/python benchmarks/ldprt_bench.py [--prt demo.prt] [--samples 1000000] [--skip-fit]
+
+--prt: the `prtkit demo` bake (prtkit-demo/demo.prt); without it the demo scene is baked here at 256 rays
+(same mesh, order 6, interreflected) and cached in $TMPDIR.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from prtkit.io.prtfile import load_prt, save_prt
+from prtkit.ldprt.evaluate import cube_tables, full_radiance, latlong_tables, table_radiance
+from prtkit.ldprt.fit import FitSettings, fit_ldprt
+from prtkit.ldprt.zhfit import single_lobe
+from prtkit.lighting.bundled import bundled_probe
+from prtkit.lighting.probe import load_probe, project_probe
+
+
+def best_of(fn, repeat=3):
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def demo_prt(path):
+    if path:
+        return load_prt(path), path
+    cache = Path(tempfile.gettempdir()) / "prtkit_bench_demo_o6_r256.prt"
+    if not cache.is_file():
+        from prtkit.bake import bake
+
+        save_prt(cache, bake("demo", order=6, rays=256, progress=False))
+    return load_prt(cache), f"demo scene, order 6, 256 rays ({cache})"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--prt")
+    ap.add_argument("--samples", type=int, default=1_000_000)
+    ap.add_argument("--skip-fit", action="store_true")
+    args = ap.parse_args()
+    print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()[0]:.1f}")
+    prt, what = demo_prt(args.prt)
+    print(f"data: {what}: {prt.n_samples} samples, {prt.n_channels} channels, order {prt.order}")
+
+    # 1. closed-form single lobe on 1M samples, order 6 (mono), beside reading the data once (a dot product)
+    reps = -(-args.samples // prt.n_samples)
+    t = np.ascontiguousarray(np.tile(prt.transfer[:, :1], (reps, 1, 1))[:args.samples])
+    single_lobe(t[:1000])                                             # compile
+    L = project_probe(load_probe(bundled_probe("uffizi")), prt.order)
+    t_dot, _ = best_of(lambda: t[:, 0] @ L[:, 0].astype(np.float32))
+    t_fit, (axes, zh, err) = best_of(lambda: single_lobe(t), 2)
+    print(f"1. closed-form single lobe, {len(t):,} samples, order {prt.order}: {t_fit:.2f} s "
+          f"({len(t) / t_fit / 1e6:.2f} M samples/s); baseline one dot product per sample {t_dot:.3f} s "
+          f"(ratio {t_fit / t_dot:.1f}x)")
+
+    # 2. the 3-lobe fit of the whole demo bake
+    if not args.skip_fit:
+        t0 = time.perf_counter()
+        model3 = fit_ldprt(prt, FitSettings(lobes=3, regularise=True))
+        t3 = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        model1 = fit_ldprt(prt, FitSettings(lobes=1))
+        t1 = time.perf_counter() - t0
+        f = model3.metadata["fit"]
+        print(f"2. 3-lobe fit (regularised) of {prt.n_samples} samples: {t3:.1f} s; relative RMS {f['rel_rms']:.4f}, "
+              f"{f['rel_rms_half']:.4f} in half floats, {100 * f['converged']:.1f}% converged; baseline "
+              f"closed-form 1-lobe fit of the same file {t1:.1f} s (ratio {t3 / t1:.0f}x)")
+    else:
+        model3 = fit_ldprt(prt, FitSettings(lobes=1))
+
+    # 3. shading: full O(n^2) against light-specialised O(n) tables
+    for name, model in (("1 lobe", fit_ldprt(prt, FitSettings(lobes=1))), ("3 lobes" if not args.skip_fit
+                                                                           else "1 lobe (again)", model3)):
+        full_radiance(model, L)
+        table_radiance(model, latlong_tables(L, model.order), L)
+        table_radiance(model, cube_tables(L, model.order), L)
+        F = model.frames()
+        t_full, ref = best_of(lambda: full_radiance(model, L, F))
+        t_fill_ll, tab_ll = best_of(lambda: latlong_tables(L, model.order))
+        t_ll, r_ll = best_of(lambda: table_radiance(model, tab_ll, L, F))
+        t_fill_c, tab_c = best_of(lambda: cube_tables(L, model.order))
+        t_c, r_c = best_of(lambda: table_radiance(model, tab_c, L, F))
+
+        def rel(r):
+            return float(np.sqrt(((r - ref) ** 2).sum() / (ref ** 2).sum()))
+
+        print(f"3. shading {name}, {model.n_samples} samples, order {model.order} (Uffizi): full {t_full * 1e3:.1f} ms; "
+              f"lat-long 64x32 {t_ll * 1e3:.1f} ms + fill {t_fill_ll * 1e3:.1f} ms ({t_full / t_ll:.1f}x faster, "
+              f"rel. error {rel(r_ll):.2e}); cube 16x16 {t_c * 1e3:.1f} ms + fill {t_fill_c * 1e3:.1f} ms "
+              f"({t_full / t_c:.1f}x faster, rel. error {rel(r_c):.2e})")
+
+
+if __name__ == "__main__":
+    main()

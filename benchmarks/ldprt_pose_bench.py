@@ -1,0 +1,108 @@
+"""LDPRT under deformation: a posed character against a full re-bake of that pose, and the gallery pictures.
+
+    .venv/bin/python benchmarks/ldprt_pose_bench.py [--glb mannequiny.glb] [--animation NAME --time T]
+                                                    [--rays 256] [--order 6] [--gallery docs/gallery]
+
+Rest pose baked (shadowed) and fitted (3 lobes, regularised, half floats); the pose is baked again from scratch
+(the truth). Exit radiance under the Uffizi probe, relative RMS against the truth, split as
+
+* total:        LDPRT posed                           vs the re-bake
+* fit error:    LDPRT posed  vs the rest transfer turned rigidly with each frame (rotate_sh_batch by F_pose F_rest^T)
+* unmodellable: the rigidly turned rest transfer     vs the re-bake (occlusion that changed with the pose:
+                shadows between parts that moved, plus skinning distortion)
+
+and the same with the rest pose baked part by part (parts do not shadow each other).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+from prtkit.ldprt.evaluate import full_radiance, radiance
+from prtkit.ldprt.fit import FitSettings, fit_ldprt
+from prtkit.ldprt.gltfskin import load_skinned_mesh
+from prtkit.ldprt.skinning import bake_skinned, posed_frames
+from prtkit.lighting.bundled import bundled_probe
+from prtkit.lighting.probe import load_probe, project_probe
+from prtkit.sh import rotate_sh_batch
+
+
+def rel(a, ref):
+    return float(np.sqrt(((a - ref) ** 2).sum() / (ref ** 2).sum()))
+
+
+def dot(T, L):
+    return np.einsum("pcn,nk->pk", T, L) if T.shape[1] == 3 else T[:, 0] @ L
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--glb", default="/work/shared/data/scenes/mannequiny.glb")
+    ap.add_argument("--animation", default="fight_kick_root.001")
+    ap.add_argument("--time", type=float, default=0.45)
+    ap.add_argument("--rays", type=int, default=256)
+    ap.add_argument("--order", type=int, default=6)
+    ap.add_argument("--parts", type=int, default=3)
+    ap.add_argument("--gallery", default=None)
+    args = ap.parse_args()
+    print(f"load average {os.getloadavg()[0]:.1f}; {args.glb}, {args.animation} at {args.time} s, order "
+          f"{args.order}, {args.rays} rays, shadowed")
+    mesh = load_skinned_mesh(args.glb)
+    L = project_probe(load_probe(bundled_probe("uffizi")), args.order)
+    kw = dict(order=args.order, rays=args.rays, mode="shadowed")
+    t0 = time.perf_counter()
+    truth_prt = bake_skinned(mesh, args.animation, args.time, **kw)
+    truth = dot(truth_prt.transfer.astype(np.float64), L)
+    print(f"re-bake of the pose: {time.perf_counter() - t0:.1f} s")
+    models = {}
+    for label, parts in (("whole rest bake", None), (f"per-part rest bake (depth {args.parts})", args.parts)):
+        t0 = time.perf_counter()
+        rest = bake_skinned(mesh, parts_depth=parts, **kw)
+        model = fit_ldprt(rest, FitSettings(lobes=3, regularise=True))
+        model.skin = mesh.skin
+        models[label] = model
+        F_rest = model.frames()
+        F_pose, _ = posed_frames(model, args.animation, args.time)
+        R = np.einsum("pij,pkj->pik", F_pose, F_rest)
+        rigid = dot(rotate_sh_batch(rest.transfer.astype(np.float64), R), L)
+        ld = full_radiance(model, L, F_pose).astype(np.float64)
+        print(f"{label}: total {rel(ld, truth):.4f}, fit error {rel(ld, rigid):.4f}, unmodellable "
+              f"{rel(rigid, truth):.4f}; rest-pose fit rel. RMS {model.metadata['fit']['rel_rms_half']:.4f} "
+              f"(transfer); {time.perf_counter() - t0:.1f} s")
+    if args.gallery:
+        gallery(args, mesh, models["whole rest bake"], truth_prt, L)
+
+
+def gallery(args, mesh, model, truth_prt, L):
+    from prtkit.render.background import probe_environment
+    from prtkit.render.camera import orbit
+    from prtkit.render.ldprt import posed
+    from prtkit.render.output import labelled_row, write_png
+    from prtkit.render.renderer import View
+    from prtkit.render.tonemap import auto_exposure, to_uint8, tonemap
+
+    env = probe_environment(load_probe(bundled_probe("uffizi")))
+    m, F = posed(model, args.animation, args.time)
+    v = np.asarray(m.mesh_vertices)
+    cam = orbit(35, 12, bounds=np.stack([v.min(0), v.max(0)]), width=300, height=360, fov=30)
+    view = View(m, cam, spp=4)
+    full = view.shade(radiance(m, L, F, "full"), env)
+    table = view.shade(radiance(m, L, F, "latlong"), env)
+    tview = View(truth_prt, cam, spp=4)
+    truth = tview.shade(dot(truth_prt.transfer.astype(np.float64), L).astype(np.float32), env)
+    rest_m, F0 = posed(model, None, 0.0)
+    rest = View(rest_m, cam, spp=4).shade(radiance(rest_m, L, F0, "full"), env)
+    ev = auto_exposure(truth, tview.alpha)
+    ims = [to_uint8(tonemap(x, ev, "filmic")) for x in (rest, full, table, truth)]
+    out = os.path.join(args.gallery, "ldprt_mannequiny_pose.png")
+    write_png(out, labelled_row(ims, ["LDPRT, rest pose", "LDPRT posed, full", "LDPRT posed, 64x32 table",
+                                      "re-bake of the pose (truth)"]))
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
