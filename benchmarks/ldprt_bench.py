@@ -79,28 +79,31 @@ def main():
               f"{f['rel_rms_half']:.4f} in half floats, {100 * f['converged']:.1f}% converged; baseline "
               f"closed-form 1-lobe fit of the same file {t1:.1f} s (ratio {t3 / t1:.0f}x)")
     else:
-        model3 = fit_ldprt(prt, FitSettings(lobes=1))
+        model3 = fit_ldprt(prt, FitSettings(lobes=3, max_iter=5, starts=1))       # timing only
 
-    # 3. shading: full O(n^2) against light-specialised O(n) tables
-    for name, model in (("1 lobe", fit_ldprt(prt, FitSettings(lobes=1))), ("3 lobes" if not args.skip_fit
-                                                                           else "1 lobe (again)", model3)):
-        full_radiance(model, L)
-        table_radiance(model, latlong_tables(L, model.order), L)
-        table_radiance(model, cube_tables(L, model.order), L)
+    # 3. shading: full O(n^2) against light-specialised O(n) tables (kernels on prepared world axes; the frame
+    #    and axis turning, common to both, is timed apart)
+    from prtkit.ldprt.evaluate import prepare, shade_full, shade_tables
+
+    for name, model in (("1 lobe", fit_ldprt(prt, FitSettings(lobes=1))), ("3 lobes", model3)):
         F = model.frames()
-        t_full, ref = best_of(lambda: full_radiance(model, L, F))
+        t_prep, (axes, zh, _) = best_of(lambda: prepare(model, F))
+        shade_full(axes[:10], zh[:10], L)
+        shade_tables(axes[:10], zh[:10], latlong_tables(L, model.order))
+        shade_tables(axes[:10], zh[:10], cube_tables(L, model.order))
+        t_full, ref = best_of(lambda: shade_full(axes, zh, L), 5)
         t_fill_ll, tab_ll = best_of(lambda: latlong_tables(L, model.order))
-        t_ll, r_ll = best_of(lambda: table_radiance(model, tab_ll, L, F))
+        t_ll, r_ll = best_of(lambda: shade_tables(axes, zh, tab_ll), 5)
         t_fill_c, tab_c = best_of(lambda: cube_tables(L, model.order))
-        t_c, r_c = best_of(lambda: table_radiance(model, tab_c, L, F))
+        t_c, r_c = best_of(lambda: shade_tables(axes, zh, tab_c), 5)
 
         def rel(r):
             return float(np.sqrt(((r - ref) ** 2).sum() / (ref ** 2).sum()))
 
-        print(f"3. shading {name}, {model.n_samples} samples, order {model.order} (Uffizi): full {t_full * 1e3:.1f} ms; "
-              f"lat-long 64x32 {t_ll * 1e3:.1f} ms + fill {t_fill_ll * 1e3:.1f} ms ({t_full / t_ll:.1f}x faster, "
-              f"rel. error {rel(r_ll):.2e}); cube 16x16 {t_c * 1e3:.1f} ms + fill {t_fill_c * 1e3:.1f} ms "
-              f"({t_full / t_c:.1f}x faster, rel. error {rel(r_c):.2e})")
+        print(f"3. shading {name}, {model.n_samples} samples, order {model.order} (Uffizi): full {t_full * 1e3:.2f} ms; "
+              f"lat-long 64x32 {t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster; table fill {t_fill_ll * 1e3:.2f} ms; "
+              f"rel. error {rel(r_ll):.2e}); cube 16x16 {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x faster; fill "
+              f"{t_fill_c * 1e3:.2f} ms; rel. error {rel(r_c):.2e}); turning frames and axes {t_prep * 1e3:.1f} ms")
 
 
 if __name__ == "__main__":

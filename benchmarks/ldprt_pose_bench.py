@@ -11,7 +11,9 @@ Rest pose baked (shadowed) and fitted (3 lobes, regularised, half floats); the p
 * unmodellable: the rigidly turned rest transfer     vs the re-bake (occlusion that changed with the pose:
                 shadows between parts that moved, plus skinning distortion)
 
-and the same with the rest pose baked part by part (parts do not shadow each other).
+and the same with the rest pose baked part by part (parts do not shadow each other). Per vertex, the figures
+count hidden vertices too (the character's ball joints sit inside the limbs, lit in one pose and enclosed in
+another); the picture figures count what the camera of the gallery picture sees.
 """
 
 from __future__ import annotations
@@ -59,6 +61,7 @@ def main():
     truth = dot(truth_prt.transfer.astype(np.float64), L)
     print(f"re-bake of the pose: {time.perf_counter() - t0:.1f} s")
     models = {}
+    view = None
     for label, parts in (("whole rest bake", None), (f"per-part rest bake (depth {args.parts})", args.parts)):
         t0 = time.perf_counter()
         rest = bake_skinned(mesh, parts_depth=parts, **kw)
@@ -70,11 +73,26 @@ def main():
         R = np.einsum("pij,pkj->pik", F_pose, F_rest)
         rigid = dot(rotate_sh_batch(rest.transfer.astype(np.float64), R), L)
         ld = full_radiance(model, L, F_pose).astype(np.float64)
-        print(f"{label}: total {rel(ld, truth):.4f}, fit error {rel(ld, rigid):.4f}, unmodellable "
+        print(f"{label}: per vertex: total {rel(ld, truth):.4f}, fit error {rel(ld, rigid):.4f}, unmodellable "
               f"{rel(rigid, truth):.4f}; rest-pose fit rel. RMS {model.metadata['fit']['rel_rms_half']:.4f} "
               f"(transfer); {time.perf_counter() - t0:.1f} s")
+        if view is None:
+            view = pose_view(model, args)
+        img = {k: view.shade(x.astype(np.float32)) for k, x in (("ld", ld), ("rigid", rigid), ("truth", truth))}
+        print(f"{label}: in the picture (pixels the character covers): total {rel(img['ld'], img['truth']):.4f}, "
+              f"fit error {rel(img['ld'], img['rigid']):.4f}, unmodellable {rel(img['rigid'], img['truth']):.4f}")
     if args.gallery:
         gallery(args, mesh, models["whole rest bake"], truth_prt, L)
+
+
+def pose_view(model, args):
+    from prtkit.render.camera import orbit
+    from prtkit.render.ldprt import posed
+    from prtkit.render.renderer import View
+
+    m, _ = posed(model, args.animation, args.time)
+    v = np.asarray(m.mesh_vertices)
+    return View(m, orbit(35, 12, bounds=np.stack([v.min(0), v.max(0)]), width=300, height=360, fov=30), spp=4)
 
 
 def gallery(args, mesh, model, truth_prt, L):

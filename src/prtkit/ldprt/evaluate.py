@@ -29,7 +29,7 @@ from ..sh import eval_sh
 from ..sh._kernels import _eval_sh_row, legendre_tables
 from .zhfit import band_scale
 
-__all__ = ["prepare", "full_radiance", "latlong_tables", "cube_tables", "table_radiance", "radiance"]
+__all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "table_radiance", "radiance"]
 
 
 def _light(light, order: int) -> np.ndarray:
@@ -93,10 +93,17 @@ def full_radiance(model, light, frames=None) -> np.ndarray:
     """
     axes, zh, lin = prepare(model, frames)
     L = _light(light, model.order)
-    pmm, sq, a, ab = legendre_tables(model.order)
+    return _finish(model, shade_full(axes, zh, L), lin, L)
+
+
+def shade_full(axes, zh, L) -> np.ndarray:
+    """(n, 3) float64 lobe sum (8) by full evaluation, for world axes (n, N, 3) and zh (n, N, c, order)."""
+    order = zh.shape[3]
+    pmm, sq, a, ab = legendre_tables(order)
     out = np.empty((len(axes), 3))
-    _full_kernel(np.ascontiguousarray(axes), zh, L, model.order, pmm, sq, a, ab, band_scale(model.order), out)
-    return _finish(model, out, lin, L)
+    _full_kernel(np.ascontiguousarray(axes, np.float64), np.ascontiguousarray(zh, np.float64),
+                 np.ascontiguousarray(L, np.float64), order, pmm, sq, a, ab, band_scale(order), out)
+    return out
 
 
 def _lit_bands(dirs: np.ndarray, L: np.ndarray, order: int) -> np.ndarray:
@@ -147,8 +154,8 @@ def cube_tables(light, order: int, size: int = 16) -> np.ndarray:
 
 
 @nb.njit(cache=True, inline="always")
-def _latlong_lookup(tab, x, y, z, l, ch):
-    H, W = tab.shape[0], tab.shape[1]
+def _latlong_taps(H, W, x, y, z):
+    """Flat texel indices (4,) and bilinear weights (4,) of direction (x, y, z) in a lat-long table."""
     th = np.arccos(min(1.0, max(-1.0, y)))
     ph = np.arctan2(z, x)
     if ph < 0.0:
@@ -160,13 +167,14 @@ def _latlong_lookup(tab, x, y, z, l, ch):
     ty = fy - j0
     tx = fx - np.floor(fx)
     i1 = (i0 + 1) % W
-    return ((1 - ty) * ((1 - tx) * tab[j0, i0, l, ch] + tx * tab[j0, i1, l, ch])
-            + ty * ((1 - tx) * tab[j0 + 1, i0, l, ch] + tx * tab[j0 + 1, i1, l, ch]))
+    return (j0 * W + i0, j0 * W + i1, (j0 + 1) * W + i0, (j0 + 1) * W + i1,
+            (1 - ty) * (1 - tx), (1 - ty) * tx, ty * (1 - tx), ty * tx)
 
 
 @nb.njit(cache=True, inline="always")
-def _cube_lookup(tab, x, y, z, l, ch):
-    size = tab.shape[1] - 2
+def _cube_taps(R, x, y, z):
+    """Flat texel indices and bilinear weights of direction (x, y, z) in a bordered cube, faces (R+2)^2."""
+    size = R - 2
     ax, ay, az = abs(x), abs(y), abs(z)
     if ax >= ay and ax >= az:
         if x > 0:
@@ -189,30 +197,43 @@ def _cube_lookup(tab, x, y, z, l, ch):
     j0 = min(int(fy), size)
     tx = fx - i0
     ty = fy - j0
-    return ((1 - ty) * ((1 - tx) * tab[f, j0, i0, l, ch] + tx * tab[f, j0, i0 + 1, l, ch])
-            + ty * ((1 - tx) * tab[f, j0 + 1, i0, l, ch] + tx * tab[f, j0 + 1, i0 + 1, l, ch]))
+    base = f * R * R
+    return (base + j0 * R + i0, base + j0 * R + i0 + 1, base + (j0 + 1) * R + i0, base + (j0 + 1) * R + i0 + 1,
+            (1 - ty) * (1 - tx), (1 - ty) * tx, ty * (1 - tx), ty * tx)
 
 
-def _make_table_kernel(lookup):
-    @nb.njit(cache=True, parallel=True, boundscheck=False)
-    def kernel(axes, zh, tab, out):
-        n_s, N = axes.shape[0], axes.shape[1]
-        c = zh.shape[2]
-        order = zh.shape[3]
-        for p in nb.prange(n_s):
-            for ch in range(3):
-                cz = ch if c == 3 else 0
-                acc = 0.0
-                for k in range(N):
-                    x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
-                    for l in range(order):
-                        acc += zh[p, k, cz, l] * lookup(tab, x, y, z, l, ch)
-                out[p, ch] = acc
-    return kernel
-
-
-_latlong_kernel = _make_table_kernel(_latlong_lookup)
-_cube_kernel = _make_table_kernel(_cube_lookup)
+@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True)
+def _table_kernel(axes, zh, tab, cube, H, W, out):
+    """tab (texels, order, 3) float32, flattened lat-long (H x W) or bordered cube (6 x H x H, W = H)."""
+    n_s, N = axes.shape[0], axes.shape[1]
+    c = zh.shape[2]
+    order = zh.shape[3]
+    for p in nb.prange(n_s):
+        r0 = 0.0
+        r1 = 0.0
+        r2 = 0.0
+        for k in range(N):
+            x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
+            if cube:
+                a, b, cc, d, wa, wb, wc, wd = _cube_taps(H, x, y, z)
+            else:
+                a, b, cc, d, wa, wb, wc, wd = _latlong_taps(H, W, x, y, z)
+            for l in range(order):
+                f0 = wa * tab[a, l, 0] + wb * tab[b, l, 0] + wc * tab[cc, l, 0] + wd * tab[d, l, 0]
+                f1 = wa * tab[a, l, 1] + wb * tab[b, l, 1] + wc * tab[cc, l, 1] + wd * tab[d, l, 1]
+                f2 = wa * tab[a, l, 2] + wb * tab[b, l, 2] + wc * tab[cc, l, 2] + wd * tab[d, l, 2]
+                if c == 3:
+                    r0 += zh[p, k, 0, l] * f0
+                    r1 += zh[p, k, 1, l] * f1
+                    r2 += zh[p, k, 2, l] * f2
+                else:
+                    z0 = zh[p, k, 0, l]
+                    r0 += z0 * f0
+                    r1 += z0 * f1
+                    r2 += z0 * f2
+        out[p, 0] = r0
+        out[p, 1] = r1
+        out[p, 2] = r2
 
 
 def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:
@@ -221,13 +242,21 @@ def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:
     `light` is needed only for the explicit linears (four coefficients, dotted directly).
     """
     axes, zh, lin = prepare(model, frames)
+    return _finish(model, shade_tables(axes, zh, tables), lin, _light(light, model.order))
+
+
+def shade_tables(axes, zh, tables) -> np.ndarray:
+    """(n, 3) float64 lobe sum (8) from band tables: one bilinear lookup per lobe and band."""
     tab = np.ascontiguousarray(tables, dtype=np.float32)
     cube = tab.ndim == 5
-    if tab.shape[-2] != model.order:
-        raise PrtkitError(f"tables hold {tab.shape[-2]} bands, the model {model.order}")
+    order = zh.shape[3]
+    if tab.shape[-2] != order:
+        raise PrtkitError(f"tables hold {tab.shape[-2]} bands, the model {order}")
     out = np.empty((len(axes), 3))
-    (_cube_kernel if cube else _latlong_kernel)(np.ascontiguousarray(axes), zh, tab, out)
-    return _finish(model, out, lin, _light(light, model.order))
+    H, W = (tab.shape[1], tab.shape[2]) if cube else (tab.shape[0], tab.shape[1])
+    _table_kernel(np.ascontiguousarray(axes, np.float64), np.ascontiguousarray(zh, np.float64),
+                  tab.reshape(-1, order, 3), cube, H, W, out)
+    return out
 
 
 def radiance(model, light, frames=None, method: str = "full") -> np.ndarray:
