@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from prtkit.io.prtfile import load_prt, save_prt
-from prtkit.ldprt.evaluate import cube_tables, full_radiance, latlong_tables, table_radiance
+from prtkit.ldprt.evaluate import cube_tables, latlong_tables
 from prtkit.ldprt.fit import FitSettings, fit_ldprt
 from prtkit.ldprt.zhfit import single_lobe
 from prtkit.lighting.bundled import bundled_probe

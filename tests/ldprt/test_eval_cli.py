@@ -5,7 +5,7 @@ import pytest
 
 from prtkit.cli.main import main
 from prtkit.io.prtfile import save_prt
-from prtkit.ldprt.evaluate import full_radiance, radiance
+from prtkit.ldprt.evaluate import full_radiance
 from prtkit.ldprt.fit import FitSettings, fit_ldprt
 from prtkit.ldprt.model import load_ldprt, save_ldprt
 from prtkit.lighting.bundled import bundled_probe

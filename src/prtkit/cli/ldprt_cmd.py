@@ -112,8 +112,6 @@ def render_ldprt(path, light_spec, rotate, intensity, camera, look_at, fov, widt
     """`prtkit render FILE.ldprt`: one posed frame (.png/.exr) or `--frames N` of an animation (.gif/.webp)."""
     import time
 
-    import numpy as np
-
     from ..ldprt.model import load_ldprt
     from ..render.background import rotated, scaled
     from ..render.ldprt import ldprt_frame, ldprt_sequence, posed
@@ -156,7 +154,6 @@ def render_ldprt(path, light_spec, rotate, intensity, camera, look_at, fov, widt
         what = f"{width}x{height}" + (f", {animation} at {anim_time:.3g} s" if animation else "")
     click.echo(f"wrote {output} ({what}, {evaluation} evaluation, exposure {stops:+.2f} stops, "
                f"{time.perf_counter() - t0:.1f} s)")
-    del np
 
 
 def auto_exposure_of(img, alpha):

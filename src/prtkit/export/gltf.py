@@ -152,9 +152,14 @@ def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
     }
     if extras:
         doc["asset"]["extras"] = extras
+    return pack_glb(doc, b.binary())
+
+
+def pack_glb(doc: dict, binary: bytes) -> bytes:
+    """A .glb from its JSON document and binary buffer (glTF 2.0 sec. 4.4: 12-byte header, JSON and BIN chunks,
+    each padded to 4 bytes)."""
     js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
     js += b" " * ((-len(js)) % 4)
-    binary = b.binary()
     total = 12 + 8 + len(js) + 8 + len(binary)
     return (struct.pack("<4sII", b"glTF", 2, total) + struct.pack("<I4s", len(js), b"JSON") + js
             + struct.pack("<I4s", len(binary), b"BIN\0") + binary)

@@ -22,15 +22,13 @@ animation are written as glTF nodes, skins and animations, so any glTF player po
 
 from __future__ import annotations
 
-import json
-import struct
 from pathlib import Path
 
 import numpy as np
 
 from .._util import atomic_path
 from ..errors import PrtkitError
-from .gltf import _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER, _FLOAT, _UNSIGNED_INT, _Builder, _unit
+from .gltf import _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER, _FLOAT, _UNSIGNED_INT, _Builder, _unit, pack_glb
 
 __all__ = ["ldprt_glb_bytes", "write_ldprt_glb"]
 
@@ -132,12 +130,7 @@ def ldprt_glb_bytes(model, name: str = "ldprt") -> bytes:
         doc["skins"] = skins
     if animations:
         doc["animations"] = animations
-    js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
-    js += b" " * ((-len(js)) % 4)
-    binary = b.binary()
-    total = 12 + 8 + len(js) + 8 + len(binary)
-    return (struct.pack("<4sII", b"glTF", 2, total) + struct.pack("<I4s", len(js), b"JSON") + js
-            + struct.pack("<I4s", len(binary), b"BIN\0") + binary)
+    return pack_glb(doc, b.binary())
 
 
 def write_ldprt_glb(path, model, name: str | None = None) -> Path:

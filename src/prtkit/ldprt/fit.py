@@ -15,7 +15,7 @@ import numpy as np
 from .._util import progress as progress_bar
 from ..errors import PrtkitError
 from .frames import sample_frames, texel_hosts, vertex_tangents
-from .lobes import fit_axes, fit_lobes, lobes_to_sh, best_single_axis, solve_zh
+from .lobes import best_single_axis, fit_axes, fit_lobes, lobe_objective, lobes_to_sh, solve_zh
 from .model import LDPRTData, band1_to_vector, vector_to_band1
 from .zhfit import single_lobe
 
@@ -113,8 +113,6 @@ def fit_transfer(t, settings: FitSettings, fallback=None, show_progress: bool = 
 
 
 def _objective(t, axes, bands, lam):
-    from .lobes import lobe_objective
-
     return lobe_objective(t, axes, bands, lam, grad=False)[0]
 
 

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import PrtkitError
-from ..sh import band_of, eval_sh, eval_sh_grad
+from ..sh import band_of, eval_sh
 from .bfgs import bfgs_batch
 from .frames import orthonormal_tangent
 from .zhfit import band_scale, linear_axis
