@@ -51,6 +51,7 @@ def main():
     ap.add_argument("--rays", type=int, default=256)
     ap.add_argument("--samples", type=int, default=2000)
     ap.add_argument("--orders", default="4,6")
+    ap.add_argument("--scenes", default="demo,bunny,dragon")
     args = ap.parse_args()
     orders = [int(o) for o in args.orders.split(",")]
     L6 = project_probe(load_probe(bundled_probe("uffizi")), 6)
@@ -58,6 +59,8 @@ def main():
     print("| scene | mode | order | model | T rel. RMS | L rel. RMS (Uffizi) |")
     print("|---|---|---|---|---|---|")
     for name, sc in scenes():
+        if name not in args.scenes.split(","):
+            continue
         for mode in ("shadowed", "interreflected"):
             t0 = time.perf_counter()
             prt = bake(sc, order=6, rays=args.rays, mode=mode, bounces=2, progress=False)
@@ -70,7 +73,7 @@ def main():
                 c = t.shape[1]
 
                 def rad(tt):
-                    return np.einsum("pcn,nk->pk", tt, L) if c == 3 else np.einsum("pn,nk->pk", tt[:, 0], L)
+                    return np.einsum("pcn,nc->pc", tt, L) if c == 3 else np.einsum("pn,nk->pk", tt[:, 0], L)
 
                 truth = rad(t)
                 nrm = np.asarray(prt.normals[idx], np.float64)

@@ -38,7 +38,7 @@ def rel(a, ref):
 
 
 def dot(T, L):
-    return np.einsum("pcn,nk->pk", T, L) if T.shape[1] == 3 else T[:, 0] @ L
+    return np.einsum("pcn,nc->pc", T, L) if T.shape[1] == 3 else T[:, 0] @ L
 
 
 def main():

@@ -87,3 +87,29 @@ def test_cli_fit_info_and_bad_input(tmp_path, capsys):
     save_prt(tmp_path / "huge.prt", huge)
     assert main(["ldprt", "fit", str(tmp_path / "huge.prt"), "-o", str(tmp_path / "h.ldprt")]) == 2
     assert "half floats" in capsys.readouterr().err and not (tmp_path / "h.ldprt").exists()
+
+
+def test_texel_bake_fits_and_renders(data_dir, tmp_path):
+    """A texel bake (Spot's UV layout): frames from UV tangents at each texel's host point, fit and render."""
+    from prtkit.bake import bake
+    from prtkit.render.camera import orbit
+    from prtkit.render.renderer import View
+
+    prt = bake(data_dir / "meshes" / "spot_triangulated.obj", order=3, rays=32, mode="shadowed", texels=(24, 24),
+               progress=False)
+    model = fit_ldprt(prt, FitSettings(lobes=2))
+    assert model.sample_kind == "texels" and model.n_samples == prt.n_samples
+    F = model.frames()
+    assert np.allclose(np.einsum("pji,pjk->pik", F, F), np.eye(3), atol=1e-6)
+    assert model.metadata["fit"]["rel_rms_half"] < 0.1
+    path = save_ldprt(tmp_path / "spot.ldprt", model)
+    back = load_ldprt(path)
+    L = random_transfer(1, 3, 3, seed=5)[0].T
+    L[0] += 2.0
+    rad = full_radiance(back, L)
+    ref = np.einsum("pcn,nc->pc", prt.transfer.astype(np.float64), L) if prt.n_channels == 3 else \
+        prt.transfer[:, 0].astype(np.float64) @ L
+    assert np.sqrt(((rad - ref) ** 2).sum() / (ref ** 2).sum()) < 0.1
+    v = back.mesh_vertices
+    img = View(back, orbit(30, 20, bounds=np.stack([v.min(0), v.max(0)]), width=32, height=32), spp=1).shade(rad)
+    assert np.isfinite(img).all() and img.max() > 0
