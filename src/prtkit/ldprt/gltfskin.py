@@ -258,14 +258,33 @@ class SkinnedMesh:
     skin: Skin
 
 
+def _glb_chunks(path: Path) -> tuple[dict, bytes]:
+    """(JSON document, BIN chunk) of a binary glTF (glTF 2.0 sec. 4.4); this layer sits below prtkit.export."""
+    import json
+    import struct
+
+    raw = path.read_bytes()
+    if len(raw) < 20 or raw[:4] != b"glTF":
+        raise PrtkitError(f"{path}: not a binary glTF (.glb) file")
+    version, total = struct.unpack_from("<II", raw, 4)
+    jlen = struct.unpack_from("<I", raw, 12)[0]
+    if version != 2 or total > len(raw) or 20 + jlen > len(raw):
+        raise PrtkitError(f"{path}: not a readable glTF 2.0 binary (version {version}, length {total})")
+    try:
+        doc = json.loads(raw[20:20 + jlen].decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as e:
+        raise PrtkitError(f"{path}: the glTF JSON chunk is unreadable ({e})") from None
+    at = 20 + jlen
+    binary = raw[at + 8:at + 8 + struct.unpack_from("<I", raw, at)[0]] if at + 8 <= len(raw) else b""
+    return doc, binary
+
+
 def load_skinned_mesh(path) -> SkinnedMesh:
     """Read the first skinned mesh primitive of a .glb with its skin and animations."""
-    from ..export.gltf import read_glb
-
     path = Path(path)
     if not path.is_file():
         raise PrtkitError(f"{path}: no such file")
-    doc, binary = read_glb(path)
+    doc, binary = _glb_chunks(path)
     nodes = doc.get("nodes", [])
     host = next((n for n in nodes if "mesh" in n and "skin" in n), None)
     if host is None:
