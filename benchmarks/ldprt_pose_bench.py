@@ -1,6 +1,6 @@
 """LDPRT under deformation: a posed character against a full re-bake of that pose, and the gallery pictures.
 
-    .venv/bin/python benchmarks/ldprt_pose_bench.py [--glb mannequiny.glb] [--animation NAME --time T]
+    .venv/bin/python benchmarks/ldprt_pose_bench.py [--glb mannequiny.glb | --glb bend] [--animation NAME --time T]
                                                     [--rays 256] [--order 6] [--gallery docs/gallery]
 
 Rest pose baked (shadowed) and fitted (3 lobes, regularised, half floats); the pose is baked again from scratch
@@ -51,9 +51,17 @@ def main():
     ap.add_argument("--parts", type=int, default=3)
     ap.add_argument("--gallery", default=None)
     args = ap.parse_args()
+    if args.glb == "bend":                                   # procedural: a capsule bent 90 degrees at its middle
+        from prtkit.ldprt.skinning import procedural_bend
+        from prtkit.scene.shapes import sphere_mesh
+
+        v, f, _ = sphere_mesh(1.0, 5)
+        mesh = procedural_bend(v * np.array([0.3, 2.0, 0.3]), f, 90.0)
+        args.animation, args.time = "bend", 1.0
+    else:
+        mesh = load_skinned_mesh(args.glb)
     print(f"load average {os.getloadavg()[0]:.1f}; {args.glb}, {args.animation} at {args.time} s, order "
           f"{args.order}, {args.rays} rays, shadowed")
-    mesh = load_skinned_mesh(args.glb)
     L = project_probe(load_probe(bundled_probe("uffizi")), args.order)
     kw = dict(order=args.order, rays=args.rays, mode="shadowed")
     t0 = time.perf_counter()

@@ -90,3 +90,28 @@ def test_cli_skin_must_match_and_render_a_pose(fox_model, data_dir, tmp_path, ca
     save_ldprt(tmp_path / "noskin.ldprt", fit_ldprt(prt, FitSettings(lobes=1)))
     assert main(["render", str(tmp_path / "noskin.ldprt"), "--light", "uffizi", "--animation", "Walk",
                  "-o", str(tmp_path / "y.png")]) == 2
+
+
+def test_procedural_bend_turns_the_lobes_rigidly_where_one_joint_rules():
+    """A tube bent 90 degrees at its middle: lobes of vertices held by one joint turn exactly with it (R about
+    +x for the upper end, identity for the lower), the half-way rotation at the middle of the blend."""
+    from prtkit.ldprt.skinning import procedural_bend
+    from prtkit.scene.shapes import sphere_mesh
+
+    v, f, _ = sphere_mesh(1.0, 3)
+    v = v * np.array([0.3, 2.0, 0.3])                        # a capsule along +y
+    mesh = procedural_bend(v, f, 90.0)
+    prt = bake_skinned(mesh, order=3, rays=16, mode="unshadowed")
+    model = fit_ldprt(prt, FitSettings(lobes=1))
+    model.skin = mesh.skin
+    F0 = model.frames()
+    F1, v1 = posed_frames(model, "bend", 1.0)
+    R = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]])         # +90 degrees about +x
+    w = mesh.skin.vertex_weights[:, 1]
+    top, bottom = w == 1.0, w == 0.0
+    assert top.sum() > 50 and bottom.sum() > 50
+    a0, a1 = model.world_axes(F0), model.world_axes(F1)
+    assert np.abs(a1[top] - np.einsum("ij,pkj->pki", R, a0[top])).max() < 1e-6
+    assert np.abs(a1[bottom] - a0[bottom]).max() < 1e-9
+    pivot = np.array([0.0, 0.5 * (v[:, 1].min() + v[:, 1].max()), 0.0])
+    assert np.allclose(v1[top] - pivot, (v[top] - pivot) @ R.T, atol=1e-9)

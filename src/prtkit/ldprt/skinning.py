@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import PrtkitError
 from .gltfskin import SkinnedMesh, skin_points
 
-__all__ = ["pose_mesh", "posed_frames", "skinned_scene", "part_labels", "bake_skinned"]
+__all__ = ["pose_mesh", "posed_frames", "skinned_scene", "part_labels", "bake_skinned", "procedural_bend"]
 
 
 def _cofactor(A: np.ndarray) -> np.ndarray:
@@ -130,3 +130,47 @@ def bake_skinned(mesh: SkinnedMesh, animation: str | None = None, time: float = 
     whole.mesh_faces = np.asarray(mesh.faces, np.int32)
     whole.object_ids = None
     return whole.validate("per-part bake")
+
+
+def procedural_bend(vertices, faces, angle_deg: float = 90.0, axis: int = 1, blend: float = 0.2,
+                    duration: float = 1.0) -> SkinnedMesh:
+    """A two-joint skin that bends a mesh about the x axis at its mid-height along `axis` (a procedural test
+    rig, no glTF needed).
+
+    Joint 0 holds the lower half, joint 1 (at the middle of the bounding box along `axis`) the upper half; the
+    weights blend linearly over `blend` of the height around the middle. The animation "bend" turns joint 1
+    from 0 to `angle_deg` degrees about +x over `duration` seconds (LINEAR quaternion keys).
+
+    Returns
+    -------
+    SkinnedMesh (normals None: computed on the posed mesh)
+
+    Examples
+    --------
+    >>> v = np.array([[0.0, 0, 0], [0, 1, 0], [0, 2, 0], [1, 2, 0]]); f = np.array([[0, 1, 3], [1, 2, 3]])
+    >>> m = procedural_bend(v, f, 90.0)
+    >>> m.skin.vertex_weights[:, 1].round(3).tolist()       # lower end on joint 0, upper end on joint 1
+    [0.0, 0.5, 1.0, 1.0]
+    """
+    from .gltfskin import Channel, Skin
+
+    v = np.asarray(vertices, np.float64)
+    lo, hi = v[:, axis].min(), v[:, axis].max()
+    mid = 0.5 * (lo + hi)
+    w1 = np.clip((v[:, axis] - mid) / max(blend * (hi - lo), 1e-12) + 0.5, 0.0, 1.0)
+    joints = np.zeros((len(v), 4), np.int64)
+    joints[:, 1] = 1
+    weights = np.zeros((len(v), 4))
+    weights[:, 0], weights[:, 1] = 1.0 - w1, w1
+    pivot = np.zeros(3)
+    pivot[axis] = mid
+    ibm = np.stack([np.eye(4), np.eye(4)])
+    ibm[1, :3, 3] = -pivot
+    half = np.radians(angle_deg) / 2
+    keys = np.array([[0.0, 0.0, 0.0, 1.0], [np.sin(half), 0.0, 0.0, np.cos(half)]])
+    skin = Skin(parent=np.array([-1, 0]), rest_t=np.stack([np.zeros(3), pivot]), rest_r=np.tile([0.0, 0, 0, 1], (2, 1)),
+                rest_s=np.ones((2, 3)), rest_matrix=np.stack([np.eye(4)] * 2), has_matrix=np.zeros(2, bool),
+                joints=np.array([0, 1]), inverse_bind=ibm, vertex_joints=joints, vertex_weights=weights,
+                bind_vertices=v, animations={"bend": [Channel(1, "rotation", "LINEAR", np.array([0.0, duration]),
+                                                              keys)]})
+    return SkinnedMesh(v, np.asarray(faces, np.int64), None, None, skin)
