@@ -9,7 +9,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
-from .params import FINITE, OUTPUT_FILE
+from .params import FINITE, OUTPUT_FILE, FiniteFloat
 
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
