@@ -41,7 +41,9 @@ def case_bunny() -> dict:
 
     from prtkit._util import n_threads
     from prtkit.bake import bake
-    from prtkit.bake.api import OFFSET_FRACTION, _World, default_bounce_rays
+    from prtkit.bake.api import _World
+    from prtkit.bake.settings import default_bounce_rays
+    from prtkit.scene.offset import OFFSET_FRACTION
     from prtkit.bake.sampling import STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
     from prtkit.bake.transport import RAYS_PER_CHUNK
     from prtkit.scene import load_scene
@@ -162,7 +164,7 @@ def _random_baker(caster, pos, nrm, order, rays, seed, offset, cosine=False):
 
 def case_error() -> dict:
     from prtkit.bake import bake_points
-    from prtkit.bake.api import OFFSET_FRACTION
+    from prtkit.scene.offset import OFFSET_FRACTION
     from prtkit.scene import Scene, load_scene
     from prtkit.scene.raycast import RayCaster
 

@@ -2,8 +2,10 @@
 
     bake(scene, ...)                       per-vertex or per-texel transfer of a scene's receivers
     bake_points(scene, points, normals)    transfer at given points
+    BakeSettings                           what a bake computes (one validated object)
 """
 
-from .api import MODES, bake, bake_points
+from .api import bake, bake_points
+from .settings import MODES, BakeSettings
 
-__all__ = ["MODES", "bake", "bake_points"]
+__all__ = ["MODES", "BakeSettings", "bake", "bake_points"]

@@ -17,65 +17,18 @@ from .._util import n_threads, progress as progress_bar
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..scene.objects import Scene
+from ..scene.offset import OFFSET_FRACTION, offset_directions
 from ..scene.raycast import RayCaster
 from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
 from ..sh import eval_sh
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern
+from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
 from .texels import rasterize_uv
 from .transport import HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
-__all__ = ["bake", "bake_points", "default_bounce_rays", "MODES", "MAX_BAKE_ORDER", "MAX_RAYS", "MAX_BOUNCES"]
-
-MODES = ("unshadowed", "shadowed", "interreflected")
-MAX_BAKE_ORDER = 16
-MAX_RAYS = 1 << 20
-MAX_TEXELS = 8192
-#: Safety cap on bounces in tolerance mode.
-MAX_BOUNCES = 64
-#: Origin offset, as a fraction of the scene's bounding-box diagonal. Vertices move along the mean normal of
-#: every vertex at the same position (see `_offset_directions`), other samples along their normal.
-OFFSET_FRACTION = 1e-4
-
-
-def default_bounce_rays(rays: int) -> int:
-    """Rays per sample of the bounce passes when not given: rays // 4 (at least 1).
-
-    Bounced light is low frequency and a few times dimmer than the direct light (talk, "Sampling Issues:
-    Transport"); benchmarks/bake_bench.py measures what this costs in error."""
-    return max(1, rays // 4)
-
-
-def _int_arg(value, name, lo, hi):
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise PrtkitError(f"{name} must be an integer, got {value!r}")
-    if not lo <= value <= hi:
-        raise PrtkitError(f"{name} must be between {lo} and {hi}, got {value}")
-    return int(value)
-
-
-def _check_args(order, rays, mode, bounces, tolerance, seed, bounce_rays, bounce_order, tmin, tmax, direct):
-    order = _int_arg(order, "order", 1, MAX_BAKE_ORDER)
-    rays = _int_arg(rays, "rays", 1, MAX_RAYS)
-    if mode not in MODES:
-        raise PrtkitError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
-    bounces = _int_arg(bounces, "bounces", 0, MAX_BOUNCES)
-    if tolerance is not None and not (isinstance(tolerance, (int, float)) and 0 < tolerance < 1):
-        raise PrtkitError(f"tolerance must be a number in (0, 1), got {tolerance!r}")
-    seed = _int_arg(seed, "seed", 0, 2 ** 32 - 1)
-    bounce_rays = default_bounce_rays(rays) if bounce_rays is None else _int_arg(bounce_rays, "bounce_rays", 1,
-                                                                                 rays)
-    bounce_order = order if bounce_order is None else _int_arg(bounce_order, "bounce_order", 1, order)
-    for name, val in (("tmin", tmin), ("tmax", tmax)):
-        if val is not None and not (isinstance(val, (int, float)) and np.isfinite(val) and val >= 0):
-            raise PrtkitError(f"{name} must be a distance >= 0, got {val!r}")
-    if tmin is not None and tmax is not None and tmax <= tmin:
-        raise PrtkitError(f"tmax ({tmax}) must be larger than tmin ({tmin})")
-    if tolerance is not None and mode != "interreflected":
-        raise PrtkitError(f"tolerance applies to mode interreflected only (mode is {mode})")
-    if direct not in ("shadowed", "unshadowed"):
-        raise PrtkitError(f"direct must be shadowed or unshadowed, got {direct!r}")
-    return order, rays, bounces, seed, bounce_rays, bounce_order
+__all__ = ["bake", "bake_points", "BakeSettings", "default_bounce_rays", "MODES", "MAX_BAKE_ORDER", "MAX_RAYS",
+           "MAX_BOUNCES", "MAX_TEXELS"]
 
 
 def _as_scene(scene) -> Scene:
@@ -90,40 +43,12 @@ def _as_scene(scene) -> Scene:
     raise PrtkitError(f"scene must be a Scene or a path, got {type(scene).__name__}")
 
 
-def _offset_directions(positions: np.ndarray, normals: np.ndarray, diag: float) -> np.ndarray:
-    """(V, 3) float64 directions to move ray origins along: the normalised sum of the normals of all vertices
-    at the same position, to 1e-7 of the scene's diagonal (a crease or a seam between objects has several
-    copies with sharp normals, whose coordinates may differ in the last bits).
-
-    A corner vertex of a box moved only along its own face normal stays on the two other walls' planes, and
-    rays into those walls start on them and slip through; the mean normal moves it off all three. Where the
-    mean is degenerate or leans more than ~78 degrees from the vertex's own normal, the own normal is used.
-    """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-    from scipy.spatial import cKDTree
-
-    pairs = cKDTree(positions).query_pairs(1e-7 * diag, output_type="ndarray")
-    if len(pairs) == 0:
-        return normals
-    n = len(positions)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    _, label = connected_components(graph, directed=False)
-    acc = np.zeros((label.max() + 1, 3))
-    for c in range(3):
-        acc[:, c] = np.bincount(label, weights=normals[:, c], minlength=len(acc))
-    o = acc[label]
-    length = np.linalg.norm(o, axis=1)
-    o = o / np.where(length > 0, length, 1.0)[:, None]
-    bad = (length < 1e-9) | (np.einsum("ij,ij->i", o, normals) < 0.2)
-    o[bad] = normals[bad]
-    return o
-
-
 class _World:
-    """All objects concatenated, receivers first: the bounce sources and the Embree scene."""
+    """All objects concatenated, receivers first: the bounce sources and the Embree scene (built once per bake)."""
 
     def __init__(self, scene: Scene):
+        self.scene = scene
+        self.diag = scene.diagonal() or 1.0
         objs = scene.receivers + scene.blockers
         self.objects = objs
         self.receivers = scene.receivers
@@ -136,10 +61,11 @@ class _World:
         self.normals = np.concatenate([o.normals for o in objs])
         self.albedo = np.concatenate([o.albedo for o in objs])
         self.active = np.concatenate([o.active for o in objs])
-        self.offset_dirs = _offset_directions(self.positions, self.normals, scene.diagonal() or 1.0)
+        self.offset_dirs = offset_directions(self.positions, self.normals, self.diag)
         self.faces = np.concatenate([o.faces + offs[i] for i, o in enumerate(objs)]).astype(np.int32)
         fn, _ = face_normals(self.positions, self.faces)
         self.face_normals = fn.astype(np.float32)
+        self.caster = RayCaster(self.positions, self.faces)
 
     def sources(self) -> SampleSet:
         return SampleSet(self.positions, self.normals, self.albedo, self.active, STREAM_SOURCES, self.offset_dirs)
@@ -185,134 +111,157 @@ def _is_grey(albedo: np.ndarray, active: np.ndarray) -> bool:
     return bool(np.all(np.abs(a - a[:, :1]) <= 1e-6)) if len(a) else True
 
 
-def _run(scene: Scene, samples: SampleSet | None, kind: str, order, rays, mode, bounces, tolerance, seed,
-         albedo_apart, bounce_rays, bounce_order, tmin, tmax, direct, progress, threads, hit_budget, extra_notes):
-    t_start = time.perf_counter()
-    world = _World(scene)
-    diag = scene.diagonal() or 1.0
-    tracer = Tracer(caster=RayCaster(world.positions, world.faces), faces=world.faces,
-                    face_normals=world.face_normals, offset=OFFSET_FRACTION * diag,
-                    tmin=0.0 if tmin is None else float(tmin), tmax=tmax,
-                    threads=threads or n_threads(), seed=seed)
-    need_bounces = mode == "interreflected" and (bounces > 0 or tolerance is not None)
-    max_bounces = (MAX_BOUNCES if tolerance is not None else bounces) if need_bounces else 0
-    shadowed = mode == "shadowed" or (mode == "interreflected" and direct == "shadowed")
-    samples_are_sources = samples is None
-    if samples is None:
-        samples = world.receiver_vertices()
-    n2, nb2 = order * order, bounce_order * bounce_order
-    pattern = cosine_pattern(rays, seed)
-    y_pattern = eval_sh(pattern, order).astype(np.float32)
-    pattern_hits = pattern[:bounce_rays]
-    disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
-    if hit_budget is None:
-        hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
-    rays_cast = 0
-    timings: dict = {}
-    clock = [t_start]
+class _Passes:
+    """One bake's passes over a world: `direct()`, then one `bounce(k)` call per bounce.
 
-    def lap(name: str) -> None:
+    Holds what the passes share: the tracer, the ray pattern, the hit stores, the ray count and the timings.
+    Output samples are either the bounce sources themselves (a vertex bake) or a separate set (texels, points),
+    which then gets its own direct pass and its own gather from the sources' previous bounce.
+    """
+
+    def __init__(self, world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool):
+        s = settings
+        self.s = s
+        self.world = world
+        self.t_start = time.perf_counter()
+        self.tracer = Tracer(caster=world.caster, faces=world.faces, face_normals=world.face_normals,
+                             offset=OFFSET_FRACTION * world.diag, tmin=0.0 if s.tmin is None else float(s.tmin),
+                             tmax=s.tmax, threads=s.threads or n_threads(), seed=s.seed)
+        self.samples_are_sources = samples is None
+        self.sources = world.sources()
+        self.samples = world.receiver_vertices() if samples is None else samples
+        self.pattern = cosine_pattern(s.rays, s.seed)
+        self.y_pattern = eval_sh(self.pattern, s.order).astype(np.float32)
+        self.pattern_hits = self.pattern[:s.effective_bounce_rays]
+        self.disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
+        budget = s.hit_budget
+        self.hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") if budget is None \
+            else budget
+        self.src_store = self.smp_store = None
+        self.rays_cast = 0
+        self.timings: dict = {}
+        self._clock = self.t_start
+
+    def lap(self, name: str) -> None:
         now = time.perf_counter()
-        timings[name] = round(timings.get(name, 0.0) + now - clock[0], 3)
-        clock[0] = now
+        self.timings[name] = round(self.timings.get(name, 0.0) + now - self._clock, 3)
+        self._clock = now
 
-    lap("setup")
+    def _bar(self, s: SampleSet, r: int, label: str):
+        return progress_bar(int(s.active.sum()) * r, label, "ray", disable=self.disable)
 
-    def n_rays(s: SampleSet, r: int) -> int:
-        return int(s.active.sum()) * r
+    def direct(self) -> tuple[np.ndarray, np.ndarray | None]:
+        """Direct transfer (n, order**2) float64 of the output samples and, when bounces follow, of the bounce
+        sources (else None); the bounce rays' front hits go into the hit stores."""
+        s, tr = self.s, self.tracer
+        rb = s.effective_bounce_rays
+        if not s.interreflected:
+            r = s.rays if s.shadowed else 0
+            with self._bar(self.samples, r, "direct") as bar:
+                d = direct_pass(tr, self.samples, s.order, self.pattern, self.y_pattern, s.shadowed, 0, None, bar)
+            self.rays_cast += int(self.samples.active.sum()) * r
+            return d, None
+        r0 = s.rays if s.shadowed else rb
+        self.src_store = HitStore(self.hit_budget)
+        with self._bar(self.sources, r0, "direct" if self.samples_are_sources else "direct (sources)") as bar:
+            d_src = direct_pass(tr, self.sources, s.order, self.pattern, self.y_pattern, s.shadowed, rb,
+                                self.src_store, bar)
+        self.rays_cast += int(self.sources.active.sum()) * r0
+        if self.samples_are_sources:
+            return d_src[:self.world.n_receiver_vertices], d_src
+        self.smp_store = HitStore(max(0.0, self.hit_budget - self.src_store.used))
+        with self._bar(self.samples, r0, "direct") as bar:
+            d = direct_pass(tr, self.samples, s.order, self.pattern, self.y_pattern, s.shadowed, rb,
+                            self.smp_store, bar)
+        self.rays_cast += int(self.samples.active.sum()) * r0
+        return d, d_src
 
-    # --- direct pass ---------------------------------------------------------------------------------------
-    sources = world.sources()
-    src_store = smp_store = None
-    d_src = None
-    if need_bounces:
-        src_store = HitStore(hit_budget)
-        r0 = rays if shadowed else bounce_rays
-        with progress_bar(n_rays(sources, r0), "direct (sources)" if not samples_are_sources else "direct",
-                          "ray", disable=disable) as bar:
-            d_src = direct_pass(tracer, sources, order, pattern, y_pattern, shadowed, bounce_rays, src_store, bar)
-        rays_cast += n_rays(sources, r0)
-        if samples_are_sources:
-            d = d_src[:world.n_receiver_vertices]
-        else:
-            smp_store = HitStore(max(0.0, hit_budget - src_store.used))
-            with progress_bar(n_rays(samples, r0), "direct", "ray", disable=disable) as bar:
-                d = direct_pass(tracer, samples, order, pattern, y_pattern, shadowed, bounce_rays, smp_store, bar)
-            rays_cast += n_rays(samples, r0)
-    else:
-        with progress_bar(n_rays(samples, rays) if shadowed else 0, "direct", "ray", disable=disable) as bar:
-            d = direct_pass(tracer, samples, order, pattern, y_pattern, shadowed, 0, None, bar)
-        rays_cast += n_rays(samples, rays) if shadowed else 0
+    def bounce(self, k: int, prev: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """Bounce k: light gathered (n, c, k2) float32 at the output samples from `prev` (V, c, k2), the exit
+        radiance of the bounce sources after bounce k - 1; and the same at the sources when they are the output
+        samples (else None: `source_bounce` computes it when another bounce follows)."""
+        if self.samples_are_sources:
+            g_src = self.source_bounce(k, prev, f"bounce {k}")
+            return g_src[:self.world.n_receiver_vertices], g_src
+        with self._bar(self.samples, len(self.pattern_hits), f"bounce {k}") as bar:
+            g, cast = bounce_pass(self.tracer, self.samples, prev, self.pattern_hits, self.smp_store, bar)
+        self.rays_cast += cast
+        return g, None
 
-    lap("direct")
+    def source_bounce(self, k: int, prev: np.ndarray, label: str | None = None) -> np.ndarray:
+        """Bounce k gathered at the bounce sources, (V, c, k2) float32 (no albedo)."""
+        with self._bar(self.sources, len(self.pattern_hits), label or f"bounce {k} (sources)") as bar:
+            g_src, cast = bounce_pass(self.tracer, self.sources, prev, self.pattern_hits, self.src_store, bar)
+        self.rays_cast += cast
+        return g_src
+
+    @property
+    def stored_hits(self) -> int:
+        return sum(0 if st is None else st.stored_hits for st in (self.src_store, self.smp_store))
+
+
+def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool, extra_notes):
+    """The bake: the direct pass, then one bounce pass per bounce; returns (samples, transfer, bounce parts,
+    metadata)."""
+    s = settings
+    run = _Passes(world, samples, s, progress)
+    samples = run.samples
+    n2, nb2 = s.order ** 2, s.effective_bounce_order ** 2
+    run.lap("setup")
+    d, d_src = run.direct()
+    run.lap("direct")
     # --- channels: RGB only where colour can appear ---------------------------------------------------------
-    src_rgb = need_bounces and not _is_grey(world.albedo, world.active)
-    smp_rgb = not albedo_apart and not _is_grey(samples.albedo, samples.active)
+    src_rgb = s.interreflected and not _is_grey(world.albedo, world.active)
+    smp_rgb = not s.albedo_apart and not _is_grey(samples.albedo, samples.active)
     c = 3 if (src_rgb or smp_rgb) else 1
     c_src = 3 if src_rgb else 1
     rho = samples.albedo[:, :c].astype(np.float32)[:, :, None]  # (n, c, 1)
-    own = np.ones_like(rho) if albedo_apart else rho
+    own = np.ones_like(rho) if s.albedo_apart else rho
 
     parts = [np.broadcast_to(own * d.astype(np.float32)[:, None, :], (samples.n, c, n2)).copy()]
     energy = [float(np.abs(parts[0][:, :, 0]).mean())]
     notes = list(extra_notes)
-    # --- bounces ------------------------------------------------------------------------------------------
-    if need_bounces:
+    if s.interreflected:
         rho_src = world.albedo[:, :c_src].astype(np.float32)[:, :, None]
         prev = rho_src * d_src[:, None, :nb2].astype(np.float32)  # (V, c_src, nb2), exit radiance at sources
-        k = 0
-        while k < max_bounces:
-            k += 1
-            if samples_are_sources:
-                with progress_bar(n_rays(sources, bounce_rays), f"bounce {k}", "ray", disable=disable) as bar:
-                    g_src, cast = bounce_pass(tracer, sources, prev, pattern_hits, src_store, bar)
-                rays_cast += cast
-                g = g_src[:world.n_receiver_vertices]
-            else:
-                with progress_bar(n_rays(samples, bounce_rays), f"bounce {k}", "ray", disable=disable) as bar:
-                    g, cast = bounce_pass(tracer, samples, prev, pattern_hits, smp_store, bar)
-                rays_cast += cast
-            lap("bounces")
+        for k in range(1, s.max_bounces + 1):
+            g, g_src = run.bounce(k, prev)
             part = np.zeros((samples.n, c, n2), np.float32)
             part[:, :, :nb2] = own * g  # g has c_src channels, broadcast to c
             parts.append(part)
             energy.append(float(np.abs(part[:, :, 0]).mean()))
-            if tolerance is not None and energy[-1] <= tolerance * max(energy[0], 1e-30):
+            run.lap("bounces")
+            if s.tolerance is not None and energy[-1] <= s.tolerance * max(energy[0], 1e-30):
                 break
-            if k == max_bounces:
+            if k == s.max_bounces:
                 break
-            if not samples_are_sources:
-                with progress_bar(n_rays(sources, bounce_rays), f"bounce {k} (sources)", "ray",
-                                  disable=disable) as bar:
-                    g_src, cast = bounce_pass(tracer, sources, prev, pattern_hits, src_store, bar)
-                rays_cast += cast
-            prev = rho_src * g_src
-            lap("bounces")
-        if tolerance is not None and k == MAX_BOUNCES and energy[-1] > tolerance * energy[0]:
-            notes.append(f"tolerance {tolerance} not reached after {MAX_BOUNCES} bounces")
+            prev = rho_src * (run.source_bounce(k, prev) if g_src is None else g_src)
+        if s.tolerance is not None and len(parts) - 1 == MAX_BOUNCES and energy[-1] > s.tolerance * energy[0]:
+            notes.append(f"tolerance {s.tolerance} not reached after {MAX_BOUNCES} bounces")
     bounce_parts = np.stack(parts)
     transfer = bounce_parts.sum(axis=0)
-    lap("pack")
-    elapsed = time.perf_counter() - t_start
+    run.lap("pack")
+    elapsed = time.perf_counter() - run.t_start
     if not np.all(np.isfinite(transfer)):
         raise PrtkitError("bake produced non-finite transfer (a scene with NaN geometry slipped through)")
-    stored = (0 if src_store is None else src_store.stored_hits) + (0 if smp_store is None else smp_store.stored_hits)
+    scene = world.scene
     metadata = {
-        "mode": mode, "direct": "shadowed" if shadowed else "unshadowed", "order": order, "rays": rays,
-        "bounce_rays": bounce_rays if need_bounces else None,
-        "bounce_order": bounce_order if need_bounces else None,
-        "bounces": len(parts) - 1, "tolerance": tolerance, "bounce_energy": energy, "seed": seed,
-        "albedo_apart": bool(albedo_apart), "channels": c, "time_s": round(elapsed, 3), "rays_cast": rays_cast,
-        "rays_per_s": round(rays_cast / elapsed, 1) if elapsed > 0 else None,
+        "mode": s.mode, "direct": "shadowed" if s.shadowed else "unshadowed", "order": s.order, "rays": s.rays,
+        "bounce_rays": s.effective_bounce_rays if s.interreflected else None,
+        "bounce_order": s.effective_bounce_order if s.interreflected else None,
+        "bounces": len(parts) - 1, "tolerance": s.tolerance, "bounce_energy": energy, "seed": s.seed,
+        "albedo_apart": bool(s.albedo_apart), "channels": c, "time_s": round(elapsed, 3),
+        "rays_cast": run.rays_cast, "rays_per_s": round(run.rays_cast / elapsed, 1) if elapsed > 0 else None,
         "sampling": "scrambled Sobol, concentric disk + Malley (cosine), per-sample twist",
-        "rotation": "rotate_sh_batch (ZYZ)", "ray_offset": tracer.offset, "tmin": tracer.tmin, "tmax": tmax,
-        "stored_hits": stored, "timings_s": timings, "threads": tracer.threads, "prtkit_version": __version__,
+        "rotation": "rotate_sh_batch (ZYZ)", "ray_offset": run.tracer.offset, "tmin": run.tracer.tmin,
+        "tmax": s.tmax, "stored_hits": run.stored_hits, "timings_s": run.timings, "threads": run.tracer.threads,
+        "prtkit_version": __version__, "settings": s.metadata(),
         "scene": scene.describe(),
         "repairs": {o.name: list(o.repairs) for o in scene.objects},
         "notes": notes,
         "objects": [o.name for o in world.receivers],
     }
-    return samples, transfer, bounce_parts, metadata, world
+    return samples, transfer, bounce_parts, metadata
 
 
 def _receiver_geometry(world: _World):
@@ -327,54 +276,25 @@ def _receiver_geometry(world: _World):
     return verts, faces, uvs, ids
 
 
-def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", bounces: int = 2,
-         tolerance: float | None = None, texels=None, seed: int = 0, albedo_apart: bool = False,
-         bounce_rays: int | None = None, bounce_order: int | None = None, tmin: float | None = None,
-         tmax: float | None = None, direct: str = "shadowed", progress: bool = True, threads: int | None = None,
-         hit_budget: float | None = None) -> PRTData:
+def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, **kwargs) -> PRTData:
     """Bake diffuse transfer for every receiver vertex, or every texel of the receivers' UV layout.
 
     Parameters
     ----------
     scene : Scene or path
         A `Scene`, a scene/mesh file for `prtkit.scene.load_scene`, or "demo" (`demo_scene()`).
-    order : int
-        SH order (bands), 1..16; transfer has order**2 coefficients.
-    rays : int
-        Directions per sample for the direct pass (stratified, cosine-weighted).
-    mode : {"unshadowed", "shadowed", "interreflected"}
-    bounces : int
-        Interreflection bounces after the direct light (mode "interreflected").
-    tolerance : float, optional
-        Instead of a fixed count: bounce until a bounce adds less than `tolerance` times the direct light's
-        mean DC term (at most MAX_BOUNCES).
-    texels : (W, H), optional
-        Bake texels of the receivers' UV layout instead of vertices (inner texels plus a gutter).
-    seed : int
-        Seed of the direction pattern and per-sample twists; same seed, same result.
-    albedo_apart : bool
-        Keep the sample's own albedo out of `transfer` (exit radiance = albedo * (light . transfer)); bounce
-        light still includes the albedo of the surfaces it came from.
-    bounce_rays, bounce_order : int, optional
-        Rays (a prefix of the same pattern, at most `rays`) and SH order of the bounce passes; default:
-        rays // 4 and order.
-    tmin, tmax : float, optional
-        Hit distance range (world units): only blockers between tmin and tmax cast shadows and bounce light.
-        Rays start at p + eps o, eps = 1e-4 of the scene's diagonal, o the normal (for a vertex: the mean normal
-        of all vertices at that position, so a vertex on a seam or in a corner moves off every wall it touches).
-    direct : {"shadowed", "unshadowed"}
-        Direct light of an interreflected bake; "unshadowed" starts the bounces from unshadowed light (D3DX).
+    settings : BakeSettings, optional
+        What to compute (order, rays, mode, bounces, texels, ...); default `BakeSettings()`.
     progress : bool
         Show progress bars.
-    threads : int, optional
-        Worker threads (default: every core).
-    hit_budget : float, optional
-        Bytes of ray hits kept for the bounces (default: a quarter of the RAM); beyond it rays are cast again.
+    **kwargs
+        Fields of `BakeSettings` (e.g. ``order=3, rays=64``), replacing those of `settings`.
 
     Returns
     -------
     PRTData
-        transfer (n, c, order**2) float32, c = 3 where albedos differ per channel, else 1.
+        transfer (n, c, order**2) float32, c = 3 where albedos differ per channel, else 1. Its metadata holds
+        the settings (``metadata["settings"]``), timings, ray counts and the scene's repairs.
 
     Examples
     --------
@@ -383,49 +303,33 @@ def bake(scene, order: int = 6, rays: int = 1024, mode: str = "interreflected", 
     >>> prt.transfer.shape                                                # doctest: +SKIP
     (40172, 3, 9)
     """
-    order, rays, bounces, seed, bounce_rays, bounce_order = _check_args(
-        order, rays, mode, bounces, tolerance, seed, bounce_rays, bounce_order, tmin, tmax, direct)
+    s = BakeSettings.from_kwargs(_settings_arg(settings), **kwargs)
     scene = _as_scene(scene)
     if not scene.receivers:
         raise PrtkitError(f"scene {scene.name!r} has no receiver (nothing to bake)")
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):  # BLAS stays single-threaded inside the ray-casting threads
-        if texels is not None:
-            try:
-                w, h = (int(texels[0]), int(texels[1]))
-            except (TypeError, ValueError, IndexError):
-                raise PrtkitError(f"texels must be (W, H), got {texels!r}") from None
-            if not (1 <= w <= MAX_TEXELS and 1 <= h <= MAX_TEXELS):
-                raise PrtkitError(f"texels: W and H must be in 1..{MAX_TEXELS}, got {w}x{h}")
-            world = _World(scene)
-            samples, coords, n_inner, tnotes = _texel_samples(world, (w, h))
-            samples, transfer, parts, meta, world = _run(
-                scene, samples, "texels", order, rays, mode, bounces, tolerance, seed, albedo_apart, bounce_rays,
-                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, tnotes)
+        world = _World(scene)
+        coords = None
+        if s.texels is not None:
+            samples, coords, n_inner, tnotes = _texel_samples(world, s.texels)
+            samples, transfer, parts, meta = _run(world, samples, s, progress, tnotes)
             meta["n_inner_texels"] = n_inner
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
-            kind = "texels"
         else:
-            samples, transfer, parts, meta, world = _run(
-                scene, None, "vertices", order, rays, mode, bounces, tolerance, seed, albedo_apart, bounce_rays,
-                bounce_order, tmin, tmax, direct, progress, threads, hit_budget, [])
-            kind = "vertices"
-            coords, w, h = None, None, None
+            samples, transfer, parts, meta = _run(world, None, s, progress, [])
     verts, faces, uvs, ids = _receiver_geometry(world)
     return PRTData(
-        transfer=transfer, order=order, sample_kind=kind, positions=samples.positions.astype(np.float32),
-        normals=samples.normals.astype(np.float32), albedo=samples.albedo.astype(np.float32),
-        albedo_applied=not albedo_apart, bounces=parts, mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs,
-        texel_resolution=None if coords is None else (w, h), texel_coords=coords, object_ids=ids,
-        metadata=meta).validate("bake")
+        transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",
+        positions=samples.positions.astype(np.float32), normals=samples.normals.astype(np.float32),
+        albedo=samples.albedo.astype(np.float32), albedo_applied=not s.albedo_apart, bounces=parts,
+        mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs, texel_resolution=s.texels, texel_coords=coords,
+        object_ids=ids, metadata=meta).validate("bake")
 
 
-def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), order: int = 6, rays: int = 1024,
-                mode: str = "interreflected", bounces: int = 2, tolerance: float | None = None, seed: int = 0,
-                albedo_apart: bool = False, bounce_rays: int | None = None, bounce_order: int | None = None,
-                tmin: float | None = None, tmax: float | None = None, direct: str = "shadowed",
-                progress: bool = True, threads: int | None = None, hit_budget: float | None = None) -> PRTData:
+def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSettings | None = None, *,
+                progress: bool = True, **kwargs) -> PRTData:
     """Bake transfer at arbitrary points with given normals; the scene's objects shadow and bounce light.
 
     Parameters
@@ -434,7 +338,7 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), order: int = 6, 
     normals : (n, 3) float
         Need not be unit; zero or NaN is an error.
     albedo : (3,) or (n, 3) float in [0, 1]
-    other parameters : as `bake`.
+    settings, progress, **kwargs : as `bake` (texels do not apply).
 
     Returns
     -------
@@ -450,8 +354,9 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), order: int = 6, 
     >>> round(float(prt.transfer[0, 0, 0] * 2 * np.sqrt(np.pi)), 6)    # unoccluded: t_00 = Y_00 = 1/(2 sqrt(pi))
     1.0
     """
-    order, rays, bounces, seed, bounce_rays, bounce_order = _check_args(
-        order, rays, mode, bounces, tolerance, seed, bounce_rays, bounce_order, tmin, tmax, direct)
+    s = BakeSettings.from_kwargs(_settings_arg(settings), **kwargs)
+    if s.texels is not None:
+        raise PrtkitError("texels do not apply to bake_points (the points are the samples)")
     scene = _as_scene(scene)
     p = np.asarray(points, dtype=np.float64)
     n = np.asarray(normals, dtype=np.float64)
@@ -473,12 +378,18 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), order: int = 6, 
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
-        samples, transfer, parts, meta, world = _run(
-            scene, samples, "points", order, rays, mode, bounces, tolerance, seed, albedo_apart, bounce_rays,
-            bounce_order, tmin, tmax, direct, progress, threads, hit_budget, [])
+        world = _World(scene)
+        samples, transfer, parts, meta = _run(world, samples, s, progress, [])
     verts, faces, uvs, ids = _receiver_geometry(world) if world.receivers else (None, None, None, None)
     return PRTData(
-        transfer=transfer, order=order, sample_kind="points", positions=samples.positions.astype(np.float32),
+        transfer=transfer, order=s.order, sample_kind="points", positions=samples.positions.astype(np.float32),
         normals=samples.normals.astype(np.float32), albedo=samples.albedo.astype(np.float32),
-        albedo_applied=not albedo_apart, bounces=parts, mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs,
+        albedo_applied=not s.albedo_apart, bounces=parts, mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs,
         object_ids=ids, metadata=meta).validate("bake_points")
+
+
+def _settings_arg(settings):
+    if settings is None or isinstance(settings, BakeSettings):
+        return settings
+    raise PrtkitError(f"settings must be a BakeSettings (pass other settings by name, e.g. order=3), "
+                      f"got {type(settings).__name__}")

@@ -47,21 +47,21 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                  albedo_apart, direct, tmin, tmax, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
-    from ..bake import bake
+    from ..bake import BakeSettings, bake
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
     if output.suffix.lower() != ".prt":
         raise PrtkitError(f"{output}: the output file must end in .prt")
-    tex = _texels(texels)
+    settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
+                            texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
+                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:
             for note in obj.repairs:
                 click.echo(f"{obj.name}: {note}", err=True)
-    data = bake(sc, order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
-                seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
-                tmin=tmin, tmax=tmax, direct=direct, progress=not quiet)
+    data = bake(sc, settings, progress=not quiet)
     path = save_prt(output, data)
     if not quiet:
         m = data.metadata

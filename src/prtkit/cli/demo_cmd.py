@@ -46,7 +46,7 @@ def _timed(times: dict, key: str):
 def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
     """Run the demo into `out_dir`; returns the report's numbers. Every file is written atomically."""
     from .._util import atomic_path, n_threads
-    from ..bake import bake
+    from ..bake import BakeSettings, bake
     from ..io.prtfile import save_prt
     from ..lighting import bundled_probe, load_probe, project_probe
     from ..render.background import probe_environment, rotated
@@ -71,11 +71,11 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
     echo(f"scene: {', '.join(f'{o.name} ({o.n_vertices} vertices)' for o in scene.objects)}; "
          f"light: {Path(probe_path).name} at order {s.order}")
 
-    common = dict(order=s.order, rays=s.rays, seed=0, progress=True)
+    settings = BakeSettings(order=s.order, rays=s.rays, mode="interreflected", bounces=s.bounces, seed=0)
     with _timed(times, "bake_unshadowed"):
-        unshadowed = bake(scene, mode="unshadowed", **common)
+        unshadowed = bake(scene, settings, mode="unshadowed")
     with _timed(times, "bake_interreflected"):
-        prt = bake(scene, mode="interreflected", bounces=s.bounces, **common)
+        prt = bake(scene, settings)
     prt_path = out_dir / "demo.prt"
     save_prt(prt_path, prt)
 
