@@ -42,7 +42,7 @@ def case_bunny() -> dict:
     from prtkit._util import n_threads
     from prtkit.bake import bake
     from prtkit.bake.api import _World
-    from prtkit.bake.settings import default_bounce_rays
+    from prtkit.bake.settings import BakeSettings, default_bounce_rays
     from prtkit.scene.offset import OFFSET_FRACTION
     from prtkit.bake.sampling import STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
     from prtkit.bake.transport import RAYS_PER_CHUNK
@@ -58,18 +58,19 @@ def case_bunny() -> dict:
     m = prt.metadata
 
     # Embree alone: the very same rays, chunks, queries and threads, generated beforehand (not timed).
-    world = _World(scene)
+    world = _World(scene, BakeSettings(order=order, rays=rays, bounces=bounces))
+    sources = world.sources()  # vertices and surface-cache points: the samples the bake casts rays from
     rb = default_bounce_rays(rays)
     caster = RayCaster(world.positions, world.faces)
-    ids = np.flatnonzero(world.active)
+    ids = np.flatnonzero(sources.active)
     chunk = max(1, RAYS_PER_CHUNK // rays)
     pattern = cosine_pattern(rays, 0)
     offset = OFFSET_FRACTION * scene.diagonal()
     batches = []
     for a in range(0, len(ids), chunk):
         sel = ids[a:a + chunk]
-        frames = sample_frames(world.normals[sel], sel, 0, STREAM_SOURCES)
-        batches.append(generate_rays(world.positions[sel], world.offset_dirs[sel], frames, pattern, offset, rb))
+        frames = sample_frames(sources.normals[sel], sel, 0, STREAM_SOURCES)
+        batches.append(generate_rays(sources.positions[sel], sources.offset_dirs[sel], frames, pattern, offset, rb))
 
     def cast(a, b):
         o1, d1, o2, d2 = batches[a]

@@ -293,6 +293,7 @@ def test_recasting_past_the_hit_budget_gives_the_same_bake():
     kept = bake(scene, order=3, rays=64, bounces=2, progress=False)
     recast = bake(scene, order=3, rays=64, bounces=2, hit_budget=0, progress=False)
     assert kept.metadata["stored_hits"] > 0 and recast.metadata["stored_hits"] == 0
-    n_sources = 81 + 162  # plane and ball vertices: both are bounce sources
+    # plane and ball vertices (both are bounce sources) and the surface-cache points of the plane's triangles
+    n_sources = 81 + 162 + kept.metadata["surface_cache"]["extra_points"]
     assert recast.metadata["rays_cast"] == kept.metadata["rays_cast"] + 2 * n_sources * 16  # 2 bounces, 64/4
     assert np.array_equal(kept.transfer, recast.transfer)

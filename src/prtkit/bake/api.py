@@ -18,14 +18,15 @@ from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..scene.objects import Scene
 from ..scene.offset import OFFSET_FRACTION, offset_directions
-from ..scene.raycast import RayCaster
+from ..scene.raycast import RayCaster, parallel_chunks
 from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
 from ..sh import eval_sh
-from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern
+from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
 from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
+from .cache import DEFAULT_SPACING_FRACTION, build_surface_cache
 from .texels import rasterize_uv
-from .transport import HitStore, SampleSet, Tracer, bounce_pass, direct_pass
+from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
 __all__ = ["bake", "bake_points", "BakeSettings", "default_bounce_rays", "MODES", "MAX_BAKE_ORDER", "MAX_RAYS",
            "MAX_BOUNCES", "MAX_TEXELS"]
@@ -43,10 +44,16 @@ def _as_scene(scene) -> Scene:
     raise PrtkitError(f"scene must be a Scene or a path, got {type(scene).__name__}")
 
 
+#: Rays per cache cell that measure how near other surfaces are (cache.py, second level).
+PROXIMITY_RAYS = 16
+#: Hash stream of the proximity rays' twists.
+STREAM_PROXIMITY = 0x9B0C5E
+
+
 class _World:
     """All objects concatenated, receivers first: the bounce sources and the Embree scene (built once per bake)."""
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, settings: BakeSettings):
         self.scene = scene
         self.diag = scene.diagonal() or 1.0
         objs = scene.receivers + scene.blockers
@@ -66,9 +73,45 @@ class _World:
         fn, _ = face_normals(self.positions, self.faces)
         self.face_normals = fn.astype(np.float32)
         self.caster = RayCaster(self.positions, self.faces)
+        spacing = settings.cache_spacing
+        self.cache_spacing = DEFAULT_SPACING_FRACTION * self.diag if spacing is None else float(spacing)
+        if not settings.interreflected:
+            self.cache_spacing = np.inf  # no bounce reads the cache
+        self.shading_normals = settings.shading_normals
+        self.cache = build_surface_cache(self.positions, self.normals, self.albedo, self.offset_dirs, self.faces,
+                                         self.face_normals, self.cache_spacing, settings.shading_normals,
+                                         proximity=self._proximity(settings))
+
+    def _proximity(self, settings: BakeSettings):
+        """Distance from points to the nearest surface: the closest hit of PROXIMITY_RAYS cosine-distributed
+        rays (what sets the cache's local spacing: a shadow or bounce feature cast by a surface at distance d
+        is about d wide)."""
+        offset = OFFSET_FRACTION * self.diag
+        pattern = cosine_pattern(PROXIMITY_RAYS, settings.seed)
+        threads = settings.threads or n_threads()
+
+        def distance(p, n, o):
+            out = np.empty(len(p))
+
+            def work(a, b):
+                frames = sample_frames(n[a:b], np.arange(a, b), settings.seed, STREAM_PROXIMITY)
+                o1, d1, _, _ = generate_rays(p[a:b], o[a:b], frames, pattern, offset, len(pattern))
+                hits = self.caster.intersect(o1, d1)
+                t = np.where(hits.hit, hits.t, np.inf).reshape(b - a, len(pattern))
+                out[a:b] = t.min(axis=1) + offset
+
+            parallel_chunks(work, len(p), max(1, RAYS_PER_CHUNK // PROXIMITY_RAYS), threads)
+            return out
+
+        return distance
 
     def sources(self) -> SampleSet:
-        return SampleSet(self.positions, self.normals, self.albedo, self.active, STREAM_SOURCES, self.offset_dirs)
+        """The bounce sources: every vertex, then the surface cache's extra points."""
+        c = self.cache
+        return SampleSet(np.concatenate([self.positions, c.positions]), np.concatenate([self.normals, c.normals]),
+                         np.concatenate([self.albedo, c.albedo]),
+                         np.concatenate([self.active, np.ones(c.n_points, bool)]), STREAM_SOURCES,
+                         np.concatenate([self.offset_dirs, c.offset_dirs]))
 
     def receiver_vertices(self) -> SampleSet:
         n = self.n_receiver_vertices
@@ -126,7 +169,7 @@ class _Passes:
         self.t_start = time.perf_counter()
         self.tracer = Tracer(caster=world.caster, faces=world.faces, face_normals=world.face_normals,
                              offset=OFFSET_FRACTION * world.diag, tmin=0.0 if s.tmin is None else float(s.tmin),
-                             tmax=s.tmax, threads=s.threads or n_threads(), seed=s.seed)
+                             tmax=s.tmax, threads=s.threads or n_threads(), seed=s.seed, cache=world.cache)
         self.samples_are_sources = samples is None
         self.sources = world.sources()
         self.samples = world.receiver_vertices() if samples is None else samples
@@ -211,7 +254,8 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     d, d_src = run.direct()
     run.lap("direct")
     # --- channels: RGB only where colour can appear ---------------------------------------------------------
-    src_rgb = s.interreflected and not _is_grey(world.albedo, world.active)
+    sources = run.sources
+    src_rgb = s.interreflected and not _is_grey(sources.albedo, sources.active)
     smp_rgb = not s.albedo_apart and not _is_grey(samples.albedo, samples.active)
     c = 3 if (src_rgb or smp_rgb) else 1
     c_src = 3 if src_rgb else 1
@@ -222,7 +266,7 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     energy = [float(np.abs(parts[0][:, :, 0]).mean())]
     notes = list(extra_notes)
     if s.interreflected:
-        rho_src = world.albedo[:, :c_src].astype(np.float32)[:, :, None]
+        rho_src = sources.albedo[:, :c_src].astype(np.float32)[:, :, None]
         prev = rho_src * d_src[:, None, :nb2].astype(np.float32)  # (V, c_src, nb2), exit radiance at sources
         for k in range(1, s.max_bounces + 1):
             g, g_src = run.bounce(k, prev)
@@ -258,6 +302,8 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
         "prtkit_version": __version__, "settings": s.metadata(),
         "scene": scene.describe(),
         "repairs": {o.name: list(o.repairs) for o in scene.objects},
+        "surface_cache": world.cache.summary(world.cache_spacing, world.shading_normals) if s.interreflected
+        else None,
         "notes": notes,
         "objects": [o.name for o in world.receivers],
     }
@@ -310,7 +356,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):  # BLAS stays single-threaded inside the ray-casting threads
-        world = _World(scene)
+        world = _World(scene, s)
         coords = None
         if s.texels is not None:
             samples, coords, n_inner, tnotes = _texel_samples(world, s.texels)
@@ -378,7 +424,7 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSe
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
-        world = _World(scene)
+        world = _World(scene, s)
         samples, transfer, parts, meta = _run(world, samples, s, progress, [])
     verts, faces, uvs, ids = _receiver_geometry(world) if world.receivers else (None, None, None, None)
     return PRTData(

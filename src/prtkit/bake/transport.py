@@ -9,7 +9,8 @@ Bounce pass k (talk: L_i uses L_(i-1) at the hit point and (1 - V)):
 
     G_p = 1/R_b sum_j [ray j hits a front face at q_j] T_(k-1)(q_j),     T_k(p) = rho_p G_p
 
-with T_(k-1)(q) interpolated barycentrically from the hit triangle's vertex transfers. A ray that hits a back
+with T_(k-1)(q) interpolated barycentrically within the hit's sub-triangle of the surface cache (cache.py; a
+triangle shorter than the cache spacing is its own sub-triangle, so T comes from its vertices). A ray that hits a back
 face is blocked (it counts in V) but carries no light: the back of a one-sided surface is black.
 
 Both passes cast rays in chunks of about 2^20 on a thread pool (Embree releases the GIL); the direct pass uses
@@ -29,6 +30,7 @@ from numba import njit
 from ..scene.raycast import RayCaster, parallel_chunks
 from ..sh import eval_sh, lambertian_band_factors
 from ..sh.basis import band_of
+from .cache import SurfaceCache, grid_index
 from .frames import rotate_local_to_world
 from .sampling import generate_rays, sample_frames
 
@@ -64,7 +66,7 @@ class SampleSet:
 class Tracer:
     """Everything a pass needs to cast rays: the Embree scene over all objects (receivers and blockers), the
     global faces (indices into the bounce-source vertices), unit face normals, the origin offset along the
-    normal and the [tmin, tmax] range of hit distances."""
+    normal, the [tmin, tmax] range of hit distances and the surface cache that bounce hits read."""
 
     caster: RayCaster
     faces: np.ndarray
@@ -74,6 +76,7 @@ class Tracer:
     tmax: float | None
     threads: int
     seed: int
+    cache: SurfaceCache
 
 
 class HitStore:
@@ -199,49 +202,95 @@ def direct_pass(tracer: Tracer, samples: SampleSet, order: int, pattern: np.ndar
 
 
 @njit(cache=True, nogil=True)
-def _gather(counts, tri, u, v, faces, prev, out, rows, scale):
-    """out[rows[p]] = scale * sum over p's hits of the barycentric interpolation of prev (V, c, k).
+def _locate(u, v, n):
+    """Grid sub-triangle of a level-n triangle grid holding (u, v): (i, j, upper, u', v') with (u', v') the
+    point's coordinates in it (along its 2nd and 3rd corners, see cache._cells)."""
+    a = max(u, 0.0) * n
+    b = max(v, 0.0) * n
+    if a + b > n:  # rounding past the far edge
+        t = n / (a + b)
+        a *= t
+        b *= t
+    i = min(int(a), n - 1)
+    j = min(int(b), n - 1 - i)
+    fa = a - i
+    fb = b - j
+    if fa + fb <= 1.0:
+        return i, j, False, fa, fb
+    return i, j, True, 1.0 - fa, 1.0 - fb
 
-    The hits' barycentric weights are first summed per vertex (rays of one sample hit the same triangles
-    again and again), then each distinct vertex's transfer is added once: fewer (c * k)-wide updates.
+
+@njit(cache=True, nogil=True)
+def _corners(f, u, v, tri_level, tri_cells, cell_level, cell_start, ids):
+    """The three surface-cache points around hit (u, v) of triangle f and their barycentric weights (cache.py):
+    the cell of f's top grid that holds the hit, then the sub-triangle of that cell's own grid."""
+    n = tri_level[f]
+    if n == 1:
+        c = tri_cells[f]
+        uu, vv = u, v
+    else:
+        i, j, upper, uu, vv = _locate(u, v, n)
+        if upper:
+            c = tri_cells[f] + (n * (n + 1)) // 2 + grid_index(i, j, n - 2)
+        else:
+            c = tri_cells[f] + grid_index(i, j, n - 1)
+    m = cell_level[c]
+    base = cell_start[c]
+    if m == 1:
+        return ids[base], ids[base + 1], ids[base + 2], 1.0 - uu - vv, uu, vv
+    i, j, upper, fa, fb = _locate(uu, vv, m)
+    if not upper:  # corners (i, j), (i + 1, j), (i, j + 1)
+        return (ids[base + grid_index(i, j, m)], ids[base + grid_index(i + 1, j, m)],
+                ids[base + grid_index(i, j + 1, m)], 1.0 - fa - fb, fa, fb)
+    # corners (i + 1, j + 1), (i, j + 1), (i + 1, j): weights 1 - u' - v', u', v'
+    return (ids[base + grid_index(i + 1, j + 1, m)], ids[base + grid_index(i, j + 1, m)],
+            ids[base + grid_index(i + 1, j, m)], 1.0 - fa - fb, fa, fb)
+
+
+@njit(cache=True, nogil=True)
+def _gather(counts, tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids, prev, out, rows, scale):
+    """out[rows[p]] = scale * sum over p's hits of prev (P, c, k) interpolated at the hit from the surface cache.
+
+    The hits' barycentric weights are first summed per cache point (rays of one sample hit the same triangles
+    again and again), then each distinct point's transfer is added once: fewer (c * k)-wide updates.
     """
     nv = prev.shape[0]
     c = prev.shape[1]
     k = prev.shape[2]
     weight = np.zeros(nv, np.float32)
-    mark = np.full(nv, -1, np.int64)  # mark[vert] == p: vert already listed for sample p
+    mark = np.full(nv, -1, np.int64)  # mark[point] == p: point already listed for sample p
     touched = np.empty(nv, np.int64)
     pos = 0
     for p in range(counts.shape[0]):
         nt = 0
         for h in range(counts[p]):
-            f = tri[pos]
-            w1 = u[pos]
-            w2 = v[pos]
+            x0, x1, x2, w0, w1, w2 = _corners(tri[pos], np.float64(u[pos]), np.float64(v[pos]), tri_level,
+                                              tri_cells, cell_level, cell_start, ids)
             pos += 1
             for corner in range(3):
-                vert = faces[f, corner]
-                w = (1.0 - w1 - w2) if corner == 0 else (w1 if corner == 1 else w2)
-                if mark[vert] != p:
-                    mark[vert] = p
-                    touched[nt] = vert
+                pt = x0 if corner == 0 else (x1 if corner == 1 else x2)
+                w = w0 if corner == 0 else (w1 if corner == 1 else w2)
+                if mark[pt] != p:
+                    mark[pt] = p
+                    touched[nt] = pt
                     nt += 1
-                weight[vert] += w
+                weight[pt] += w
         row = rows[p]
         for t in range(nt):
-            vert = touched[t]
-            w = weight[vert] * scale
-            weight[vert] = 0.0
+            pt = touched[t]
+            w = weight[pt] * scale
+            weight[pt] = 0.0
             for ch in range(c):
                 for i in range(k):
-                    out[row, ch, i] += w * prev[vert, ch, i]
+                    out[row, ch, i] += w * prev[pt, ch, i]
 
 
 def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hits: np.ndarray,
                 store: HitStore | None, bar=None) -> tuple[np.ndarray, int]:
     """(G, rays cast): G (n, c, k) float32 = 1/R_b sum over front hits of prev interpolated at the hit (no albedo of p).
 
-    prev : (V, c, k) float32 transfer of the bounce-source vertices at the previous bounce (albedo applied).
+    prev : (P, c, k) float32 transfer of the bounce sources (vertices, then surface-cache points) at the previous
+        bounce (albedo applied).
     pattern_hits : (R_b, 3) the local directions of the hit rays (used when a chunk's hits were not stored).
     """
     rb = len(pattern_hits)
@@ -250,7 +299,7 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
     if store is not None and store.chunks:
         m = store.chunk  # same chunks as the direct pass, so stored hits line up
     prev = np.ascontiguousarray(prev, np.float32)
-    faces = np.ascontiguousarray(tracer.faces, np.int32)
+    cache = tracer.cache
     scale = np.float32(1.0 / rb)
 
     def work(a, b):
@@ -265,7 +314,8 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
         else:
             counts, tri, u, v = got
             cast = 0
-        _gather(counts, tri, u, v, faces, prev, out, sel, scale)
+        _gather(counts, tri, u, v, cache.tri_level, cache.tri_cells, cache.cell_level, cache.cell_start, cache.ids,
+                prev, out, sel, scale)
         return cast
 
     done = parallel_chunks(work, len(ids), m, tracer.threads,
