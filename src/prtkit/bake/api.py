@@ -17,7 +17,7 @@ from .._util import n_threads, progress as progress_bar
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..scene.objects import Scene
-from ..scene.offset import OFFSET_FRACTION, offset_directions
+from ..scene.offset import OFFSET_FRACTION, inward_nudges, offset_directions
 from ..scene.raycast import RayCaster, parallel_chunks
 from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
@@ -68,8 +68,10 @@ class _World:
         self.normals = np.concatenate([o.normals for o in objs])
         self.albedo = np.concatenate([o.albedo for o in objs])
         self.active = np.concatenate([o.active for o in objs])
-        self.offset_dirs = offset_directions(self.positions, self.normals, self.diag)
         self.faces = np.concatenate([o.faces + offs[i] for i, o in enumerate(objs)]).astype(np.int32)
+        # origins move along the mean normal and into the triangles (off surfaces an open edge rests on)
+        self.offset_dirs = offset_directions(self.positions, self.normals, self.diag) + \
+            inward_nudges(self.positions, self.faces)
         fn, _ = face_normals(self.positions, self.faces)
         self.face_normals = fn.astype(np.float32)
         self.caster = RayCaster(self.positions, self.faces)

@@ -30,7 +30,7 @@ __all__ = ["SurfaceCache", "build_surface_cache", "grid_index", "DEFAULT_SPACING
            "MAX_LEVEL", "MAX_CELL_LEVEL", "MAX_CACHE_POINTS"]
 
 #: Default cache spacing h, as a fraction of the scene's bounding-box diagonal.
-DEFAULT_SPACING_FRACTION = 1.0 / 64
+DEFAULT_SPACING_FRACTION = 1.0 / 32
 #: Largest grid level of one triangle (level n has (n + 1)(n + 2) / 2 points).
 MAX_LEVEL = 256
 #: Finest cell spacing near other surfaces, as a fraction of h.
@@ -143,9 +143,12 @@ class _Points:
         interp = lambda a: np.einsum("mqk,mkj->mqj", bary, a[tri]).reshape(-1, 3)  # noqa: E731
         f_n = np.repeat(face_normals, q, axis=0)
         n_out = _unit(interp(nrm), f_n) if self.shared else f_n
+        pos = interp(verts)
         o = _unit(interp(off), f_n)
         o = np.where((np.einsum("ij,ij->i", o, n_out) < 0.2)[:, None], n_out, o)
-        self.parts.append((interp(verts), n_out, interp(alb), o))
+        # and into the triangle, so that a point on an edge resting on another surface leaves it (scene.offset)
+        o = o + _unit(np.repeat(verts[tri].mean(axis=1), q, axis=0) - pos, np.zeros_like(pos))
+        self.parts.append((pos, n_out, interp(alb), o))
         ids = self.next_id + np.arange(m * q).reshape(m, q)
         self.next_id += m * q
         return ids

@@ -14,6 +14,8 @@ from pathlib import Path
 import click
 import numpy as np
 
+from .window_option import window_option
+
 __all__ = ["COMMANDS", "demo_cmd", "run_demo", "DemoSettings"]
 
 
@@ -43,12 +45,13 @@ def _timed(times: dict, key: str):
     return _T()
 
 
-def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
+def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "auto") -> dict:
     """Run the demo into `out_dir`; returns the report's numbers. Every file is written atomically."""
     from .._util import atomic_path, n_threads
     from ..bake import BakeSettings, bake
     from ..io.prtfile import save_prt
-    from ..lighting import bundled_probe, load_probe, project_probe
+    from ..lighting import bundled_probe, load_probe
+    from ..lighting.relighting import relighting_coeffs
     from ..render.background import probe_environment, rotated
     from ..render.camera import orbit
     from ..render.output import labelled_row, write_png
@@ -67,7 +70,7 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
         scene = demo_scene(ground_divisions=s.ground_divisions)
         probe_path = bundled_probe("uffizi")
         probe = load_probe(probe_path)
-        light = project_probe(probe, s.order)
+        light = relighting_coeffs(probe, s.order, window)
     echo(f"scene: {', '.join(f'{o.name} ({o.n_vertices} vertices)' for o in scene.objects)}; "
          f"light: {Path(probe_path).name} at order {s.order}")
 
@@ -159,10 +162,11 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
 @click.command("demo")
 @click.option("--output", "-o", "out_dir", default="prtkit-demo", show_default=True,
               type=click.Path(file_okay=False, path_type=Path), help="Folder to write into.")
-def demo_cmd(out_dir):
+@window_option
+def demo_cmd(out_dir, window):
     """Bake the bunny on a ground plane, light it with the Uffizi probe, write pictures to ./prtkit-demo/."""
     fast = os.environ.get("PRTKIT_DEMO_FAST", "") not in ("", "0")
-    report = run_demo(out_dir, DemoSettings(fast), echo=click.echo)
+    report = run_demo(out_dir, DemoSettings(fast), echo=click.echo, window=window)
     t = report["times"]
     click.echo(f"wrote {out_dir}/ in {t['total']:.1f} s (bake {t['bake_interreflected']:.1f} s): "
                f"side_by_side.png, bounces.png, turntable.gif, demo.prt, report.md")

@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 import numpy as np
 
+from .window_option import window_option
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
 
@@ -99,8 +100,9 @@ def _exposure(text: str):
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
+@window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, output):
+               bounce, background, turntable, fps, output, window):
     """Relight a .prt or .prtc bake and render it from a camera."""
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
@@ -124,7 +126,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     stops = _exposure(exposure)
     t0 = time.perf_counter()
     data = load_transfer(transfer)
-    light = parse_light(light_spec, data.order)
+    light = parse_light(light_spec, data.order, window)
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment

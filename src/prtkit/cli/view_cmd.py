@@ -13,6 +13,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
+from .window_option import window_option
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
 
@@ -23,25 +24,26 @@ def _load(path: Path):
     return load_bake(path)
 
 
-def _probes(order: int, extra: tuple[Path, ...]):
+def _probes(order: int, extra: tuple[Path, ...], window: str = "auto"):
     from ..viewer import viewer_probes
 
-    return viewer_probes(order, extra=extra)
+    return viewer_probes(order, extra=extra, window=window)
 
 
-def resolve_lighting(spec: str, order: int) -> tuple[str, np.ndarray]:
-    """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file."""
+def resolve_lighting(spec: str, order: int, window: str = "auto") -> tuple[str, np.ndarray]:
+    """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file (windowed by
+    `window`, prtkit.lighting.relighting)."""
     from ..viewer.probes import analytic_sky, probe_from_file
 
     if spec == "sky":
         return "sky", np.asarray(analytic_sky(order)["sh"])
     p = Path(spec)
     if p.exists():
-        return p.stem, np.asarray(probe_from_file(p, order)["sh"])
+        return p.stem, np.asarray(probe_from_file(p, order, window=window)["sh"])
     from ..lighting import BUNDLED_PROBES, bundled_probe
 
     if spec in BUNDLED_PROBES:
-        return spec, np.asarray(probe_from_file(bundled_probe(spec), order)["sh"])
+        return spec, np.asarray(probe_from_file(bundled_probe(spec), order, window=window)["sh"])
     raise PrtkitError(f"--lighting {spec!r}: not a file, nor a bundled probe ({', '.join(BUNDLED_PROBES)}) "
                       "nor 'sky'")
 
@@ -68,7 +70,8 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster for a .prt.")
 @click.option("--open/--no-open", "open_browser", default=False, help="Open the page in a browser.")
 @click.option("--verbose", is_flag=True, help="Log every request.")
-def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose):
+@window_option
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window):
     """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
@@ -80,7 +83,7 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
     if port:
         _check_port(port)  # before the compression, which can take a while
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
-    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes), clusters=clusters,
+    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window), clusters=clusters,
                             vectors=vectors, server_api=PROBE_API)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
@@ -121,8 +124,9 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
 @click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster when FILE is a .prt.")
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Weight storage in the .glb when FILE is a .prt.")
+@window_option
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
-               shader_dir, clusters, vectors, weights):
+               shader_dir, clusters, vectors, weights, window):
     """Export FILE (.prt or .prtc) for the web and for engines."""
     lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
     if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
@@ -131,12 +135,12 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     data = _load(file)
     from ..io.prtcfile import PRTCData
 
-    light_name, light = resolve_lighting(lighting or "uffizi", data.order) \
+    light_name, light = resolve_lighting(lighting or "uffizi", data.order, window) \
         if (lighting or gltf_path or any(lighting_outs.values())) else (None, None)
     if web_dir:
         from ..viewer import build_payload, write_web_bundle
 
-        payload = build_payload(data, name=file.name, probes=_probes(data.order, ()), clusters=clusters,
+        payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window), clusters=clusters,
                                 vectors=vectors)
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "

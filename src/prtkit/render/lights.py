@@ -4,7 +4,8 @@ A specification is one or more terms joined by '+' (their SH coefficients add up
 
     uffizi | grace                a probe bundled with prtkit (prtkit.lighting.bundled_probe)
     PATH.hdr|.exr|.pfm|.dds|...   a light probe in any layout prtkit reads (equirect, angular map, cube cross,
-                                  DDS cube); projected to the bake's order (prtkit.lighting.project_probe)
+                                  DDS cube); projected to the bake's order and windowed against ringing
+                                  (prtkit.lighting.relighting; window 'auto' unless told otherwise)
     PATH.json                     SH radiance coefficients (prtkit.io.coeffs)
     sun:dx,dy,dz[:r,g,b]          a directional light from direction (dx, dy, dz) (towards the light); colour =
                                   exit radiance of a white diffuse surface facing it, D3DX's normalisation
@@ -24,7 +25,8 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.coeffs import load_coeffs
-from ..lighting.probe import load_probe, project_probe
+from ..lighting.probe import load_probe
+from ..lighting.relighting import RELIGHT_WINDOW, relighting_coeffs
 from .background import probe_environment, sh_environment
 
 __all__ = ["Light", "parse_light", "BUNDLED"]
@@ -61,7 +63,7 @@ def _floats(text: str, n: int, what: str) -> np.ndarray:
     return vals
 
 
-def _term(spec: str, order: int):
+def _term(spec: str, order: int, window: str = RELIGHT_WINDOW):
     """(coeffs, environment or None, is_probe) for one term."""
     s = spec.strip()
     low = s.lower()
@@ -94,11 +96,12 @@ def _term(spec: str, order: int):
             raise PrtkitError(f"{path}: holds {meta.get('quantity')!r} coefficients; rendering needs radiance")
         return coeffs, sh_environment(coeffs), False
     probe = load_probe(path)
-    return project_probe(probe, order), probe_environment(probe), True
+    return relighting_coeffs(probe, order, window), probe_environment(probe), True
 
 
-def parse_light(spec: str, order: int) -> Light:
-    """Resolve a light specification (module docstring) at SH `order`.
+def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW) -> Light:
+    """Resolve a light specification (module docstring) at SH `order`; probe terms are windowed by `window`
+    (auto | none | hanning:W | lanczos:W, prtkit.lighting.relighting).
 
     Examples
     --------
@@ -111,7 +114,7 @@ def parse_light(spec: str, order: int) -> Light:
     total = np.zeros((order * order, 3))
     env = env_sh = None
     for term in spec.split("+"):
-        c, e, is_probe = _term(term, order)
+        c, e, is_probe = _term(term, order, window)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
         if is_probe and env is None:

@@ -2,14 +2,15 @@
 
 A ray from a surface point p starts at p + eps o, with eps = OFFSET_FRACTION times the scene's bounding-box
 diagonal and o the offset direction: the normal for a general point, and for a vertex the mean normal of every
-vertex at the same position (`offset_directions`). See docs/baking.md, "Ray origins".
+vertex at the same position (`offset_directions`), plus a nudge of the same length into the vertex's triangles
+(`inward_nudges`) that lifts open edges off surfaces they rest on. See docs/baking.md, "Ray origins".
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["OFFSET_FRACTION", "offset_directions"]
+__all__ = ["OFFSET_FRACTION", "offset_directions", "inward_nudges"]
 
 #: Origin offset, as a fraction of the scene's bounding-box diagonal.
 OFFSET_FRACTION = 1e-4
@@ -62,3 +63,30 @@ def offset_directions(positions: np.ndarray, normals: np.ndarray, diag: float) -
     bad = (length < 1e-9) | (np.einsum("ij,ij->i", o, normals) < 0.2)
     o[bad] = normals[bad]
     return o
+
+
+def inward_nudges(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(V, 3) float64: for each vertex, the unit direction into its incident triangles (the normalised sum of
+    the directions to their centroids), or zero where they cancel or the vertex is unused.
+
+    Added to the offset direction, it moves a vertex on the open edge of a surface off any other surface that
+    edge rests on: the bottom edge of a wall standing on a floor, a T-junction where a ceiling panel meets a wall.
+    Moving along the normal alone keeps such a vertex on the other surface's plane, and its rays into that
+    surface start on it and slip through (light leaks into contact corners). At a vertex inside a mesh the
+    directions mostly cancel, and the nudge (at most the offset's own length) changes nothing.
+
+    Examples
+    --------
+    >>> p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    >>> np.round(inward_nudges(p, np.array([[0, 1, 2]])), 3)[0]      # the corner moves towards the centroid
+    array([0.707, 0.707, 0.   ])
+    """
+    f = np.asarray(faces, np.int64)
+    c = positions[f].mean(axis=1)  # (F, 3) centroids
+    acc = np.zeros_like(positions, dtype=np.float64)
+    for k in range(3):
+        d = c - positions[f[:, k]]
+        d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-300)
+        np.add.at(acc, f[:, k], d)
+    length = np.linalg.norm(acc, axis=1, keepdims=True)
+    return np.where(length > 1e-6 * np.maximum(1, np.abs(acc).max()), acc / np.where(length > 0, length, 1), 0.0)

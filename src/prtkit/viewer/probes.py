@@ -44,14 +44,17 @@ def _background(probe) -> np.ndarray:
     return np.asarray(px, dtype=np.float32).reshape(H, W, 3)
 
 
-def probe_from_file(path, order: int, probe_id: str | None = None, label: str | None = None) -> dict:
-    """Viewer probe from an image file (any layout prtkit.lighting.load_probe reads)."""
-    from ..lighting.probe import load_probe, project_probe
+def probe_from_file(path, order: int, probe_id: str | None = None, label: str | None = None,
+                    window: str = "auto") -> dict:
+    """Viewer probe from an image file (any layout prtkit.lighting.load_probe reads), windowed against ringing
+    (prtkit.lighting.relighting)."""
+    from ..lighting.probe import load_probe
+    from ..lighting.relighting import relighting_coeffs
 
     path = Path(path)
     probe = load_probe(path)
     return {"id": probe_id or path.stem, "label": label or path.name,
-            "sh": project_probe(probe, order), "background": _background(probe)}
+            "sh": relighting_coeffs(probe, order, window), "background": _background(probe)}
 
 
 def probe_from_bytes(data: bytes, name: str, order: int) -> dict:
@@ -90,9 +93,10 @@ def analytic_sky(order: int) -> dict:
             "background": bg}
 
 
-def viewer_probes(order: int, extra=(), bundled=BUNDLED) -> list[dict]:
-    """The probes offered in the page: `extra` files first, then the bundled probes, then the analytic sky."""
-    out = [probe_from_file(p, order) for p in extra]
+def viewer_probes(order: int, extra=(), bundled=BUNDLED, window: str = "auto") -> list[dict]:
+    """The probes offered in the page: `extra` files first, then the bundled probes, then the analytic sky;
+    windowed by `window` (prtkit.lighting.relighting)."""
+    out = [probe_from_file(p, order, window=window) for p in extra]
     try:
         from ..lighting import bundled_probe  # the lighting area's bundled probes
     except ImportError:
@@ -103,14 +107,15 @@ def viewer_probes(order: int, extra=(), bundled=BUNDLED) -> list[dict]:
                 src = bundled_probe(name)
             except PrtkitError:
                 continue
-            p = probe_from_file(src, order, probe_id=name, label=name) if isinstance(src, (str, Path)) \
-                else _from_probe(src, order, name)
+            p = probe_from_file(src, order, probe_id=name, label=name, window=window) \
+                if isinstance(src, (str, Path)) else _from_probe(src, order, name, window)
             out.append(p)
     out.append(analytic_sky(order))
     return out
 
 
-def _from_probe(probe, order: int, name: str) -> dict:
-    from ..lighting.probe import project_probe
+def _from_probe(probe, order: int, name: str, window: str = "auto") -> dict:
+    from ..lighting.relighting import relighting_coeffs
 
-    return {"id": name, "label": name, "sh": project_probe(probe, order), "background": _background(probe)}
+    return {"id": name, "label": name, "sh": relighting_coeffs(probe, order, window),
+            "background": _background(probe)}
