@@ -203,3 +203,16 @@ def test_godot_living_room(data_dir, mitsuba_ref, tmp_path):
     print("living room", {k: f"{100 * v:.2f}%" for k, v in err.items()}, prt.metadata["surface_cache"])
     assert err["direct_beyond_noise"] < TOL_ROOM and err["all_beyond_noise"] < TOL_ROOM, err
     assert err["direct_vs_all"] > 0.1
+
+
+@pytest.mark.parametrize("face_normals", [False, True], ids=["smooth", "face"])
+def test_shading_normals_at_bounce_hits_match_mitsuba_each_way(face_normals, data_dir, mitsuba_ref, tmp_path):
+    """prtkit's shading_normals="smooth" (the default) against Mitsuba's vertex normals, and "face" against
+    Mitsuba's face_normals=true, on the bunny alone (its interreflections are what the choice changes)."""
+    mesh = trimesh.load(data_dir / "meshes" / "bunny.ply", process=False)
+    bunny = object_from_arrays("bunny", np.asarray(mesh.vertices), np.asarray(mesh.faces), albedo=BUNNY_ALBEDO)
+    pts, nrm, alb = surface_points([bunny], 100, np.random.default_rng(8))
+    err, _ = compare(mitsuba_ref, [bunny], pts, nrm, alb, tmp_path, face_normals=face_normals, rays=1024,
+                     bounces=6, bounce_rays=1024)
+    print("bunny, shading normals", "face" if face_normals else "smooth", {k: f"{100 * v:.2f}%" for k, v in err.items()})
+    assert err["direct"] < TOL_DIRECT and err["all"] < TOL_ALL, err
