@@ -44,6 +44,10 @@ def _as_scene(scene) -> Scene:
     raise PrtkitError(f"scene must be a Scene or a path, got {type(scene).__name__}")
 
 
+#: A receiver triangle longer than this times the distance to the nearest other surface is "coarse".
+COARSE_RATIO = 8.0
+#: Only triangles longer than this fraction of the scene's diagonal are checked for coarseness.
+COARSE_MIN_EDGE_FRACTION = 1.0 / 64
 #: Rays per cache cell that measure how near other surfaces are (cache.py, second level).
 PROXIMITY_RAYS = 16
 #: Hash stream of the proximity rays' twists.
@@ -71,7 +75,7 @@ class _World:
         self.faces = np.concatenate([o.faces + offs[i] for i, o in enumerate(objs)]).astype(np.int32)
         # origins move along the mean normal and into the triangles (off surfaces an open edge rests on)
         self.offset_dirs = offset_directions(self.positions, self.normals, self.diag) + \
-            inward_nudges(self.positions, self.faces)
+            inward_nudges(self.positions, self.faces, self.normals)
         fn, _ = face_normals(self.positions, self.faces)
         self.face_normals = fn.astype(np.float32)
         self.caster = RayCaster(self.positions, self.faces)
@@ -106,6 +110,32 @@ class _World:
             return out
 
         return distance
+
+    def coarse_receiver_notes(self, settings: BakeSettings) -> list:
+        """Notes on receivers whose vertex sampling is far coarser than the shadows on them need: triangles
+        longer than COARSE_RATIO times the distance from their centre to the nearest other surface (a shadow or
+        bounce feature cast from distance d is about d wide, and vertices an edge apart cannot show it)."""
+        notes = []
+        f = self.faces[:self.n_receiver_faces].astype(np.int64)
+        if not len(f):
+            return notes
+        p = self.positions[f]
+        longest = np.max(np.linalg.norm(p - np.roll(p, 1, axis=1), axis=2), axis=1)
+        probe = np.flatnonzero(longest > COARSE_MIN_EDGE_FRACTION * self.diag)
+        if not len(probe):
+            return notes
+        n = self.face_normals[probe].astype(np.float64)
+        d = self._proximity(settings)(p[probe].mean(axis=1), n, n)
+        coarse = probe[longest[probe] > COARSE_RATIO * d]
+        for i, o in enumerate(self.receivers):
+            sel = coarse[(coarse >= self.face_offsets[i]) & (coarse < self.face_offsets[i + 1])]
+            if len(sel):
+                dd = d[np.searchsorted(probe, sel)]
+                notes.append(f"receiver {o.name!r}: {len(sel)} of {o.n_faces} triangles are far coarser than the "
+                             f"shadows on them need (edges up to {longest[sel].max():.3g}, other surfaces "
+                             f"{np.median(dd):.3g} away): bake with max_edge (--max-edge) about "
+                             f"{max(np.median(dd), 1e-3 * self.diag):.2g}, or as texels")
+        return notes
 
     def sources(self) -> SampleSet:
         """The bounce sources: every vertex, then the surface cache's extra points."""
@@ -357,6 +387,10 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         raise PrtkitError(f"scene {scene.name!r} has no receiver (nothing to bake)")
     from threadpoolctl import threadpool_limits
 
+    if s.max_edge is not None and s.texels is None:
+        from ..scene.subdivide import subdivide_receivers
+
+        scene = subdivide_receivers(scene, float(s.max_edge))
     with threadpool_limits(1):  # BLAS stays single-threaded inside the ray-casting threads
         world = _World(scene, s)
         coords = None
@@ -366,7 +400,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
             meta["n_inner_texels"] = n_inner
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
         else:
-            samples, transfer, parts, meta = _run(world, None, s, progress, [])
+            samples, transfer, parts, meta = _run(world, None, s, progress, world.coarse_receiver_notes(s))
     verts, faces, uvs, ids = _receiver_geometry(world)
     return PRTData(
         transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",

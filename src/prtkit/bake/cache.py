@@ -147,7 +147,8 @@ class _Points:
         o = _unit(interp(off), f_n)
         o = np.where((np.einsum("ij,ij->i", o, n_out) < 0.2)[:, None], n_out, o)
         # and into the triangle, so that a point on an edge resting on another surface leaves it (scene.offset)
-        o = o + _unit(np.repeat(verts[tri].mean(axis=1), q, axis=0) - pos, np.zeros_like(pos))
+        t = _unit(np.repeat(verts[tri].mean(axis=1), q, axis=0) - pos, np.zeros_like(pos))
+        o = o + t - np.einsum("ij,ij->i", t, n_out)[:, None] * n_out
         self.parts.append((pos, n_out, interp(alb), o))
         ids = self.next_id + np.arange(m * q).reshape(m, q)
         self.next_id += m * q

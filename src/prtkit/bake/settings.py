@@ -91,6 +91,9 @@ class BakeSettings:
     shading_normals : {"smooth", "face"}
         Normal that shades a bounce hit: interpolated vertex normals (renderers' default, e.g. Mitsuba's mesh
         plugins) or the triangle's face normal (Mitsuba's `face_normals=true`).
+    max_edge : float or None
+        Vertex bakes: subdivide every receiver until no edge is longer than this (world units;
+        `prtkit.scene.subdivide`), so that shadows and bounce light inside large triangles get samples.
     threads : int or None
         Worker threads (default: every core). Does not change the result.
     hit_budget : float or None
@@ -123,6 +126,7 @@ class BakeSettings:
     texels: tuple | None = None
     cache_spacing: float | None = None
     shading_normals: str = "smooth"
+    max_edge: float | None = None
     threads: int | None = None
     hit_budget: float | None = None
 
@@ -171,6 +175,8 @@ class BakeSettings:
         if self.shading_normals not in SHADING_NORMALS:
             raise PrtkitError(f"shading_normals must be one of {', '.join(SHADING_NORMALS)}, "
                               f"got {self.shading_normals!r}")
+        if self.max_edge is not None and not (_real(self.max_edge) and self.max_edge > 0):
+            raise PrtkitError(f"max_edge must be a length > 0, got {self.max_edge!r}")
         if self.threads is not None:
             object.__setattr__(self, "threads", _int(self.threads, "threads", 1, 4096))
         if self.hit_budget is not None and not (_real(self.hit_budget) and self.hit_budget >= 0):

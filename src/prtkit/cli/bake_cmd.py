@@ -42,9 +42,15 @@ def _texels(value: str | None):
               help="Direct light that the bounces start from (interreflected mode).")
 @click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
 @click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--max-edge", type=float, default=None,
+              help="Subdivide receivers until no edge is longer than this (world units), for vertex bakes.")
+@click.option("--shading-normals", type=click.Choice(("smooth", "face")), default="smooth", show_default=True,
+              help="Normal that shades bounce hits: interpolated vertex normals, or face normals.")
+@click.option("--cache-spacing", type=float, default=None,
+              help="Spacing of the surface cache that carries bounce light [default: scene diagonal / 32].")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, quiet):
+                 albedo_apart, direct, tmin, tmax, max_edge, shading_normals, cache_spacing, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -55,7 +61,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         raise PrtkitError(f"{output}: the output file must end in .prt")
     settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
                             texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
-                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct)
+                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct, max_edge=max_edge,
+                            shading_normals=shading_normals, cache_spacing=cache_spacing)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:
@@ -74,6 +81,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
                    f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
+        for note in m.get("notes", []):
+            click.echo(f"note: {note}", err=True)
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
 
 

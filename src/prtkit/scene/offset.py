@@ -65,28 +65,33 @@ def offset_directions(positions: np.ndarray, normals: np.ndarray, diag: float) -
     return o
 
 
-def inward_nudges(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(V, 3) float64: for each vertex, the unit direction into its incident triangles (the normalised sum of
-    the directions to their centroids), or zero where they cancel or the vertex is unused.
+def inward_nudges(positions: np.ndarray, faces: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """(V, 3) float64: for each vertex, the mean of the unit directions to its incident triangles' centroids,
+    made tangent (perpendicular to its normal): length up to 1 on the open edge of a surface, about 0 inside a
+    mesh (the directions cancel), 0 for an unused vertex.
 
     Added to the offset direction, it moves a vertex on the open edge of a surface off any other surface that
     edge rests on: the bottom edge of a wall standing on a floor, a T-junction where a ceiling panel meets a wall.
     Moving along the normal alone keeps such a vertex on the other surface's plane, and its rays into that
     surface start on it and slip through (light leaks into contact corners). At a vertex inside a mesh the
-    directions mostly cancel, and the nudge (at most the offset's own length) changes nothing.
+    directions mostly cancel. It is tangent: on a closed convex mesh the directions all lean inwards, and the
+    normal part of their sum would move origins into the surface.
 
     Examples
     --------
     >>> p = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> np.round(inward_nudges(p, np.array([[0, 1, 2]])), 3)[0]      # the corner moves towards the centroid
+    >>> n = np.tile([0.0, 0, 1], (3, 1))
+    >>> np.round(inward_nudges(p, np.array([[0, 1, 2]]), n), 3)[0]   # the corner moves towards the centroid
     array([0.707, 0.707, 0.   ])
     """
     f = np.asarray(faces, np.int64)
     c = positions[f].mean(axis=1)  # (F, 3) centroids
     acc = np.zeros_like(positions, dtype=np.float64)
+    count = np.zeros(len(positions))
     for k in range(3):
         d = c - positions[f[:, k]]
         d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-300)
         np.add.at(acc, f[:, k], d)
-    length = np.linalg.norm(acc, axis=1, keepdims=True)
-    return np.where(length > 1e-6 * np.maximum(1, np.abs(acc).max()), acc / np.where(length > 0, length, 1), 0.0)
+        np.add.at(count, f[:, k], 1.0)
+    acc -= np.einsum("ij,ij->i", acc, normals)[:, None] * normals
+    return acc / np.maximum(count, 1.0)[:, None]
