@@ -25,6 +25,7 @@ from ..sh import eval_sh
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
 from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
 from .cache import DEFAULT_SPACING_FRACTION, build_surface_cache
+from .folds import ENCLOSED_FRACTION, FOLD_RAYS, enclosed_vertices, fill_from_neighbours
 from .texels import rasterize_uv
 from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
@@ -342,6 +343,45 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     return samples, transfer, bounce_parts, metadata
 
 
+def _repair_folds(world: _World, s: BakeSettings, transfer, parts, meta) -> None:
+    """Count receiver vertices enclosed by the surface (folds) per object, note them in the repairs and, with
+    `fix_folds`, fill their transfer from the nearest visible neighbours (prtkit.bake.folds), in place."""
+    n = world.n_receiver_vertices
+    rv = world.receiver_vertices()
+    pattern = cosine_pattern(FOLD_RAYS, s.seed)
+    offset = OFFSET_FRACTION * world.diag
+    back = np.zeros(n)
+    fnorm = world.face_normals.astype(np.float64)
+
+    def work(a, b):
+        frames = sample_frames(rv.normals[a:b], np.arange(a, b), s.seed, STREAM_PROXIMITY)
+        o1, d1, _, _ = generate_rays(rv.positions[a:b], rv.offset_dirs[a:b], frames, pattern, offset, FOLD_RAYS)
+        hits = world.caster.intersect(o1, d1)
+        is_back = hits.hit & (np.einsum("ij,ij->i", fnorm[np.maximum(hits.tri, 0)], d1) > 0)
+        back[a:b] = is_back.reshape(b - a, FOLD_RAYS).mean(axis=1)
+
+    parallel_chunks(work, n, max(1, RAYS_PER_CHUNK // FOLD_RAYS), s.threads or n_threads())
+    bad = enclosed_vertices(back, rv.active)
+    meta["enclosed_vertices"] = int(bad.sum())
+    if not bad.any():
+        return
+    faces = world.faces[:world.n_receiver_faces]
+    if s.fix_folds:
+        flat = np.concatenate([transfer.reshape(n, -1), parts.transpose(1, 0, 2, 3).reshape(n, -1)], axis=1)
+        fill_from_neighbours(flat, bad, faces)
+        k = transfer[0].size
+        transfer[:] = flat[:, :k].reshape(transfer.shape)
+        parts[:] = flat[:, k:].reshape((n,) + (parts.shape[0],) + parts.shape[2:]).transpose(1, 0, 2, 3)
+    for i, o in enumerate(world.receivers):
+        cnt = int(bad[world.vertex_offsets[i]:world.vertex_offsets[i + 1]].sum())
+        if cnt:
+            what = "transfer taken from the nearest visible neighbours" if s.fix_folds else "left as baked " \
+                "(fix_folds off)"
+            meta["repairs"].setdefault(o.name, []).append(
+                f"{cnt} vertices enclosed by the surface (folds: > {ENCLOSED_FRACTION:.0%} of rays hit back "
+                f"faces): {what}")
+
+
 def _receiver_geometry(world: _World):
     n = world.n_receiver_vertices
     verts = world.positions[:n].astype(np.float32)
@@ -401,6 +441,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
         else:
             samples, transfer, parts, meta = _run(world, None, s, progress, world.coarse_receiver_notes(s))
+            _repair_folds(world, s, transfer, parts, meta)
     verts, faces, uvs, ids = _receiver_geometry(world)
     return PRTData(
         transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",

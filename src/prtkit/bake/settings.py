@@ -94,6 +94,10 @@ class BakeSettings:
     max_edge : float or None
         Vertex bakes: subdivide every receiver until no edge is longer than this (world units;
         `prtkit.scene.subdivide`), so that shadows and bounce light inside large triangles get samples.
+    fix_folds : bool
+        Vertex bakes: give vertices enclosed by their own surface (folds of scanned meshes: > 90% of rays hit
+        back faces) the transfer of their nearest visible neighbours (`prtkit.bake.folds`); always counted in
+        the repairs.
     threads : int or None
         Worker threads (default: every core). Does not change the result.
     hit_budget : float or None
@@ -127,6 +131,7 @@ class BakeSettings:
     cache_spacing: float | None = None
     shading_normals: str = "smooth"
     max_edge: float | None = None
+    fix_folds: bool = True
     threads: int | None = None
     hit_budget: float | None = None
 
@@ -177,6 +182,8 @@ class BakeSettings:
                               f"got {self.shading_normals!r}")
         if self.max_edge is not None and not (_real(self.max_edge) and self.max_edge > 0):
             raise PrtkitError(f"max_edge must be a length > 0, got {self.max_edge!r}")
+        if not isinstance(self.fix_folds, (bool, np.bool_)):
+            raise PrtkitError(f"fix_folds must be true or false, got {self.fix_folds!r}")
         if self.threads is not None:
             object.__setattr__(self, "threads", _int(self.threads, "threads", 1, 4096))
         if self.hit_budget is not None and not (_real(self.hit_budget) and self.hit_budget >= 0):
