@@ -72,14 +72,27 @@ def case_bunny() -> dict:
         frames = sample_frames(sources.normals[sel], sel, 0, STREAM_SOURCES)
         batches.append(generate_rays(sources.positions[sel], sources.offset_dirs[sel], frames, pattern, offset, rb))
 
+    # the bake's auxiliary closest-hit rays (surface-cache proximity, folds test): as many again, same query
+    n_aux = sum(m.get("auxiliary_rays", {}).values())
+    aux = []
+    for o1, d1, _, _ in batches:
+        if n_aux <= 0:
+            break
+        aux.append((o1[:n_aux], d1[:n_aux]))
+        n_aux -= len(aux[-1][0])
+
     def cast(a, b):
-        o1, d1, o2, d2 = batches[a]
-        caster._scene.run(o1, d1, output=1)
-        caster._scene.run(o2, d2, query="OCCLUDED")
+        if a < len(batches):
+            o1, d1, o2, d2 = batches[a]
+            caster._scene.run(o1, d1, output=1)
+            caster._scene.run(o2, d2, query="OCCLUDED")
+        else:
+            o, d = aux[a - len(batches)]
+            caster._scene.run(o, d, output=1)
 
     with threadpool_limits(1):
         t0, c0 = time.perf_counter(), time.process_time()
-        parallel_chunks(cast, len(batches), 1, n_threads())
+        parallel_chunks(cast, len(batches) + len(aux), 1, n_threads())
         t_embree, c_embree = time.perf_counter() - t0, time.process_time() - c0
     # the bake again, right after the baseline, so that a change of load between the two is averaged out
     t0, c0 = time.perf_counter(), time.process_time()
@@ -88,12 +101,14 @@ def case_bunny() -> dict:
     c_bake = 0.5 * (c_bake + time.process_time() - c0)
     n_rays = sum(len(b[0]) + len(b[2]) for b in batches)
     assert n_rays == m["rays_cast"], (n_rays, m["rays_cast"])
+    n_rays += sum(len(a[0]) for a in aux)
     t_direct = m["timings_s"]["direct"]
     return {
         "case": "bunny", "vertices": prt.n_samples, "order": order, "rays": rays, "bounce_rays": rb,
         "bounces": bounces, "bake_s (mean of the runs before and after the baseline)": round(t_bake, 2),
-        "timings_s": m["timings_s"], "rays_cast": m["rays_cast"],
-        "rays_per_s_M": round(m["rays_cast"] / t_bake / 1e6, 2),
+        "timings_s": m["timings_s"], "rays_cast": m["rays_cast"], "auxiliary_rays": m.get("auxiliary_rays"),
+        "surface_cache_points": (m.get("surface_cache") or {}).get("extra_points"),
+        "rays_per_s_M": round(n_rays / t_bake / 1e6, 2),
         "shadowed_pass_rays_per_s_M": round(m["rays_cast"] / t_direct / 1e6, 2),
         "vertex_samples_per_s": round(prt.n_samples / t_bake), "embree_alone_s": round(t_embree, 2),
         "embree_alone_rays_per_s_M": round(n_rays / t_embree / 1e6, 2),
@@ -102,7 +117,7 @@ def case_bunny() -> dict:
         # CPU seconds (all threads): robust when other processes share the cores
         "cpu_s": {"bake": round(c_bake, 2), "embree_alone": round(c_embree, 2)},
         "ratio_cpu_bake_to_embree": round(c_bake / c_embree, 3),
-        "rays_per_cpu_s_M": round(m["rays_cast"] / c_bake / 1e6, 2),
+        "rays_per_cpu_s_M": round(n_rays / c_bake / 1e6, 2),
         "load_average_1min": round(__import__("os").getloadavg()[0], 2),
         "threads": n_threads(), "rotation": m["rotation"], "peak_rss_MB": round(peak_rss_mb()),
     }

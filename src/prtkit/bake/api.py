@@ -60,6 +60,7 @@ class _World:
 
     def __init__(self, scene: Scene, settings: BakeSettings):
         self.scene = scene
+        self.aux_rays = {"proximity": 0, "folds": 0}  # closest-hit rays cast outside the passes
         self.diag = scene.diagonal() or 1.0
         objs = scene.receivers + scene.blockers
         self.objects = objs
@@ -108,6 +109,7 @@ class _World:
                 out[a:b] = t.min(axis=1) + offset
 
             parallel_chunks(work, len(p), max(1, RAYS_PER_CHUNK // PROXIMITY_RAYS), threads)
+            self.aux_rays["proximity"] += len(p) * PROXIMITY_RAYS
             return out
 
         return distance
@@ -335,6 +337,7 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
         "prtkit_version": __version__, "settings": s.metadata(),
         "scene": scene.describe(),
         "repairs": {o.name: list(o.repairs) for o in scene.objects},
+        "auxiliary_rays": dict(world.aux_rays),
         "surface_cache": world.cache.summary(world.cache_spacing, world.shading_normals) if s.interreflected
         else None,
         "notes": notes,
@@ -361,6 +364,8 @@ def _repair_folds(world: _World, s: BakeSettings, transfer, parts, meta) -> None
         back[a:b] = is_back.reshape(b - a, FOLD_RAYS).mean(axis=1)
 
     parallel_chunks(work, n, max(1, RAYS_PER_CHUNK // FOLD_RAYS), s.threads or n_threads())
+    world.aux_rays["folds"] += n * FOLD_RAYS
+    meta["auxiliary_rays"] = dict(world.aux_rays)
     bad = enclosed_vertices(back, rv.active)
     meta["enclosed_vertices"] = int(bad.sum())
     if not bad.any():
