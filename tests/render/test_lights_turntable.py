@@ -24,8 +24,11 @@ def test_terms_add_up_and_match_their_sources(data_dir):
     np.testing.assert_allclose(eval_sh(np.eye(3), 2) @ sky.coeffs, 0.5, atol=1e-12)
     both = parse_light("sun:0,2,0:1,2,3+sky:0.5,0.5,0.5", 4)
     np.testing.assert_allclose(both.coeffs, sun.coeffs + parse_light("sky:0.5,0.5,0.5", 4).coeffs)
-    probe = parse_light("uffizi", 3)
+    probe = parse_light("uffizi", 3, window="none")
     np.testing.assert_allclose(probe.coeffs, project_probe(bundled_probe("uffizi"), 3))
+    # by default a probe is windowed against ringing (issue #9): the gentlest Hanning window that is non-negative
+    np.testing.assert_allclose(parse_light("uffizi", 3).coeffs,
+                               project_probe(bundled_probe("uffizi"), 3, window="auto"))
     # The background of a probe light is the probe at full resolution (not its SH): it shows the zenith.
     path = data_dir / "probes" / "uffizi_latlong_256x128.hdr"
     same = parse_light(str(path), 3)
