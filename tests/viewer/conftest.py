@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import threading
 from functools import partial
@@ -21,41 +20,13 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
-VIEWER_NODE_MODULES = REPO / "viewer" / "node_modules"
-CHROMIUM = Path(os.environ.get("PRTKIT_CHROMIUM", "/usr/bin/chromium"))
 
-
-def missing_browser_tools() -> str | None:
-    """Why the browser tests cannot run here, or None."""
-    if shutil.which("node") is None:
-        return "node is not installed"
-    if not CHROMIUM.exists():
-        return f"{CHROMIUM} is missing (apt-get install chromium)"
-    for pkg in ("playwright-core", "gltf-validator"):
-        if not (VIEWER_NODE_MODULES / pkg).is_dir():
-            return f"viewer/node_modules/{pkg} is missing (cd viewer && npm ci)"
-    if not (REPO / "src" / "prtkit" / "viewer" / "static" / "index.html").is_file():
-        return "the viewer bundle is not built (make viewer)"
-    return None
+# The browser_tools and run_node fixtures live in tests/conftest.py (shared with tests/export), as does the
+# CI=true rule: without the tools these tests skip locally and fail in CI.
 
 
 @pytest.fixture(scope="session")
-def browser_tools():
-    why = missing_browser_tools()
-    if why:
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"browser tests must run in CI, but {why}")
-        pytest.skip(f"browser tests need node + chromium + viewer/node_modules: {why}")
-    return True
-
-
-def run_node(script: Path, *args, timeout: float = 150.0) -> subprocess.CompletedProcess:
-    return subprocess.run(["node", str(script), *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout, cwd=REPO)
-
-
-@pytest.fixture(scope="session")
-def drive(browser_tools, tmp_path_factory):
+def drive(run_node, tmp_path_factory):
     """drive(spec) -> {results, console, pageErrors, failedRequests}: run steps in headless Chromium."""
     folder = tmp_path_factory.mktemp("drive")
     counter = iter(range(10_000))
@@ -197,7 +168,7 @@ def decode_linear():
 
 
 @pytest.fixture(scope="session")
-def node_script(browser_tools):
+def node_script(run_node):
     """node_script(name, *args) -> CompletedProcess of `node tests/viewer/<name> args...`."""
     return lambda name, *args: run_node(HERE / name, *args)
 
@@ -223,3 +194,118 @@ def texel_viewer_url(spot_texels, probes):
     yield _serve(srv)
     srv.shutdown()
     srv.server_close()
+
+
+# ---- references: prtkit's CPU renderer at the page's camera --------------------------------------------------
+
+def _orbit_camera(prt, width: int = 240, height: int = 180):
+    """prtkit render's default orbit camera (azimuth 30, elevation 20, fov 35) around the bake's mesh."""
+    from prtkit.render.camera import orbit
+
+    v = prt.mesh_vertices
+    return orbit(30.0, 20.0, bounds=np.stack([v.min(0), v.max(0)]), fov=35.0, width=width, height=height)
+
+
+def _cpu_image(prt, radiance, cam):
+    """(rgb, alpha) of `prtkit render`'s ray caster for per-vertex exit radiance at camera `cam`."""
+    from prtkit.render.renderer import View
+
+    view = View(prt, cam, spp=1)
+    return view.shade(radiance), view.alpha
+
+
+def _rel_mad(page_rgb, page_alpha, ref_rgb, ref_alpha) -> tuple[float, int]:
+    """Mean absolute difference over the object's pixels, relative to the reference's mean there.
+
+    Object pixels: covered in both images and not on the silhouette (1-pixel erosion), where the
+    rasteriser's and the ray caster's coverage rules may disagree.
+    """
+    from scipy.ndimage import binary_erosion
+
+    mask = binary_erosion((page_alpha > 0.5) & (ref_alpha > 0.5))
+    d = np.abs(page_rgb[mask] - ref_rgb[mask]).mean()
+    return float(d / np.abs(ref_rgb[mask]).mean()), int(mask.sum())
+
+
+@pytest.fixture(scope="session")
+def cpu_ref():
+    """camera(prt, w, h), image(prt, radiance, cam) -> (rgb, alpha), rel_mad(page rgb, alpha, ref rgb, alpha)."""
+    from types import SimpleNamespace
+
+    return SimpleNamespace(camera=_orbit_camera, image=_cpu_image, rel_mad=_rel_mad)
+
+
+# ---- three-prt (js/three-prt): the npm package, its example page and a harness page ---------------------------
+
+THREE_PRT = REPO / "js" / "three-prt"
+
+
+def _ci() -> bool:
+    return os.environ.get("CI", "").lower() == "true"
+
+
+@pytest.fixture(scope="session")
+def three_prt_dist(browser_tools):
+    """js/three-prt built with `npm run build` (dist/); needs js/three-prt/node_modules (make browser-deps)."""
+    if not (THREE_PRT / "node_modules" / "three").is_dir() or not (THREE_PRT / "node_modules" / "typescript").is_dir():
+        why = "js/three-prt/node_modules is missing (cd js/three-prt && npm ci, or make browser-deps)"
+        if _ci():
+            pytest.fail(f"three-prt tests must run in CI, but {why}")
+        pytest.skip(why)
+    r = subprocess.run(["npm", "run", "build"], cwd=THREE_PRT, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, f"npm run build failed in js/three-prt:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+    return THREE_PRT / "dist"
+
+
+class _MappedHandler(SimpleHTTPRequestHandler):
+    """Static files from several folders: the longest URL prefix in `mounts` that matches wins."""
+
+    mounts: dict[str, Path] = {}
+
+    def translate_path(self, path):
+        from urllib.parse import unquote, urlparse
+
+        p = unquote(urlparse(path).path)
+        for prefix in sorted(self.mounts, key=len, reverse=True):
+            if p.startswith(prefix):
+                root = self.mounts[prefix].resolve()
+                f = (root / p[len(prefix):]).resolve()
+                return str(f) if f == root or root in f.parents else str(root / "__outside__")
+        return str(Path("/nonexistent"))
+
+    def log_message(self, fmt, *args):
+        pass
+
+
+@pytest.fixture(scope="session")
+def serve_three_prt(three_prt_dist):
+    """serve(data_dir, three_dir=None) -> base URL: js/three-prt at /, tests/viewer/harness at /harness/, the
+    folder `data_dir` at /data/, and optionally another three.js install at /node_modules/three/."""
+    servers = []
+
+    def _serve_mounts(data_dir: Path, three_dir: Path | None = None) -> str:
+        mounts = {"/": THREE_PRT, "/harness/": HERE / "harness", "/data/": Path(data_dir)}
+        if three_dir is not None:
+            mounts["/node_modules/three/"] = Path(three_dir)
+        handler = type("Mapped", (_MappedHandler,), {"mounts": mounts})
+        srv = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        servers.append(srv)
+        return _serve(srv)
+
+    yield _serve_mounts
+    for srv in servers:
+        srv.shutdown()
+        srv.server_close()
+
+
+@pytest.fixture(scope="session")
+def previous_three(tmp_path_factory, three_prt_dist):
+    """three.js 0.186.1 (the release before the viewer's pinned 0.187.0), from the npm registry into a
+    temporary folder."""
+    folder = tmp_path_factory.mktemp("three-0.186.1")
+    r = subprocess.run(["npm", "install", "--no-audit", "--no-fund", "--no-package-lock", "--prefer-offline",
+                        "--prefix", str(folder),
+                        "three@0.186.1"], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        pytest.fail(f"npm install three@0.186.1 failed (the npm registry must be reachable):\n{r.stderr[-2000:]}")
+    return folder / "node_modules" / "three"

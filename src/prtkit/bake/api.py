@@ -23,6 +23,7 @@ from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
 from ..sh import eval_sh
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
+from .subsurface import subsurface_for
 from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
 from .cache import DEFAULT_SPACING_FRACTION, build_surface_cache
 from .folds import ENCLOSED_FRACTION, FOLD_RAYS, enclosed_vertices, fill_from_neighbours
@@ -197,7 +198,8 @@ class _Passes:
     which then gets its own direct pass and its own gather from the sources' previous bounce.
     """
 
-    def __init__(self, world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool):
+    def __init__(self, world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool,
+                 kind: str = "vertices"):
         s = settings
         self.s = s
         self.world = world
@@ -206,12 +208,18 @@ class _Passes:
                              offset=OFFSET_FRACTION * world.diag, tmin=0.0 if s.tmin is None else float(s.tmin),
                              tmax=s.tmax, threads=s.threads or n_threads(), seed=s.seed, cache=world.cache)
         self.samples_are_sources = samples is None
-        self.sources = world.sources()
         self.samples = world.receiver_vertices() if samples is None else samples
+        self.disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
+        # translucent receivers (docs/subsurface.md): after the direct pass and each bounce. It sets their albedo
+        # to 1 in place, so it comes before the sources copy the albedo (surface-cache points of translucent
+        # objects keep the interpolated albedo and are not diffused)
+        self.sss = None if kind == "points" else subsurface_for(
+            s.subsurface, world.receivers, world.vertex_offsets, self.samples, self.samples_are_sources,
+            world.albedo, self.disable)
+        self.sources = world.sources()
         self.pattern = cosine_pattern(s.rays, s.seed)
         self.y_pattern = eval_sh(self.pattern, s.order).astype(np.float32)
         self.pattern_hits = self.pattern[:s.effective_bounce_rays]
-        self.disable = None if progress else True  # None: _util.progress decides (PRTKIT_PROGRESS=0 hides bars)
         budget = s.hit_budget
         self.hit_budget = 0.25 * os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") if budget is None \
             else budget
@@ -278,12 +286,13 @@ class _Passes:
         return sum(0 if st is None else st.stored_hits for st in (self.src_store, self.smp_store))
 
 
-def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool, extra_notes):
+def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool, extra_notes,
+         kind: str = "vertices"):
     """The bake: the direct pass, then one bounce pass per bounce; returns (samples, transfer, bounce parts,
     metadata)."""
     s = settings
-    run = _Passes(world, samples, s, progress)
-    samples = run.samples
+    run = _Passes(world, samples, s, progress, kind)
+    samples, sss, samples_are_sources = run.samples, run.sss, run.samples_are_sources
     n2, nb2 = s.order ** 2, s.effective_bounce_order ** 2
     run.lap("setup")
     d, d_src = run.direct()
@@ -292,21 +301,27 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     sources = run.sources
     src_rgb = s.interreflected and not _is_grey(sources.albedo, sources.active)
     smp_rgb = not s.albedo_apart and not _is_grey(samples.albedo, samples.active)
-    c = 3 if (src_rgb or smp_rgb) else 1
-    c_src = 3 if src_rgb else 1
+    c = 3 if (src_rgb or smp_rgb or sss) else 1
+    c_src = 3 if (src_rgb or sss) else 1
     rho = samples.albedo[:, :c].astype(np.float32)[:, :, None]  # (n, c, 1)
     own = np.ones_like(rho) if s.albedo_apart else rho
 
     parts = [np.broadcast_to(own * d.astype(np.float32)[:, None, :], (samples.n, c, n2)).copy()]
+    if sss:
+        sss.samples(d, parts[0], own, samples.positions, samples_are_sources)
     energy = [float(np.abs(parts[0][:, :, 0]).mean())]
     notes = list(extra_notes)
     if s.interreflected:
         rho_src = sources.albedo[:, :c_src].astype(np.float32)[:, :, None]
         prev = rho_src * d_src[:, None, :nb2].astype(np.float32)  # (V, c_src, nb2), exit radiance at sources
+        if sss:
+            sss.sources(d_src[:, :nb2], prev, rho_src, world.positions)
         for k in range(1, s.max_bounces + 1):
             g, g_src = run.bounce(k, prev)
             part = np.zeros((samples.n, c, n2), np.float32)
             part[:, :, :nb2] = own * g  # g has c_src channels, broadcast to c
+            if sss:
+                sss.samples(g, part[:, :, :nb2], own, samples.positions, samples_are_sources)
             parts.append(part)
             energy.append(float(np.abs(part[:, :, 0]).mean()))
             run.lap("bounces")
@@ -314,7 +329,10 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
                 break
             if k == s.max_bounces:
                 break
-            prev = rho_src * (run.source_bounce(k, prev) if g_src is None else g_src)
+            g_src = run.source_bounce(k, prev) if g_src is None else g_src
+            prev = rho_src * g_src
+            if sss:
+                sss.sources(g_src, prev, rho_src, world.positions)
         if s.tolerance is not None and len(parts) - 1 == MAX_BOUNCES and energy[-1] > s.tolerance * energy[0]:
             notes.append(f"tolerance {s.tolerance} not reached after {MAX_BOUNCES} bounces")
     bounce_parts = np.stack(parts)
@@ -342,6 +360,7 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
         else None,
         "notes": notes,
         "objects": [o.name for o in world.receivers],
+        "subsurface": sss.metadata() if sss else None,
     }
     return samples, transfer, bounce_parts, metadata
 
@@ -441,7 +460,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         coords = None
         if s.texels is not None:
             samples, coords, n_inner, tnotes = _texel_samples(world, s.texels)
-            samples, transfer, parts, meta = _run(world, samples, s, progress, tnotes)
+            samples, transfer, parts, meta = _run(world, samples, s, progress, tnotes, kind="texels")
             meta["n_inner_texels"] = n_inner
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
         else:
@@ -507,7 +526,7 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSe
 
     with threadpool_limits(1):
         world = _World(scene, s)
-        samples, transfer, parts, meta = _run(world, samples, s, progress, [])
+        samples, transfer, parts, meta = _run(world, samples, s, progress, [], kind="points")
     verts, faces, uvs, ids = _receiver_geometry(world) if world.receivers else (None, None, None, None)
     return PRTData(
         transfer=transfer, order=s.order, sample_kind="points", positions=samples.positions.astype(np.float32),

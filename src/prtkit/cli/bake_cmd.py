@@ -7,9 +7,47 @@ from pathlib import Path
 
 import click
 
+from .._util import check_memory
 from ..errors import PrtkitError
+from .params import OUTPUT_FILE, FiniteFloat
 
 __all__ = ["COMMANDS", "bake_command"]
+
+
+#: Bytes per sample besides its transfer (positions, normals, albedo, frames, offsets, ids), and per texel of the
+#: W x H layout while it is rasterised (distance, face and barycentrics: 20 B; nonzero indices of the covered).
+_BYTES_PER_SAMPLE = 256
+_BYTES_PER_LAYOUT_TEXEL = 40
+
+
+def estimate_bake_bytes(scene, order: int, mode: str, bounces: int, tolerance, texels, bounce_order) -> int:
+    """Upper estimate of a bake's peak memory, before it starts (texel bakes: every texel covered).
+
+    Per sample p the baker keeps the direct part and each bounce part (c = 3 channels, order**2 float32 each)
+    and their sum; per bounce-source vertex the direct and the previous bounce's transfer. The Embree hit store
+    has its own budget (a quarter of the memory) and is not counted.
+
+    Examples
+    --------
+    >>> from prtkit.scene import demo_scene
+    >>> estimate_bake_bytes(demo_scene(), 6, "interreflected", 2, None, (8192, 8192), None) > 100 * 2 ** 30
+    True
+    """
+    from ..bake.api import MAX_BOUNCES
+
+    n2 = order * order
+    nb2 = (bounce_order or order) ** 2
+    n_bounces = 0 if mode != "interreflected" else (MAX_BOUNCES if tolerance is not None else bounces)
+    sources = sum(o.n_vertices for o in scene.objects)
+    if texels is not None:
+        layout = texels[0] * texels[1]
+        n = layout
+    else:
+        layout = 0
+        n = sum(o.n_vertices for o in scene.receivers)
+    per_sample = 3 * n2 * 4 * (n_bounces + 2) + n2 * 4 + _BYTES_PER_SAMPLE
+    per_source = (n2 + 3 * 3 * nb2) * 4 + _BYTES_PER_SAMPLE if n_bounces else 0
+    return n * per_sample + sources * per_source + layout * _BYTES_PER_LAYOUT_TEXEL
 
 
 def _texels(value: str | None):
@@ -18,56 +56,77 @@ def _texels(value: str | None):
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", value)
     if not m:
         raise click.BadParameter(f"expected WxH (e.g. 512x512), got {value!r}", param_hint="--texels")
-    return int(m.group(1)), int(m.group(2))
+    w, h = int(m.group(1)), int(m.group(2))
+    if not (1 <= w <= 8192 and 1 <= h <= 8192):
+        raise click.BadParameter(f"W and H must be in 1..8192, got {value!r}", param_hint="--texels")
+    return w, h
 
 
 @click.command("bake")
 @click.argument("scene", metavar="SCENE")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
               help="The .prt file to write.")
-@click.option("--order", "-n", type=int, default=6, show_default=True, help="SH order (bands), 1..16.")
-@click.option("--rays", "-r", type=int, default=1024, show_default=True, help="Directions per sample.")
+@click.option("--order", "-n", type=click.IntRange(1, 16), default=6, show_default=True, help="SH order (bands).")
+@click.option("--rays", "-r", type=click.IntRange(1, 1 << 20), default=1024, show_default=True,
+              help="Directions per sample.")
 @click.option("--mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")), default="interreflected",
               show_default=True, help="Transport to simulate.")
-@click.option("--bounces", "-b", type=int, default=2, show_default=True,
+@click.option("--bounces", "-b", type=click.IntRange(0, 64), default=2, show_default=True,
               help="Interreflection bounces after the direct light.")
-@click.option("--tolerance", type=float, default=None,
+@click.option("--tolerance", type=FiniteFloat(0.0, 1.0, min_open=True, max_open=True), default=None,
               help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
 @click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
-@click.option("--bounce-rays", type=int, default=None, help="Rays per sample for the bounces [default: rays/4].")
-@click.option("--bounce-order", type=int, default=None, help="SH order of the bounces [default: order].")
+@click.option("--seed", type=click.IntRange(0, 2 ** 32 - 1), default=0, show_default=True,
+              help="Seed of the ray pattern.")
+@click.option("--bounce-rays", type=click.IntRange(min=1), default=None, help="Rays per sample for the bounces [default: rays/4].")
+@click.option("--bounce-order", type=click.IntRange(1, 16), default=None, help="SH order of the bounces [default: order].")
 @click.option("--albedo-apart", is_flag=True, help="Keep the albedo out of the transfer (better for compression).")
 @click.option("--direct", type=click.Choice(("shadowed", "unshadowed")), default="shadowed", show_default=True,
               help="Direct light that the bounces start from (interreflected mode).")
-@click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
-@click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
-@click.option("--max-edge", type=float, default=None,
+@click.option("--tmin", type=FiniteFloat(0.0), default=None, help="Ignore hits closer than this (world units).")
+@click.option("--tmax", type=FiniteFloat(0.0, min_open=True), default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--subsurface", default=None, metavar="MATERIAL|file.toml",
+              help="Make every receiver translucent: a measured material (marble, skin1, ...) or a TOML table.")
+@click.option("--scale", type=FiniteFloat(0.0, min_open=True), default=1000.0, show_default=True, metavar="MM_PER_UNIT",
+              help="Millimetres per scene unit, for the subsurface coefficients (per mm).")
+@click.option("--single-scattering", is_flag=True,
+              help="Add the subsurface single-scattering term (diffusely averaged; docs/subsurface.md).")
+@click.option("--max-edge", type=FiniteFloat(0.0, min_open=True), default=None,
               help="Subdivide receivers until no edge is longer than this (world units), for vertex bakes.")
 @click.option("--shading-normals", type=click.Choice(("smooth", "face")), default="smooth", show_default=True,
               help="Normal that shades bounce hits: interpolated vertex normals, or face normals.")
-@click.option("--cache-spacing", type=float, default=None,
+@click.option("--cache-spacing", type=FiniteFloat(0.0, min_open=True), default=None,
               help="Spacing of the surface cache that carries bounce light [default: scene diagonal / 32].")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, max_edge, shading_normals, cache_spacing, quiet):
+                 albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, max_edge, shading_normals,
+                 cache_spacing, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
+    from ..bake.subsurface import SubsurfaceSettings, material_from_spec
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
     if output.suffix.lower() != ".prt":
         raise PrtkitError(f"{output}: the output file must end in .prt")
-    settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
-                            texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
-                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct, max_edge=max_edge,
-                            shading_normals=shading_normals, cache_spacing=cache_spacing)
+    tex = _texels(texels)
+    sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale,
+                             single_scattering=single_scattering)
+    settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
+                            seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
+                            tmin=tmin, tmax=tmax, direct=direct, max_edge=max_edge, shading_normals=shading_normals,
+                            cache_spacing=cache_spacing, subsurface=sss)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
+    what = f"--texels {tex[0]}x{tex[1]}" if tex is not None else f"{scene}"
+    check_memory(estimate_bake_bytes(sc, order, mode, bounces, tolerance, tex, bounce_order),
+                 f"bake of {what} at order {order} with {bounces} bounce(s)")
     if not quiet:
         for obj in sc.objects:
             for note in obj.repairs:
                 click.echo(f"{obj.name}: {note}", err=True)
+    for w in _subsurface_warnings(sc, sss):
+        click.echo(f"warning: {w}", err=True)
     data = bake(sc, settings, progress=not quiet)
     path = save_prt(output, data)
     if not quiet:
@@ -81,9 +140,21 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
                    f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
+        if m.get("subsurface"):
+            diff = m["subsurface"]["diffusion_s"]
+            cast = max(m["time_s"] - diff, 1e-9)
+            click.echo(f"subsurface diffusion {diff:.2f} s ({sum(m['subsurface']['irradiance_samples']):,} "
+                       f"irradiance samples); without it {m['rays_cast'] / cast / 1e6:.2f} M rays/s")
         for note in m.get("notes", []):
             click.echo(f"note: {note}", err=True)
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+def _subsurface_warnings(scene, sss) -> list[str]:
+    from ..scene.repair import boundary_edge_fraction
+
+    return [f"object {o.name!r} is an open mesh: subsurface light leaks out of its holes (baked anyway)"
+            for o in scene.receivers if (o.subsurface or sss.material) and boundary_edge_fraction(o.faces) > 0]
 
 
 COMMANDS = [bake_command]

@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
+from .params import FINITE, OUTPUT_FILE
 
 _SWEEP_K = (1, 4, 16, 64, 256)
 _SWEEP_N = (1, 2, 4, 8, 12, 16, 24)
@@ -24,7 +25,7 @@ def _int_list(text: str, name: str) -> list[int]:
 
 @click.command("compress")
 @click.argument("input", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("-o", "--output", type=OUTPUT_FILE,
               help="Output .prtc (or, with --sweep, the PNG plot).")
 @click.option("-k", "--clusters", type=int, default=None, help="Clusters K (default 64; searched with a target).")
 @click.option("-n", "--vectors", type=int, default=None,
@@ -34,7 +35,7 @@ def _int_list(text: str, name: str) -> list[int]:
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Per-sample weight storage; int16 is D3DX's normalised layout (N=4: one short4 + 1 byte id).")
 @click.option("--uneven", is_flag=True, help="Spread the K*N vectors over clusters by eigenvalue.")
-@click.option("--max-error", type=float, default=None, help="Target relative RMS error (searches K and N).")
+@click.option("--max-error", type=FINITE, default=None, help="Target relative RMS error (searches K and N).")
 @click.option("--max-bytes", type=int, default=None, help="Target payload bytes (searches K and N).")
 @click.option("--seed", type=int, default=0, show_default=True, help="k-means++ seed.")
 @click.option("--max-iter", type=int, default=30, show_default=True, help="Iterative rounds at most.")
@@ -87,6 +88,12 @@ def _sweep(input, output, weights, seed, ks, ns):
 
     if output is not None and output.suffix.lower() != ".png":
         raise PrtkitError(f"{output}: the sweep plot must be a .png")
+    if output is not None:
+        try:    # checked before the sweep's work; matplotlib is optional (the `plot` extra)
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise PrtkitError(f"{output}: plotting the sweep needs matplotlib: pip install 'prtkit[plot]' "
+                              "(or leave out -o to print the table only)") from None
     prt = load_prt(input)
     x = flatten_transfer(prt)
     ks = [k for k in ks if 1 <= k <= x.shape[0]]

@@ -14,6 +14,7 @@ from pathlib import Path
 import click
 import numpy as np
 
+from .params import OUTPUT_DIR
 from .window_option import window_option
 
 __all__ = ["COMMANDS", "demo_cmd", "run_demo", "DemoSettings"]
@@ -161,7 +162,7 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
 
 @click.command("demo")
 @click.option("--output", "-o", "out_dir", default="prtkit-demo", show_default=True,
-              type=click.Path(file_okay=False, path_type=Path), help="Folder to write into.")
+              type=OUTPUT_DIR, help="Folder to write into.")
 @window_option
 def demo_cmd(out_dir, window):
     """Bake the bunny on a ground plane, light it with the Uffizi probe, write pictures to ./prtkit-demo/."""
