@@ -94,6 +94,9 @@ class BakeSettings:
     max_edge : float or None
         Vertex bakes: subdivide every receiver until no edge is longer than this (world units;
         `prtkit.scene.subdivide`), so that shadows and bounce light inside large triangles get samples.
+    subsurface : prtkit.bake.subsurface.SubsurfaceSettings or None
+        Translucent receivers (docs/subsurface.md); objects with a scene-file `subsurface` key are translucent
+        anyway.
     fix_folds : bool
         Vertex bakes: give vertices enclosed by their own surface (folds of scanned meshes: > 90% of rays hit
         back faces) the transfer of their nearest visible neighbours (`prtkit.bake.folds`); always counted in
@@ -132,6 +135,7 @@ class BakeSettings:
     shading_normals: str = "smooth"
     max_edge: float | None = None
     fix_folds: bool = True
+    subsurface: object = None
     threads: int | None = None
     hit_budget: float | None = None
 
@@ -229,8 +233,10 @@ class BakeSettings:
 
     def metadata(self) -> dict:
         """The settings that decide the result, JSON-serialisable (threads and hit_budget do not)."""
-        d = asdict(self)
+        sub = self.subsurface
+        d = asdict(replace(self, subsurface=None))
         del d["threads"], d["hit_budget"]
+        d["subsurface"] = None if sub is None else repr(sub)
         if d["texels"] is not None:
             d["texels"] = list(d["texels"])
         if d["cache_spacing"] is not None:
