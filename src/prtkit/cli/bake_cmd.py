@@ -91,12 +91,19 @@ def _texels(value: str | None):
               help="Millimetres per scene unit, for the subsurface coefficients (per mm).")
 @click.option("--single-scattering", is_flag=True,
               help="Add the subsurface single-scattering term (diffusely averaged; docs/subsurface.md).")
+@click.option("--max-edge", type=FiniteFloat(0.0, min_open=True), default=None,
+              help="Subdivide receivers until no edge is longer than this (world units), for vertex bakes.")
+@click.option("--shading-normals", type=click.Choice(("smooth", "face")), default="smooth", show_default=True,
+              help="Normal that shades bounce hits: interpolated vertex normals, or face normals.")
+@click.option("--cache-spacing", type=FiniteFloat(0.0, min_open=True), default=None,
+              help="Spacing of the surface cache that carries bounce light [default: scene diagonal / 32].")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, quiet):
+                 albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, max_edge, shading_normals,
+                 cache_spacing, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
-    from ..bake import bake
+    from ..bake import BakeSettings, bake
     from ..bake.subsurface import SubsurfaceSettings, material_from_spec
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
@@ -106,6 +113,10 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
     tex = _texels(texels)
     sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale,
                              single_scattering=single_scattering)
+    settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
+                            seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
+                            tmin=tmin, tmax=tmax, direct=direct, max_edge=max_edge, shading_normals=shading_normals,
+                            cache_spacing=cache_spacing, subsurface=sss)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     what = f"--texels {tex[0]}x{tex[1]}" if tex is not None else f"{scene}"
     check_memory(estimate_bake_bytes(sc, order, mode, bounces, tolerance, tex, bounce_order),
@@ -116,9 +127,7 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                 click.echo(f"{obj.name}: {note}", err=True)
     for w in _subsurface_warnings(sc, sss):
         click.echo(f"warning: {w}", err=True)
-    data = bake(sc, order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
-                seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
-                tmin=tmin, tmax=tmax, direct=direct, progress=not quiet, subsurface=sss)
+    data = bake(sc, settings, progress=not quiet)
     path = save_prt(output, data)
     if not quiet:
         m = data.metadata
@@ -136,6 +145,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
             cast = max(m["time_s"] - diff, 1e-9)
             click.echo(f"subsurface diffusion {diff:.2f} s ({sum(m['subsurface']['irradiance_samples']):,} "
                        f"irradiance samples); without it {m['rays_cast'] / cast / 1e6:.2f} M rays/s")
+        for note in m.get("notes", []):
+            click.echo(f"note: {note}", err=True)
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
 
 

@@ -15,6 +15,7 @@ import click
 import numpy as np
 
 from .params import OUTPUT_DIR
+from .window_option import window_option
 
 __all__ = ["COMMANDS", "demo_cmd", "run_demo", "DemoSettings"]
 
@@ -45,12 +46,13 @@ def _timed(times: dict, key: str):
     return _T()
 
 
-def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
+def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "auto") -> dict:
     """Run the demo into `out_dir`; returns the report's numbers. Every file is written atomically."""
     from .._util import atomic_path, n_threads
-    from ..bake import bake
+    from ..bake import BakeSettings, bake
     from ..io.prtfile import save_prt
-    from ..lighting import bundled_probe, load_probe, project_probe
+    from ..lighting import bundled_probe, load_probe
+    from ..lighting.relighting import relighting_coeffs
     from ..render.background import probe_environment, rotated
     from ..render.camera import orbit
     from ..render.output import labelled_row, write_png
@@ -69,15 +71,15 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
         scene = demo_scene(ground_divisions=s.ground_divisions)
         probe_path = bundled_probe("uffizi")
         probe = load_probe(probe_path)
-        light = project_probe(probe, s.order)
+        light = relighting_coeffs(probe, s.order, window)
     echo(f"scene: {', '.join(f'{o.name} ({o.n_vertices} vertices)' for o in scene.objects)}; "
          f"light: {Path(probe_path).name} at order {s.order}")
 
-    common = dict(order=s.order, rays=s.rays, seed=0, progress=True)
+    settings = BakeSettings(order=s.order, rays=s.rays, mode="interreflected", bounces=s.bounces, seed=0)
     with _timed(times, "bake_unshadowed"):
-        unshadowed = bake(scene, mode="unshadowed", **common)
+        unshadowed = bake(scene, settings, mode="unshadowed")
     with _timed(times, "bake_interreflected"):
-        prt = bake(scene, mode="interreflected", bounces=s.bounces, **common)
+        prt = bake(scene, settings)
     prt_path = out_dir / "demo.prt"
     save_prt(prt_path, prt)
 
@@ -161,10 +163,11 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print) -> dict:
 @click.command("demo")
 @click.option("--output", "-o", "out_dir", default="prtkit-demo", show_default=True,
               type=OUTPUT_DIR, help="Folder to write into.")
-def demo_cmd(out_dir):
+@window_option
+def demo_cmd(out_dir, window):
     """Bake the bunny on a ground plane, light it with the Uffizi probe, write pictures to ./prtkit-demo/."""
     fast = os.environ.get("PRTKIT_DEMO_FAST", "") not in ("", "0")
-    report = run_demo(out_dir, DemoSettings(fast), echo=click.echo)
+    report = run_demo(out_dir, DemoSettings(fast), echo=click.echo, window=window)
     t = report["times"]
     click.echo(f"wrote {out_dir}/ in {t['total']:.1f} s (bake {t['bake_interreflected']:.1f} s): "
                f"side_by_side.png, bounces.png, turntable.gif, demo.prt, report.md")

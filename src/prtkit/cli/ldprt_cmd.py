@@ -108,7 +108,7 @@ def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, st
 
 
 def render_ldprt(path, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-                 background, fps, animation, anim_time, frames, evaluation, output):
+                 background, fps, animation, anim_time, frames, evaluation, output, window="auto"):
     """`prtkit render FILE.ldprt`: one posed frame (.png/.exr) or `--frames N` of an animation (.gif/.webp)."""
     import time
 
@@ -134,7 +134,7 @@ def render_ldprt(path, light_spec, rotate, intensity, camera, look_at, fov, widt
         raise PrtkitError(f"{path}: this .ldprt has no skin (fit it with --skin CHARACTER.glb)")
     if frames and animation is None:
         raise click.BadParameter("name the animation to play", param_hint="--animation")
-    light = parse_light(light_spec, model.order)
+    light = parse_light(light_spec, model.order, window)
     R = rotation_matrix(_rotation(rotate))
     L = light.coeffs if R is None else rotate_sh(light.coeffs, R)
     env = None if background == "black" else scaled(rotated(light.environment, R), intensity)

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from .params import FINITE, OUTPUT_FILE, FiniteFloat
+from .window_option import window_option
 
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
@@ -109,14 +110,15 @@ def _exposure(text: str):
               help=".ldprt: full O(n^2) evaluation or light-specialised tables (64x32 lat-long, 16x16 cube).")
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
+@window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, animation, anim_time, frames, evaluation, output):
+               bounce, background, turntable, fps, animation, anim_time, frames, evaluation, output, window):
     """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
 
     if is_ldprt(transfer):
         render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,
-                     curve, background, fps, animation, anim_time, frames, evaluation, output)
+                     curve, background, fps, animation, anim_time, frames, evaluation, output, window)
         return
     if animation is not None or frames:
         raise click.BadParameter("only an .ldprt file has animations", param_hint="--animation")
@@ -142,7 +144,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     stops = _exposure(exposure)
     t0 = time.perf_counter()
     data = load_transfer(transfer)
-    light = parse_light(light_spec, data.order)
+    light = parse_light(light_spec, data.order, window)
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
