@@ -191,11 +191,13 @@ COMPUTED_NORMALS = "normals computed (angle-weighted face normals)"
 
 # The repairs each real mesh needs, from tests/data/SOURCES.md: bun_zipper.ply winds inward and references
 # 34,834 of its 35,947 vertices; the dragon decimation has 16 unreferenced vertices; Spot and the Cornell box
-# (per object) need nothing but normals (the files have none).
+# (per object) need nothing but normals (the files have none). The dragon also has 80 vertices under folds of the
+# decimated scan (bake/folds.py; seed 0), filled from their visible neighbours.
 @pytest.mark.parametrize("name, expected", [
     ("bun_zipper.ply", {"bun_zipper": ["1113 vertices are used by no triangle", "triangles wound inward",
                                        COMPUTED_NORMALS]}),
-    ("dragon_vrip_res3.ply", {"dragon_vrip_res3": ["16 vertices are used by no triangle", COMPUTED_NORMALS]}),
+    ("dragon_vrip_res3.ply", {"dragon_vrip_res3": ["16 vertices are used by no triangle", COMPUTED_NORMALS,
+                                                   "80 vertices enclosed by the surface"]}),  # folds (#9)
     ("CornellBox-Original.obj", {o: [COMPUTED_NORMALS] for o in ("light", "tallBox", "shortBox", "leftWall",
                                                                   "rightWall", "backWall", "ceiling", "floor")}),
     ("spot_triangulated.obj", {"spot_triangulated": [COMPUTED_NORMALS]}),
@@ -345,6 +347,7 @@ def test_recasting_past_the_hit_budget_gives_the_same_bake():
     kept = bake(scene, order=3, rays=64, bounces=2, progress=False)
     recast = bake(scene, order=3, rays=64, bounces=2, hit_budget=0, progress=False)
     assert kept.metadata["stored_hits"] > 0 and recast.metadata["stored_hits"] == 0
-    n_sources = 81 + 162  # plane and ball vertices: both are bounce sources
+    # plane and ball vertices (both are bounce sources) and the surface-cache points of the plane's triangles
+    n_sources = 81 + 162 + kept.metadata["surface_cache"]["extra_points"]
     assert recast.metadata["rays_cast"] == kept.metadata["rays_cast"] + 2 * n_sources * 16  # 2 bounces, 64/4
     assert np.array_equal(kept.transfer, recast.transfer)

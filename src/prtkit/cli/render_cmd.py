@@ -8,6 +8,10 @@ from pathlib import Path
 import click
 import numpy as np
 
+from ..errors import PrtkitError
+from .params import FINITE, OUTPUT_FILE, FiniteFloat
+from .window_option import window_option
+
 
 __all__ = ["COMMANDS", "render_cmd", "info_cmd", "parse_numbers", "make_camera", "energy_by_bounce"]
 
@@ -80,10 +84,10 @@ def _exposure(text: str):
               help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
                    "join terms with '+'.")
 @click.option("--rotate", default=None, help="Turn the lighting: yaw,pitch,roll degrees or 9 numbers (row-major).")
-@click.option("--intensity", default=1.0, show_default=True, type=float, help="Linear light scale.")
+@click.option("--intensity", default=1.0, show_default=True, type=FINITE, help="Linear light scale.")
 @click.option("--camera", default=None, help="Orbit camera az,el[,dist] in degrees (default 30,20, auto-framed).")
 @click.option("--look-at", default=None, help="Camera ex,ey,ez,tx,ty,tz.")
-@click.option("--fov", default=35.0, show_default=True, type=float, help="Vertical field of view, degrees.")
+@click.option("--fov", default=35.0, show_default=True, type=FINITE, help="Vertical field of view, degrees.")
 @click.option("--width", default=512, show_default=True, type=click.IntRange(1, 16384))
 @click.option("--height", default=512, show_default=True, type=click.IntRange(1, 16384))
 @click.option("--spp", default=4, show_default=True, type=click.IntRange(1, 1024), help="Rays per pixel.")
@@ -104,11 +108,28 @@ def _exposure(text: str):
                    "the sun's bounces by PRT, its direct light with a ray-traced shadow. --light: one probe or "
                    "daylight term; the bake must keep its bounce parts.")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
-@click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--animation", default=None, help=".ldprt with a skin: the glTF animation to pose.")
+@click.option("--time", "anim_time", default=0.0, show_default=True, type=FiniteFloat(0.0, unit="seconds"),
+              help=".ldprt: seconds into --animation.")
+@click.option("--frames", default=0, type=click.IntRange(0, 3600),
+              help=".ldprt: frames of the whole --animation (output .gif or .webp).")
+@click.option("--evaluation", default="full", show_default=True, type=click.Choice(["full", "latlong", "cube"]),
+              help=".ldprt: full O(n^2) evaluation or light-specialised tables (64x32 lat-long, 16x16 cube).")
+@click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
+@window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, time_lapse, sun_split, fps, output):
-    """Relight a .prt or .prtc bake and render it from a camera."""
+               bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames, evaluation,
+               output, window):
+    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
+    from .ldprt_cmd import is_ldprt, render_ldprt
+
+    if is_ldprt(transfer):
+        render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,
+                     curve, background, fps, animation, anim_time, frames, evaluation, output, window)
+        return
+    if animation is not None or frames:
+        raise click.BadParameter("only an .ldprt file has animations", param_hint="--animation")
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
     from ..render.output import IMAGE_SUFFIXES, save_render
@@ -146,14 +167,18 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order, when=times[0] if times else None)
         light = Light(sky_c, split_env, light_spec + " (sun split)")
     else:
-        light = parse_light(light_spec, data.order, when=times[0] if times else None)   # bad terms fail here
+        light = parse_light(light_spec, data.order, window, when=times[0] if times else None)   # bad terms fail here
     cam = make_camera(data, camera, look_at, fov, width, height)
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
-    if sun_split:
-        rad = split_radiance(data, light.coeffs, sun_d, sun_E)     # checks the bake's bounce parts first
-    else:
-        rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, as one line
+        if sun_split:
+            rad = split_radiance(data, light.coeffs, sun_d, sun_E) * np.float32(intensity)   # checks the bounces
+        else:
+            rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce
+    if not np.all(np.isfinite(rad)):
+        raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the exit radiance overflows "
+                          "float32; the lighting is too bright")
     view = View(data, cam, spp=spp, show_progress=True)
     if times:
         if rot is not None:
@@ -174,10 +199,14 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         save_animation(output, frames, fps)
         what = f"{turntable} frames"
     else:
-        if sun_split:
-            img = split_image(data, view, light.coeffs, sun_d, sun_E, env, intensity)
-        else:
-            img = view.shade(rad, scaled(rotated(env, R), intensity))
+        with np.errstate(over="ignore", invalid="ignore"):
+            if sun_split:
+                img = split_image(data, view, light.coeffs, sun_d, sun_E, env, intensity)
+            else:
+                img = view.shade(rad, scaled(rotated(env, R), intensity))
+        if not np.all(np.isfinite(img)):
+            raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the image overflows "
+                              "float32; the lighting is too bright")
         if stops is None:
             stops = auto_exposure(img, view.alpha) if view.alpha.any() else auto_exposure(img)
         save_render(output, img, exposure=stops, curve=curve)
@@ -212,8 +241,14 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt or .prtc file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
+    """Describe a .prt, .prtc or .ldprt file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
+
+    from .ldprt_cmd import describe_ldprt, is_ldprt
+
+    if is_ldprt(transfer):
+        click.echo(describe_ldprt(transfer))
+        return
 
     from ..io.prtfile import PRTData
     from ..render.source import load_transfer

@@ -13,6 +13,8 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
+from .params import OUTPUT_DIR, OUTPUT_FILE
+from .window_option import window_option
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
 
@@ -23,25 +25,26 @@ def _load(path: Path):
     return load_bake(path)
 
 
-def _probes(order: int, extra: tuple[Path, ...]):
+def _probes(order: int, extra: tuple[Path, ...], window: str = "auto"):
     from ..viewer import viewer_probes
 
-    return viewer_probes(order, extra=extra)
+    return viewer_probes(order, extra=extra, window=window)
 
 
-def resolve_lighting(spec: str, order: int) -> tuple[str, np.ndarray]:
-    """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file."""
+def resolve_lighting(spec: str, order: int, window: str = "auto") -> tuple[str, np.ndarray]:
+    """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file (windowed by
+    `window`, prtkit.lighting.relighting)."""
     from ..viewer.probes import analytic_sky, probe_from_file
 
     if spec == "sky":
         return "sky", np.asarray(analytic_sky(order)["sh"])
     p = Path(spec)
     if p.exists():
-        return p.stem, np.asarray(probe_from_file(p, order)["sh"])
+        return p.stem, np.asarray(probe_from_file(p, order, window=window)["sh"])
     from ..lighting import BUNDLED_PROBES, bundled_probe
 
     if spec in BUNDLED_PROBES:
-        return spec, np.asarray(probe_from_file(bundled_probe(spec), order)["sh"])
+        return spec, np.asarray(probe_from_file(bundled_probe(spec), order, window=window)["sh"])
     raise PrtkitError(f"--lighting {spec!r}: not a file, nor a bundled probe ({', '.join(BUNDLED_PROBES)}) "
                       "nor 'sky'")
 
@@ -76,12 +79,15 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--port", type=int, default=None, help="Port on 127.0.0.1 (default: a free one).")
 @click.option("--probe", "probes", multiple=True, type=click.Path(dir_okay=False, exists=True, path_type=Path),
               help="Extra light probe image(s) to offer (any layout prtkit reads).")
-@click.option("--clusters", default=64, show_default=True, help="CPCA clusters for a .prt.")
-@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster for a .prt.")
+@click.option("--clusters", default=64, show_default=True, type=click.IntRange(min=1),
+              help="CPCA clusters for a .prt.")
+@click.option("--vectors", default=8, show_default=True, type=click.IntRange(min=1),
+              help="CPCA vectors per cluster for a .prt.")
 @click.option("--open/--no-open", "open_browser", default=False, help="Open the page in a browser.")
 @click.option("--verbose", is_flag=True, help="Log every request.")
+@window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
-def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, daylight):
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight):
     """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
@@ -94,7 +100,7 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
         _check_port(port)  # before the compression, which can take a while
     day = _daylight(daylight, data.order)
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
-    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes), clusters=clusters,
+    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window), clusters=clusters,
                             vectors=vectors, server_api=PROBE_API, daylight=day)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
@@ -115,29 +121,32 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
 
 @click.command("export")
 @click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--web", "web_dir", type=click.Path(file_okay=False, path_type=Path),
+@click.option("--web", "web_dir", type=OUTPUT_DIR,
               help="Write the viewer as a static site (index.html + assets + data) into this folder.")
-@click.option("--gltf", "gltf_path", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--gltf", "gltf_path", type=OUTPUT_FILE,
               help="Write a .glb: the mesh with the compressed transfer as vertex attributes.")
 @click.option("--lighting", default=None,
               help="Probe for the lighting files: uffizi, grace, sky, or an image file (default uffizi).")
-@click.option("--threejs-probe", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--threejs-probe", type=OUTPUT_FILE,
               help="three.js LightProbe JSON (ObjectLoader) of the lighting.")
-@click.option("--gltf-ibl", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--gltf-ibl", type=OUTPUT_FILE,
               help="EXT_lights_image_based block (irradianceCoefficients) of the lighting, JSON.")
-@click.option("--unity-sh", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--unity-sh", type=OUTPUT_FILE,
               help="Unity SphericalHarmonicsL2 numbers of the lighting, JSON.")
-@click.option("--filament-sh", type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--filament-sh", type=OUTPUT_FILE,
               help="Filament IndirectLight irradiance (cmgen sh.txt lines).")
-@click.option("--shaders", "shader_dir", type=click.Path(file_okay=False, path_type=Path),
+@click.option("--shaders", "shader_dir", type=OUTPUT_DIR,
               help="Copy the GLSL and HLSL decoding shaders into this folder.")
-@click.option("--clusters", default=64, show_default=True, help="CPCA clusters when FILE is a .prt.")
-@click.option("--vectors", default=8, show_default=True, help="CPCA vectors per cluster when FILE is a .prt.")
+@click.option("--clusters", default=64, show_default=True, type=click.IntRange(min=1),
+              help="CPCA clusters when FILE is a .prt.")
+@click.option("--vectors", default=8, show_default=True, type=click.IntRange(min=1),
+              help="CPCA vectors per cluster when FILE is a .prt.")
 @click.option("--weights", type=click.Choice(["float32", "int16"]), default="float32", show_default=True,
               help="Weight storage in the .glb when FILE is a .prt.")
+@window_option
 @click.option("--daylight", default=None, help="With --web: " + DAYLIGHT_HELP)
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
-               shader_dir, clusters, vectors, weights, daylight):
+               shader_dir, clusters, vectors, weights, window, daylight):
     """Export FILE (.prt or .prtc) for the web and for engines."""
     lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
     if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
@@ -146,12 +155,12 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     data = _load(file)
     from ..io.prtcfile import PRTCData
 
-    light_name, light = resolve_lighting(lighting or "uffizi", data.order) \
+    light_name, light = resolve_lighting(lighting or "uffizi", data.order, window) \
         if (lighting or gltf_path or any(lighting_outs.values())) else (None, None)
     if web_dir:
         from ..viewer import build_payload, write_web_bundle
 
-        payload = build_payload(data, name=file.name, probes=_probes(data.order, ()), clusters=clusters,
+        payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window), clusters=clusters,
                                 vectors=vectors, daylight=_daylight(daylight, data.order))
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
@@ -180,10 +189,12 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     if shader_dir:
         from ..export import SHADER_DIR
 
-        shader_dir.mkdir(parents=True, exist_ok=True)
+        from .._util import atomic_path
+
         for f in sorted(SHADER_DIR.iterdir()):
             if f.is_file():
-                shutil.copyfile(f, shader_dir / f.name)
+                with atomic_path(shader_dir / f.name) as tmp:
+                    shutil.copyfile(f, tmp)
         click.echo(f"prtkit export: shaders -> {shader_dir}")
 
 

@@ -4,7 +4,8 @@ A specification is one or more terms joined by '+' (their SH coefficients add up
 
     uffizi | grace                a probe bundled with prtkit (prtkit.lighting.bundled_probe)
     PATH.hdr|.exr|.pfm|.dds|...   a light probe in any layout prtkit reads (equirect, angular map, cube cross,
-                                  DDS cube); projected to the bake's order (prtkit.lighting.project_probe)
+                                  DDS cube); projected to the bake's order and windowed against ringing
+                                  (prtkit.lighting.relighting; window 'auto' unless told otherwise)
     PATH.json                     SH radiance coefficients (prtkit.io.coeffs)
     sun:dx,dy,dz[:r,g,b]          a directional light from direction (dx, dy, dz) (towards the light); colour =
                                   exit radiance of a white diffuse surface facing it, D3DX's normalisation
@@ -28,7 +29,8 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.coeffs import load_coeffs
-from ..lighting.probe import load_probe, project_probe
+from ..lighting.probe import load_probe
+from ..lighting.relighting import RELIGHT_WINDOW, relighting_coeffs
 from .background import probe_environment, sh_environment
 
 __all__ = ["Light", "parse_light", "parse_daylight", "daylight", "BUNDLED", "DAYLIGHT_KEYS"]
@@ -122,7 +124,7 @@ def daylight(params: dict, order: int, when=None):
     return coeffs, (lambda d: np.asarray(sky.radiance(d), dtype=np.float32)), sky
 
 
-def _term(spec: str, order: int, when=None):
+def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None):
     """(coeffs, environment or None, is_probe) for one term."""
     s = spec.strip()
     low = s.lower()
@@ -149,7 +151,7 @@ def _term(spec: str, order: int, when=None):
 
         s = str(bundled_probe(low))
     path = Path(s)
-    if not path.exists():
+    if not path.is_file():
         raise PrtkitError(f"light {spec!r}: no such file, and not one of {', '.join(BUNDLED)}, "
                           "sun:dx,dy,dz[:r,g,b], sky:r,g,b or daylight:...")
     if path.suffix.lower() == ".json":
@@ -158,11 +160,12 @@ def _term(spec: str, order: int, when=None):
             raise PrtkitError(f"{path}: holds {meta.get('quantity')!r} coefficients; rendering needs radiance")
         return coeffs, sh_environment(coeffs), False
     probe = load_probe(path)
-    return project_probe(probe, order), probe_environment(probe), True
+    return relighting_coeffs(probe, order, window), probe_environment(probe), True
 
 
-def parse_light(spec: str, order: int, when=None) -> Light:
-    """Resolve a light specification (module docstring) at SH `order`; `when` (a datetime) sets the time of
+def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None) -> Light:
+    """Resolve a light specification (module docstring) at SH `order`; probe terms are windowed by `window`
+    (auto | none | hanning:W | lanczos:W, prtkit.lighting.relighting); `when` (a datetime) sets the time of
     its daylight terms (a time-lapse frame).
 
     Examples
@@ -176,7 +179,10 @@ def parse_light(spec: str, order: int, when=None) -> Light:
     total = np.zeros((order * order, 3))
     env = env_sh = None
     for term in spec.split("+"):
-        c, e, is_probe = _term(term, order, when)
+        if not term.strip():
+            raise PrtkitError(f"light {spec!r}: empty term (join a probe, a coefficient .json, sun:... and "
+                              "sky:... with '+')")
+        c, e, is_probe = _term(term, order, window, when)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
         if is_probe and env is None:
