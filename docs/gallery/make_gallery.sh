@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 PRTKIT=${PRTKIT:-../../.venv/bin/prtkit}
+PYTHON=${PYTHON:-../../.venv/bin/python}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$PRTKIT" demo -o "$work/demo"
@@ -21,4 +22,15 @@ cp "$work/demo/bounces.png" demo_bounces.png
     -o "$work/spot.prt"
 "$PRTKIT" render "$work/spot.prt" --light uffizi --rotate 90,0,0 --camera 150,15 --width 480 --height 360 \
     --spp 8 -o spot_texels.png
+# The sky through a day and the sun split (docs/sky.md): an order-10 bake with its bounce part.
+"$PRTKIT" bake demo --order 10 --rays 2048 --bounces 1 -o "$work/demo10.prt"
+"$PRTKIT" render "$work/demo10.prt" --light "daylight:lat=48.14,lon=11.58,turbidity=3" --sun-split \
+    --time-lapse 2026-06-21T03:00/2026-06-21T19:30/12 --width 240 --height 180 --spp 4 --camera 30,25 \
+    -o sky_time_lapse.gif
+"$PYTHON" -c "
+import numpy as np; from PIL import Image, ImageSequence
+fr = [np.asarray(f.convert('RGB')) for f in ImageSequence.Iterator(Image.open('sky_time_lapse.gif'))]
+Image.fromarray(np.concatenate([np.concatenate(fr[i:i + 4], 1) for i in (0, 4, 8)], 0)).save(
+    'sky_time_lapse_sheet.png', optimize=True)"
+"$PYTHON" make_sun_split.py "$work/demo10.prt" sun_split_quarry.png
 ls -l ./*.png ./*.gif
