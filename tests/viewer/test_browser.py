@@ -90,8 +90,9 @@ return v.readLinear({W}, {H});"""}]
 
 def test_page_controls_and_bad_drop_keep_working(drive, viewer_url, data_dir, tmp_path, page_errors):
     """Every set, probe, tone map and the sun render without a logged error; a dropped .hdr is projected by
-    the server like project_probe; a dropped non-HDR file gives a message on the page and the server goes on."""
-    from prtkit.lighting import project_probe
+    the server like relighting_coeffs; a dropped non-HDR file gives a message on the page and the server goes on."""
+    from prtkit.lighting import load_probe
+    from prtkit.lighting.relighting import relighting_coeffs
 
     junk = tmp_path / "notes.txt"
     junk.write_text("this is not an image\n")
@@ -132,7 +133,8 @@ return {seen, info, flipped, noSun, withSun};"""},
     assert res[2]["probes"] == 0 and res[2]["messageClass"] == "error" and "not a Radiance .hdr" in res[2]["message"]
     assert res[3]["probes"] == 0 and res[3]["messageClass"] == "error" and "broken.hdr" in res[3]["message"]
     assert res[4]["probes"] == 1, res[4]
-    ref = project_probe(data_dir / "probes" / "grace_latlong_256x128.hdr", 3)
+    # the server makes relighting coefficients: the probe's projection, windowed by default (issue #9)
+    ref = relighting_coeffs(load_probe(data_dir / "probes" / "grace_latlong_256x128.hdr"), 3)
     np.testing.assert_allclose(np.array(res[5]), ref, rtol=1e-9, atol=1e-9)
 
 

@@ -176,7 +176,7 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
 
         from .._util import atomic_path
 
-        for f in sorted(SHADER_DIR.iterdir()):
+        for f in sorted(SHADER_DIR.glob("prt_cpca*")):  # the CPCA decoders (prtkit ldprt export has its own)
             if f.is_file():
                 with atomic_path(shader_dir / f.name) as tmp:
                     shutil.copyfile(f, tmp)
