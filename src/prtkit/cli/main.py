@@ -16,7 +16,7 @@ from .. import __version__
 from ..errors import PrtkitError
 
 #: Modules whose COMMANDS are added to the top-level group, in help order.
-COMMAND_MODULES = ("demo_cmd", "sh_cmd", "bake_cmd", "render_cmd", "compress_cmd", "view_cmd")
+COMMAND_MODULES = ("demo_cmd", "sh_cmd", "bake_cmd", "render_cmd", "compress_cmd", "view_cmd", "volume_cmd")
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})

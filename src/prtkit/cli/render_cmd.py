@@ -176,8 +176,14 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt or .prtc file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
+    """Describe a .prt, .prtc or .vol file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
     import json
+
+    if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
+        from .volume_cmd import describe_volume
+
+        click.echo("\n".join(describe_volume(transfer)))
+        return
 
     from ..io.prtfile import PRTData
     from ..render.source import load_transfer

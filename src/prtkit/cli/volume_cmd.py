@@ -1,0 +1,147 @@
+"""`prtkit volume bake | query | export`: volume samples of a scene, queried and exported (docs/volume.md)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+import numpy as np
+
+from ..errors import PrtkitError
+
+__all__ = ["COMMANDS", "volume_group", "describe_volume"]
+
+
+def _numbers(text, count, option):
+    try:
+        vals = [float(x) for x in str(text).replace(";", ",").split(",")]
+    except ValueError:
+        vals = []
+    if len(vals) != count:
+        raise click.BadParameter(f"expected {count} comma-separated numbers, got {text!r}", param_hint=option)
+    return vals
+
+
+@click.group("volume")
+def volume_group():
+    """Light in space: volume samples (probes) of a scene, for dynamic objects."""
+
+
+@volume_group.command("bake")
+@click.argument("scene", metavar="SCENE")
+@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="The .vol file to write.")
+@click.option("--spacing", type=float, default=None, help="Probe spacing (world units) [default: diagonal / 16].")
+@click.option("--probes", type=int, default=None, help="Probe budget instead of a spacing.")
+@click.option("--bounds", default=None, metavar="X0,Y0,Z0,X1,Y1,Z1",
+              help="The volume's box [default: the scene's bounding box].")
+@click.option("--adaptive", is_flag=True, help="Refine near surfaces and where light varies (tetrahedra).")
+@click.option("--order-in", type=int, default=3, show_default=True, help="SH order of the distant light.")
+@click.option("--order-out", type=int, default=3, show_default=True, help="SH order of the incident radiance.")
+@click.option("--rays", type=int, default=1024, show_default=True, help="Rays per probe over the sphere.")
+@click.option("--gradients", type=click.IntRange(0, 3), default=0, show_default=True,
+              help="SH gradient directions per probe (1: vertical, 2: horizontal, 3: all).")
+@click.option("--surface-mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")),
+              default="interreflected", show_default=True, help="How the scene's surfaces are baked.")
+@click.option("--bounces", type=int, default=1, show_default=True, help="Surface bounces (interreflected).")
+@click.option("--surface-rays", type=int, default=256, show_default=True, help="Rays per surface sample.")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
+def bake_cmd(scene, output, spacing, probes, bounds, adaptive, order_in, order_out, rays, gradients, surface_mode,
+             bounces, surface_rays, seed, quiet):
+    """Bake volume samples (transfer matrices from the distant light to the incident radiance) for SCENE."""
+    import time
+
+    from ..bake.settings import BakeSettings
+    from ..scene import load_scene
+    from ..volume import VolumeSettings, bake_volume
+    from ..volume.store import save_volume
+
+    if output.suffix.lower() != ".vol":
+        raise PrtkitError(f"{output}: the output file must end in .vol")
+    b = None if bounds is None else tuple(map(tuple, (lambda v: (v[:3], v[3:]))(_numbers(bounds, 6, "--bounds"))))
+    surface = BakeSettings(order=order_in, rays=surface_rays, mode=surface_mode, bounces=bounces, seed=seed)
+    s = VolumeSettings(order_in=order_in, order_out=order_out, rays=rays, spacing=spacing, probes=probes, bounds=b,
+                       adaptive=adaptive, gradients=gradients, surface=surface, seed=seed)
+    t0 = time.perf_counter()
+    vol = bake_volume(load_scene(scene), s, progress=not quiet)
+    dt = time.perf_counter() - t0
+    path = save_volume(output, vol)
+    if not quiet:
+        m = vol.metadata
+        click.echo(f"baked {vol.samples.n:,} probes ({m['layout']}, grid {m['grid_shape']}), order {order_in} -> "
+                   f"{order_out}, {vol.samples.channels} channel(s), {m['invalid_probes']} inside geometry")
+        click.echo(f"{dt:.2f} s ({vol.samples.n / dt:,.0f} probes/s)")
+        click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
+
+
+def describe_volume(path: Path) -> list[str]:
+    """Lines of `prtkit info` for a .vol file."""
+    from ..volume.store import load_volume
+
+    vol = load_volume(path)
+    s = vol.samples
+    m = vol.metadata
+    lay = vol.layout
+    out = [f"file          {path} ({path.stat().st_size / 2 ** 20:.2f} MiB)",
+           "format        .vol (volume samples: transfer matrices at points)",
+           f"orders        light {s.order_in} -> incident radiance {s.order_out}",
+           f"probes        {s.n:,}, {int((~s.valid).sum())} inside geometry (dilated)",
+           f"channels      {s.channels} ({'RGB' if s.channels == 3 else 'mono'})"]
+    if hasattr(lay, "shape"):
+        out.append(f"layout        grid {lay.shape[0]} x {lay.shape[1]} x {lay.shape[2]}, spacing "
+                   f"{', '.join(f'{x:g}' for x in lay.spacing)}")
+    else:
+        out.append(f"layout        tetrahedra ({len(lay.tets):,}) over {s.n:,} probes")
+    b = vol.bounds
+    out.append(f"bounds        {np.round(b[0], 4).tolist()} .. {np.round(b[1], 4).tolist()} (queries clamp to it)")
+    out.append(f"gradients     {0 if s.gradients is None else s.gradients.shape[1]}")
+    out.append(f"  transfer    {tuple(s.transfer.shape)} {s.transfer.dtype}, {s.transfer.nbytes / 2 ** 20:.2f} MiB")
+    if m.get("rays"):
+        out.append(f"rays          {m['rays']} per probe")
+    return out
+
+
+@volume_group.command("query")
+@click.argument("volume", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--at", "point", required=True, metavar="X,Y,Z", help="Where to sample (clamped onto the volume).")
+@click.option("--light", "-l", "light_spec", required=True, help="A probe, coefficient file or sun:... (as render).")
+@click.option("--normal", default="0,1,0", show_default=True, metavar="X,Y,Z", help="Irradiance normal.")
+def query_cmd(volume, point, light_spec, normal):
+    """Print the incident radiance SH and the irradiance at a point."""
+    from ..render.lights import parse_light
+    from ..volume.store import load_volume
+
+    vol = load_volume(volume)
+    x = np.array(_numbers(point, 3, "--at"))
+    n = np.array(_numbers(normal, 3, "--normal"))
+    if np.linalg.norm(n) == 0:
+        raise click.BadParameter("the normal must not be zero", param_hint="--normal")
+    b = vol.bounds
+    if np.any(x < b[0]) or np.any(x > b[1]):
+        click.echo(f"note: {x.tolist()} is outside the volume {np.round(b, 4).tolist()}; clamped onto it", err=True)
+    light = parse_light(light_spec, vol.samples.order_in)
+    sh = vol.radiance_at([x], light.coeffs)[0]
+    e = vol.irradiance_at([x], [n / np.linalg.norm(n)], light.coeffs)[0]
+    click.echo(f"irradiance {e.round(6).tolist()}")
+    click.echo(f"radiance SH (order {vol.samples.order_out}, RGB): {sh.round(6).tolist()}")
+
+
+@volume_group.command("export")
+@click.argument("volume", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--light", "-l", "light_spec", required=True, help="The sky the probes are lit with.")
+@click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="JSON probe grid: per probe EXT_lights_image_based-style irradianceCoefficients (9 x 3).")
+def export_cmd(volume, light_spec, json_out):
+    """Export the probes lit by a sky, for engines (docs/volume.md, "Export")."""
+    from ..render.lights import parse_light
+    from ..volume.export import volume_to_json
+    from ..volume.store import load_volume
+
+    vol = load_volume(volume)
+    light = parse_light(light_spec, vol.samples.order_in)
+    path = volume_to_json(vol, light.coeffs, json_out)
+    click.echo(f"wrote {path} ({vol.samples.n:,} probes)")
+
+
+COMMANDS = [volume_group]
