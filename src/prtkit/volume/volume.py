@@ -84,6 +84,15 @@ class Volume:
             return blend_with_gradients(s.transfer, s.gradients, s.gradient_dirs, s.positions, p, idx, w)
         return blend(s.transfer, idx, w)
 
+    def gradient_at(self, points, visibility: bool = True) -> np.ndarray | None:
+        """(q, g, c, n_out**2, n_in**2) float64 probe gradients blended with the interpolation weights at
+        `points` (along `samples.gradient_dirs`), or None when the volume stores none."""
+        s = self.samples
+        if s.gradients is None:
+            return None
+        _, idx, w = self.weights(points, visibility)
+        return blend(s.gradients, idx, w)
+
     def radiance_at(self, points, light, **kw) -> np.ndarray:
         """(q, n_out**2, 3) float64 incident radiance SH at `points` under the distant light (n_in**2, 3)."""
         return radiance_probes(self.transfer_at(points, **kw), light)
