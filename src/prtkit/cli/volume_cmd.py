@@ -145,3 +145,70 @@ def export_cmd(volume, light_spec, json_out):
 
 
 COMMANDS = [volume_group]
+
+
+@volume_group.command("render")
+@click.argument("scene_bake", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("volume", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--object", "object_bake", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help="The moving object's own vertex bake (.prt, baked alone in its frame).")
+@click.option("--path", "path_spec", required=True, metavar="X,Y,Z:X,Y,Z[:...]",
+              help="Where the object's centre goes (a polyline through these points).")
+@click.option("--frames", type=int, default=1, show_default=True, help="Frames along the path (1: its start).")
+@click.option("--scale", type=float, default=1.0, show_default=True, help="Object scale.")
+@click.option("--light", "-l", "light_spec", required=True, help="A probe, coefficient file or sun:... (as render).")
+@click.option("--eye", required=True, metavar="X,Y,Z", help="Camera position.")
+@click.option("--target", default=None, metavar="X,Y,Z", help="Camera target [default: the path's middle].")
+@click.option("--fov", type=float, default=50.0, show_default=True)
+@click.option("--size", default="480x320", show_default=True, metavar="WxH")
+@click.option("--spp", type=int, default=4, show_default=True)
+@click.option("--no-gradients", is_flag=True, help="Light the object from its centre only.")
+@click.option("--exposure", type=float, default=None, help="Stops [default: auto from the first frame].")
+@click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              help=".png (one frame, or frames side by side) or .gif (an animation).")
+def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_spec, eye, target, fov, size, spp,
+               no_gradients, exposure, output):
+    """Render a PRT object moving through a baked scene, lit by the scene's volume (CPU renderer)."""
+    from ..io.prtfile import load_prt
+    from ..render.camera import look_at
+    from ..render.dynamic import dynamic_frames
+    from ..render.lights import parse_light
+    from ..render.output import save_render
+    from ..render.tonemap import auto_exposure, tonemap, to_uint8
+    from ..render.turntable import save_animation
+    from ..volume.store import load_volume
+
+    suffix = output.suffix.lower()
+    if suffix not in (".png", ".gif"):
+        raise click.BadParameter("write .png or .gif", param_hint="--output")
+    if frames < 1:
+        raise click.BadParameter("must be >= 1", param_hint="--frames")
+    try:
+        w, h = (int(x) for x in size.lower().split("x"))
+    except ValueError:
+        raise click.BadParameter(f"expected WxH, got {size!r}", param_hint="--size") from None
+    pts = np.array([_numbers(p, 3, "--path") for p in path_spec.split(":")])
+    scene = load_prt(scene_bake)
+    obj = load_prt(object_bake)
+    vol = load_volume(volume)
+    b = vol.bounds
+    if np.any(pts < b[0]) or np.any(pts > b[1]):
+        click.echo(f"note: the path leaves the volume {np.round(b, 3).tolist()}; the light there is clamped "
+                   "to the volume's border", err=True)
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1) if len(pts) > 1 else np.zeros(0)
+    s = np.linspace(0.0, seg.sum(), frames) if len(pts) > 1 else np.zeros(frames)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    centres = np.stack([np.interp(s, cum, pts[:, a]) for a in range(3)], axis=1) if len(pts) > 1 \
+        else np.repeat(pts[:1], frames, axis=0)
+    tgt = pts.mean(axis=0) if target is None else np.array(_numbers(target, 3, "--target"))
+    cam = look_at(_numbers(eye, 3, "--eye"), tgt, fov=fov, width=w, height=h)
+    lv = parse_light(light_spec, vol.samples.order_in)
+    ls = parse_light(light_spec, scene.order)
+    imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
+                                  use_gradients=not no_gradients, background=ls.environment)
+    stops = auto_exposure(imgs[0], alphas[0]) if exposure is None else exposure
+    if suffix == ".gif":
+        save_animation(output, [to_uint8(tonemap(im, stops)) for im in imgs], 8.0)
+    else:
+        save_render(output, np.concatenate(imgs, axis=1), exposure=stops)
+    click.echo(f"wrote {output} ({frames} frame(s), exposure {stops:+.2f} stops)")

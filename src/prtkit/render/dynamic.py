@@ -74,3 +74,51 @@ def object_exit_radiance(prt, volume, light, centre, rotation=None, world_vertic
     if not prt.albedo_applied:
         out = out * prt.albedo
     return np.ascontiguousarray(out, np.float32)
+
+
+class _Combined:
+    """The scene's mesh and the placed object's, as one vertex bake for the renderer's View."""
+
+    sample_kind = "vertices"
+
+    def __init__(self, scene_prt, obj_world, obj_faces):
+        nv = len(scene_prt.mesh_vertices)
+        self.mesh_vertices = np.concatenate([scene_prt.mesh_vertices, obj_world]).astype(np.float32)
+        self.mesh_faces = np.concatenate([scene_prt.mesh_faces, np.asarray(obj_faces) + nv]).astype(np.int32)
+        self.n_samples = len(self.mesh_vertices)
+
+
+def place_object(prt, centre, scale: float = 1.0, rotation=None):
+    """World vertices (V, 3) of the object bake `prt` scaled about its bounding-box centre, turned, moved to
+    `centre`; and the rotation used."""
+    v = np.asarray(prt.positions, np.float64)
+    c0 = 0.5 * (v.min(axis=0) + v.max(axis=0))
+    R = np.eye(3) if rotation is None else np.asarray(rotation, np.float64)
+    return (v - c0) * float(scale) @ R.T + np.asarray(centre, np.float64), R
+
+
+def dynamic_frames(scene_prt, volume, obj_prt, light_scene, light_volume, centres, camera, scale: float = 1.0,
+                   rotations=None, spp: int = 4, use_gradients: bool = True, background=None):
+    """Linear frames (H, W, 3) of the object moving through the scene along `centres` (k, 3).
+
+    The scene's own surfaces are relit from their bake (`light_scene`, the scene bake's order); the object from
+    the volume (`light_volume`, order n_in). The object does not shadow the scene (that is issue #16's
+    "how an object affects the scene").
+    """
+    from ..render.relight import exit_radiance
+    from ..render.renderer import View
+
+    if obj_prt.mesh_faces is None:
+        raise PrtkitError("the object bake carries no mesh")
+    scene_rad = exit_radiance(scene_prt, light_scene)
+    frames, alphas = [], []
+    for i, c in enumerate(np.asarray(centres, np.float64)):
+        R = None if rotations is None else rotations[i]
+        world, R = place_object(obj_prt, c, scale, R)
+        rad = object_exit_radiance(obj_prt, volume, light_volume, c, R, world if use_gradients else None,
+                                   use_gradients)
+        combo = _Combined(scene_prt, world, obj_prt.mesh_faces)
+        view = View(combo, camera, spp=spp)
+        frames.append(view.shade(np.concatenate([scene_rad, rad]), background))
+        alphas.append(view.alpha)
+    return frames, alphas
