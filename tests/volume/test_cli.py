@@ -85,3 +85,25 @@ def test_bad_volume_file(tmp_path, capsys):
     bad.write_text("not a volume")
     assert main(["info", str(bad)]) == 2
     assert "not a readable .vol file" in capsys.readouterr().err
+
+
+def test_render_moving_object(baked, tmp_path, capsys):
+    from PIL import Image
+
+    scene, vol = baked
+    ball = tmp_path / "ball.toml"
+    ball.write_text('[[objects]]\nname = "b"\nshape = "sphere"\nradius = 1.0\nsubdivisions = 2\n')
+    assert main(["bake", str(scene), "-o", str(tmp_path / "s.prt"), "--order", "3", "--rays", "32", "--mode",
+                 "shadowed", "-q"]) == 0
+    assert main(["bake", str(ball), "-o", str(tmp_path / "b.prt"), "--order", "3", "--rays", "32", "--mode",
+                 "unshadowed", "-q"]) == 0
+    out = tmp_path / "frames.png"
+    assert main(["volume", "render", str(tmp_path / "s.prt"), str(vol), "--object", str(tmp_path / "b.prt"),
+                 "--path", "-0.7,0.3,0.5:0.7,0.3,0.5", "--frames", "2", "--scale", "0.15", "--light",
+                 "sun:0,1,0:2,2,2+sky:0.3,0.3,0.3", "--eye", "0,1.5,2.5", "--size", "64x48", "--spp", "1",
+                 "-o", str(out)]) == 0
+    img = np.asarray(Image.open(out))
+    assert img.shape[:2] == (48, 128) and img[..., :3].max() > 50
+    assert main(["volume", "render", str(tmp_path / "s.prt"), str(vol), "--object", str(tmp_path / "b.prt"),
+                 "--path", "0,0.3,0", "--light", "sun:0,1,0:1,1,1", "--eye", "0,1,2", "-o",
+                 str(tmp_path / "x.jpg")]) == 2
