@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from .api import _as_scene, _is_grey, _Passes, _World
 from .settings import BakeSettings
@@ -58,9 +58,11 @@ class ExitTransfer:
         return out
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@njit(cache=True, nogil=True)
 def _interpolate(tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids, transfer, out):
-    for h in prange(len(tri)):
+    # serial: it runs inside the ray-casting worker threads (numba's default workqueue layer aborts on
+    # concurrent parallel kernels)
+    for h in range(len(tri)):
         x0, x1, x2, w0, w1, w2 = _corners(tri[h], np.float64(u[h]), np.float64(v[h]), tri_level, tri_cells,
                                           cell_level, cell_start, ids)
         for ch in range(transfer.shape[1]):
