@@ -53,3 +53,19 @@ def test_probes_inside_the_wall_are_invalidated_and_dilated(rooms_exitance):
     e = vol.irradiance_at([[-0.05, 1.0, 0.0]], [[0, 1, 0]], SKY)[0, 0]
     e_lit = vol.irradiance_at([[-0.5, 1.0, 0.0]], [[0, 1, 0]], SKY)[0, 0]
     assert abs(e / e_lit - 1) < 0.05
+
+
+def test_relocation_moves_wall_probes_out_and_samples_them_there(rooms_exitance):
+    from prtkit.volume import volume_samples
+
+    vol = bake_volume(None, exitance=rooms_exitance, bounds=((-1.5, 0.25, -0.75), (1.5, 1.75, 0.75)),
+                      spacing=0.5, rays=256, relocate=True, progress=False)
+    s = vol.samples
+    moved = np.abs(s.positions[:, 0]) < 0.1
+    assert vol.metadata["relocated_probes"] == 16 and s.valid.all()
+    # each landed just outside the wall (|x| just above WALL / 2), on one side or the other
+    assert np.all(np.abs(np.abs(s.positions[moved, 0]) - WALL / 2) < 0.01)
+    assert np.all(s.backface[moved] == 0)
+    # and holds the sample of its new position (same rays)
+    again = volume_samples(rooms_exitance, s.positions[moved], 3, 3, 256, progress=False)
+    np.testing.assert_allclose(s.transfer[moved], again.transfer, atol=1e-5)

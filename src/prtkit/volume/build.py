@@ -16,7 +16,7 @@ from ..bake.settings import BakeSettings
 from ..errors import PrtkitError
 from .gradients import central_difference, central_difference_points, gradient_directions
 from .grid import probe_grid
-from .leaks import BACKFACE_LIMIT, dilate, invalid_probes
+from .leaks import BACKFACE_LIMIT, dilate, invalid_probes, relocate
 from .samples import DEPTH_RESOLUTION, volume_samples
 from .tetra import TetLayout, refine_cells
 from .volume import Volume
@@ -47,7 +47,10 @@ class VolumeSettings:
     gradient_step : float, optional
         Central-difference step h (default: spacing / 8).
     backface_limit : float
-        Probes with more back-face hits are invalidated and dilated.
+        Probes with more back-face hits count as inside geometry.
+    relocate : bool
+        Move probes inside geometry through their nearest back face and sample them again (virtual offset);
+        those still inside are invalidated and dilated.
     surface : BakeSettings
         The surfaces' bake (mode, bounces, rays; its order is raised to order_in).
     seed : int
@@ -64,6 +67,7 @@ class VolumeSettings:
     gradients: int = 0
     gradient_step: float | None = None
     backface_limit: float = BACKFACE_LIMIT
+    relocate: bool = False
     surface: BakeSettings = field(default_factory=lambda: BakeSettings(order=3, rays=256, bounces=1))
     seed: int = 0
 
@@ -158,6 +162,18 @@ def bake_volume(scene, settings: VolumeSettings | None = None, *, progress: bool
             fine = volume_samples(ex, extra, **kw)
             samples = _concat(samples, fine)
         layout = TetLayout.from_points(samples.positions, box=grid.bounds)
+    n_moved = 0
+    if s.relocate:
+        bad = np.flatnonzero(invalid_probes(samples.backface, s.backface_limit))
+        if len(bad):
+            moved = volume_samples(ex, relocate(world.caster, samples.positions[bad], push=1e-3 * h), **kw)
+            good = ~invalid_probes(moved.backface, s.backface_limit)
+            keep = bad[good]
+            samples.positions[keep] = moved.positions[good]
+            samples.transfer[keep] = moved.transfer[good]
+            samples.backface[keep] = moved.backface[good]
+            samples.depth[keep] = moved.depth[good]
+            n_moved = len(keep)
     samples.valid = ~invalid_probes(samples.backface, s.backface_limit)
     n_invalid = int((~samples.valid).sum())
     if n_invalid:
@@ -169,7 +185,7 @@ def bake_volume(scene, settings: VolumeSettings | None = None, *, progress: bool
         diff = volume_samples(ex, pts, **kw)
         samples.gradients = central_difference(diff.transfer, samples.n, len(dirs), step).astype(np.float32)
         samples.gradient_dirs = dirs
-    samples.metadata.update({"volume_settings": s.metadata(), "invalid_probes": n_invalid,
+    samples.metadata.update({"volume_settings": s.metadata(), "invalid_probes": n_invalid, "relocated_probes": n_moved,
                              "layout": "tetrahedra" if s.adaptive else "grid", "grid_spacing": list(grid.spacing),
                              "grid_shape": list(grid.shape), "bounds": b.tolist()})
     return Volume(samples, layout, dict(samples.metadata))

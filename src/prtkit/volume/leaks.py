@@ -135,3 +135,37 @@ def visibility_weights(points, index, probes, depth) -> np.ndarray:
     _visibility(np.ascontiguousarray(points, np.float64), np.ascontiguousarray(index, np.int64),
                 np.ascontiguousarray(probes, np.float64), np.ascontiguousarray(depth, np.float32), out)
     return out
+
+
+def relocate(caster, points, rays: int = 256, push: float = 1e-3, seed: int = 0) -> np.ndarray:
+    """Virtual offset for probes inside geometry (Unity APV's "virtual offset", DDGI's relocation): move each
+    point through its nearest back face, to `push` beyond it on the front side.
+
+    Parameters
+    ----------
+    caster : prtkit.scene.raycast.RayCaster of the scene
+    points : (m, 3) float, probes judged inside geometry
+    rays : int, directions searched over the sphere
+    push : float, how far past the surface the probe lands (world units)
+
+    Returns
+    -------
+    (m, 3) float64 new positions (a point whose rays hit no back face stays where it is).
+    """
+    from .samples import sphere_pattern
+
+    p = np.asarray(points, np.float64).reshape(-1, 3)
+    if len(p) == 0:
+        return p.copy()
+    d = sphere_pattern(rays, seed).astype(np.float32)
+    o = np.repeat(p.astype(np.float32), rays, axis=0)
+    dd = np.tile(d, (len(p), 1))
+    res = caster._scene.run(np.ascontiguousarray(o), np.ascontiguousarray(dd), output=1)
+    back = (res["geomID"] >= 0) & (np.einsum("ij,ij->i", res["Ng"], dd) > 0)
+    t = np.where(back, res["tfar"], np.inf).reshape(len(p), rays)
+    j = np.argmin(t, axis=1)
+    tj = t[np.arange(len(p)), j]
+    ok = np.isfinite(tj)
+    out = p.copy()
+    out[ok] = p[ok] + (tj[ok] + push)[:, None] * d[j[ok]]
+    return out
