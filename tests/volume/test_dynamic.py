@@ -32,7 +32,7 @@ def test_object_shading_from_the_volume_with_gradients(disk_exitance):
         b = object_exit_radiance(prt, vol, light, centre, R, **kw)
         return np.sqrt(np.mean((b - truth) ** 2) / np.mean(truth ** 2))
 
-    e_centre, e_grad = err(), err(world_vertices=world)
+    e_centre, e_grad = err(), err(world_vertices=world)  # measured 4.4% and 0.9%
     assert e_grad < 0.05 and e_grad < e_centre / 2, (e_centre, e_grad)
     # a wrong frame (no rotation into the object) is visibly wrong: the test can fail
     b_wrong = object_exit_radiance(prt, vol, light, centre, np.eye(3), world_vertices=world)
