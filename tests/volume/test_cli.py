@@ -107,3 +107,13 @@ def test_render_moving_object(baked, tmp_path, capsys):
     assert main(["volume", "render", str(tmp_path / "s.prt"), str(vol), "--object", str(tmp_path / "b.prt"),
                  "--path", "0,0.3,0", "--light", "sun:0,1,0:1,1,1", "--eye", "0,1,2", "-o",
                  str(tmp_path / "x.jpg")]) == 2
+    # the same through `prtkit render` with an object path; the frames match the volume command's
+    out2 = tmp_path / "frames2.png"
+    assert main(["render", str(tmp_path / "s.prt"), "--object", str(tmp_path / "b.prt"), "--volume", str(vol),
+                 "--object-path", "-0.7,0.3,0.5:0.7,0.3,0.5", "--frames", "2", "--object-scale", "0.15",
+                 "--light", "sun:0,1,0:2,2,2+sky:0.3,0.3,0.3", "--look-at", "0,1.5,2.5,0,0.3,0.5", "--fov", "50",
+                 "--width", "64", "--height", "48", "--spp", "1", "-o", str(out2)]) == 0
+    img2 = np.asarray(Image.open(out2))
+    assert img2.shape == img.shape and np.abs(img2.astype(int) - img.astype(int)).mean() < 2
+    assert main(["render", str(tmp_path / "s.prt"), "--object", str(tmp_path / "b.prt"), "--light",
+                 "sun:0,1,0:1,1,1", "-o", str(tmp_path / "y.png")]) == 2

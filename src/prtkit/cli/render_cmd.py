@@ -97,11 +97,30 @@ def _exposure(text: str):
 @click.option("--turntable", default=0, type=click.IntRange(0, 3600),
               help="Frames of a lighting turntable (light yaw 0..360); output .gif or .webp.")
 @click.option("--fps", default=15.0, show_default=True, type=click.FloatRange(0.1, 100.0))
+@click.option("--object", "object_bake", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="A moving object's own vertex bake (.prt), lit by --volume along --object-path.")
+@click.option("--volume", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="The scene's volume samples (.vol, `prtkit volume bake`) that light --object.")
+@click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
+@click.option("--object-scale", default=1.0, show_default=True, type=float)
+@click.option("--frames", default=1, show_default=True, type=click.IntRange(1, 3600),
+              help="Frames of --object along its path (.png side by side, or .gif).")
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, output):
-    """Relight a .prt or .prtc bake and render it from a camera."""
+               bounce, background, turntable, fps, object_bake, volume, object_path, object_scale, frames, output):
+    """Relight a .prt or .prtc bake and render it from a camera; with --object, a PRT object moving through
+    it, lit by the scene's --volume (docs/volume.md)."""
+    if object_bake is not None:
+        from ..render.source import load_transfer
+        from .volume_cmd import path_points, render_moving_object
+
+        if volume is None or object_path is None:
+            raise click.BadParameter("--object needs --volume and --object-path", param_hint="--object")
+        cam = make_camera(load_transfer(transfer), camera, look_at, fov, width, height)
+        render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"), frames,
+                             object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
+        return
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
     from ..render.output import IMAGE_SUFFIXES, save_render

@@ -173,8 +173,29 @@ COMMANDS = [volume_group]
 def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_spec, eye, target, fov, size, spp,
                no_gradients, exposure, output):
     """Render a PRT object moving through a baked scene, lit by the scene's volume (CPU renderer)."""
-    from ..io.prtfile import load_prt
     from ..render.camera import look_at
+
+    try:
+        w, h = (int(x) for x in size.lower().split("x"))
+    except ValueError:
+        raise click.BadParameter(f"expected WxH, got {size!r}", param_hint="--size") from None
+    pts = path_points(path_spec)
+    tgt = pts.mean(axis=0) if target is None else np.array(_numbers(target, 3, "--target"))
+    cam = look_at(_numbers(eye, 3, "--eye"), tgt, fov=fov, width=w, height=h)
+    render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp,
+                         not no_gradients, exposure, output)
+
+
+def path_points(path_spec: str, option: str = "--path") -> np.ndarray:
+    """(k, 3) points of an X,Y,Z:X,Y,Z[:...] polyline."""
+    return np.array([_numbers(p, 3, option) for p in str(path_spec).split(":")])
+
+
+def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp, use_gradients,
+                         exposure, output):
+    """Frames of the object moving along the polyline `pts`, written to .png (side by side) or .gif
+    (shared by `prtkit volume render` and `prtkit render --object`)."""
+    from ..io.prtfile import load_prt
     from ..render.dynamic import dynamic_frames
     from ..render.lights import parse_light
     from ..render.output import save_render
@@ -182,16 +203,12 @@ def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_
     from ..render.turntable import save_animation
     from ..volume.store import load_volume
 
+    output = Path(output)
     suffix = output.suffix.lower()
     if suffix not in (".png", ".gif"):
         raise click.BadParameter("write .png or .gif", param_hint="--output")
     if frames < 1:
         raise click.BadParameter("must be >= 1", param_hint="--frames")
-    try:
-        w, h = (int(x) for x in size.lower().split("x"))
-    except ValueError:
-        raise click.BadParameter(f"expected WxH, got {size!r}", param_hint="--size") from None
-    pts = np.array([_numbers(p, 3, "--path") for p in path_spec.split(":")])
     scene = load_prt(scene_bake)
     obj = load_prt(object_bake)
     vol = load_volume(volume)
@@ -204,12 +221,10 @@ def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     centres = np.stack([np.interp(s, cum, pts[:, a]) for a in range(3)], axis=1) if len(pts) > 1 \
         else np.repeat(pts[:1], frames, axis=0)
-    tgt = pts.mean(axis=0) if target is None else np.array(_numbers(target, 3, "--target"))
-    cam = look_at(_numbers(eye, 3, "--eye"), tgt, fov=fov, width=w, height=h)
     lv = parse_light(light_spec, vol.samples.order_in)
     ls = parse_light(light_spec, scene.order)
     imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
-                                  use_gradients=not no_gradients, background=ls.environment)
+                                  use_gradients=use_gradients, background=ls.environment)
     stops = auto_exposure(imgs[0], alphas[0]) if exposure is None else exposure
     if suffix == ".gif":
         save_animation(output, [to_uint8(tonemap(im, stops)) for im in imgs], 8.0)
