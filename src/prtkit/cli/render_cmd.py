@@ -105,23 +105,44 @@ def _exposure(text: str):
 @click.option("--time", "anim_time", default=0.0, show_default=True, type=FiniteFloat(0.0, unit="seconds"),
               help=".ldprt: seconds into --animation.")
 @click.option("--frames", default=0, type=click.IntRange(0, 3600),
-              help=".ldprt: frames of the whole --animation (output .gif or .webp).")
+              help="Frames of an animation: an .ldprt's whole --animation, or --object along its path (output "
+                   ".gif or .webp; .png puts --object frames side by side). 0: one image.")
 @click.option("--evaluation", default="full", show_default=True, type=click.Choice(["full", "latlong", "cube"]),
               help=".ldprt: full O(n^2) evaluation or light-specialised tables (64x32 lat-long, 16x16 cube).")
+@click.option("--object", "object_bake", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="A moving object's own vertex bake (.prt), lit by --volume along --object-path.")
+@click.option("--volume", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="The scene's volume samples (.vol, `prtkit volume bake`) that light --object.")
+@click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
+@click.option("--object-scale", default=1.0, show_default=True, type=FiniteFloat(0.0, min_open=True))
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 @window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, fps, animation, anim_time, frames, evaluation, output, window):
-    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
+               bounce, background, turntable, fps, animation, anim_time, frames, evaluation, object_bake, volume,
+               object_path, object_scale, output, window):
+    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
+    with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
 
     if is_ldprt(transfer):
         render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,
                      curve, background, fps, animation, anim_time, frames, evaluation, output, window)
         return
-    if animation is not None or frames:
+    if animation is not None:
         raise click.BadParameter("only an .ldprt file has animations", param_hint="--animation")
+    if object_bake is not None:
+        from ..render.source import load_transfer
+        from .volume_cmd import path_points, render_moving_object
+
+        if volume is None or object_path is None:
+            raise click.BadParameter("--object needs --volume and --object-path", param_hint="--object")
+        cam = make_camera(load_transfer(transfer), camera, look_at, fov, width, height)
+        render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"),
+                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
+        return
+    if frames:
+        raise click.BadParameter("frames need an .ldprt --animation or an --object path", param_hint="--frames")
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
     from ..render.output import IMAGE_SUFFIXES, save_render
@@ -204,13 +225,18 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc or .ldprt file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .ldprt or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
 
     if is_ldprt(transfer):
         click.echo(describe_ldprt(transfer))
+        return
+    if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
+        from .volume_cmd import describe_volume
+
+        click.echo("\n".join(describe_volume(transfer)))
         return
 
     from ..io.prtfile import PRTData
