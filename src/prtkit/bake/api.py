@@ -25,6 +25,7 @@ from ..sh import eval_sh
 from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
 from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
 from .cache import DEFAULT_SPACING_FRACTION, build_surface_cache
+from .layout import layout_uvs, texel_layout
 from .texels import rasterize_uv
 from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
@@ -121,11 +122,7 @@ class _World:
 
 def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, int, list]:
     notes = []
-    for o in world.receivers:
-        if o.uvs is None:
-            raise PrtkitError(f"object {o.name!r} has no UVs: a texel bake (--texels) needs a UV layout on "
-                              f"every receiver")
-    uvs = np.concatenate([o.uvs for o in world.receivers])
+    uvs = layout_uvs(world.receivers)  # checked by texel_layout
     faces = world.faces[:world.n_receiver_faces]
     coords, tri, bary, n_inner = rasterize_uv(uvs, faces, resolution)
     if len(coords) == 0:
@@ -139,11 +136,11 @@ def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, in
     nrm[bad] = world.face_normals[tri[bad]]
     nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
     albedo = np.einsum("nk,nkj->nj", bary, world.albedo[corners])
-    uv = np.einsum("nk,nkj->nj", bary, uvs[corners])
     for i, o in enumerate(world.receivers):
-        if o.texture is not None:
+        if o.texture is not None:  # the albedo texture is read through the texture UVs, not the layout's
             sel = (tri >= world.face_offsets[i]) & (tri < world.face_offsets[i + 1])
-            albedo[sel] = np.clip(sample_texture(o.texture, uv[sel]), 0.0, 1.0)
+            uv = np.einsum("nk,nkj->nj", bary[sel], o.uvs[corners[sel] - world.vertex_offsets[i]])
+            albedo[sel] = np.clip(sample_texture(o.texture, uv), 0.0, 1.0)
     notes.append(f"{n_inner} inner texels, {len(coords) - n_inner} gutter texels (baked at the nearest "
                  f"surface point)")
     return SampleSet(pos, nrm, albedo, np.ones(len(pos), bool), STREAM_SAMPLES), coords, n_inner, notes
@@ -314,9 +311,8 @@ def _receiver_geometry(world: _World):
     n = world.n_receiver_vertices
     verts = world.positions[:n].astype(np.float32)
     faces = world.faces[:world.n_receiver_faces]
-    uvs = None
-    if world.receivers and all(o.uvs is not None for o in world.receivers):
-        uvs = np.concatenate([o.uvs for o in world.receivers]).astype(np.float32)
+    uvs = layout_uvs(world.receivers)
+    uvs = None if uvs is None else uvs.astype(np.float32)
     ids = np.concatenate([np.full(o.n_vertices, i, np.int16) for i, o in enumerate(world.receivers)]) \
         if world.receivers else None
     return verts, faces, uvs, ids
@@ -356,11 +352,13 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):  # BLAS stays single-threaded inside the ray-casting threads
+        scene, resolution, lightmap = texel_layout(scene, s)
         world = _World(scene, s)
         coords = None
-        if s.texels is not None:
-            samples, coords, n_inner, tnotes = _texel_samples(world, s.texels)
+        if resolution is not None:
+            samples, coords, n_inner, tnotes = _texel_samples(world, resolution)
             samples, transfer, parts, meta = _run(world, samples, s, progress, tnotes)
+            meta["lightmap"] = lightmap
             meta["n_inner_texels"] = n_inner
             meta["n_gutter_texels"] = int(len(coords) - n_inner)
         else:
@@ -370,7 +368,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",
         positions=samples.positions.astype(np.float32), normals=samples.normals.astype(np.float32),
         albedo=samples.albedo.astype(np.float32), albedo_applied=not s.albedo_apart, bounces=parts,
-        mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs, texel_resolution=s.texels, texel_coords=coords,
+        mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs, texel_resolution=resolution, texel_coords=coords,
         object_ids=ids, metadata=meta).validate("bake")
 
 
@@ -401,7 +399,7 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSe
     1.0
     """
     s = BakeSettings.from_kwargs(_settings_arg(settings), **kwargs)
-    if s.texels is not None:
+    if s.is_texel_bake:
         raise PrtkitError("texels do not apply to bake_points (the points are the samples)")
     scene = _as_scene(scene)
     p = np.asarray(points, dtype=np.float64)

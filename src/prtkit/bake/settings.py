@@ -82,7 +82,15 @@ class BakeSettings:
     direct : {"shadowed", "unshadowed"}
         Direct light the bounces of an interreflected bake start from ("unshadowed": D3DX's option).
     texels : (W, H) or None
-        Bake the receivers' UV layout at W x H texels instead of their vertices (`bake` only).
+        Bake the receivers' UV layout at W x H texels instead of their vertices (`bake` only): their light-map
+        UVs (glTF TEXCOORD_1) where all have them, else their texture UVs.
+    texel_density : float or None
+        Instead of `texels`: texels per scene unit (per metre in glTF); receivers without TEXCOORD_1 get
+        light-map UVs from xatlas (prtkit.scene.lightmap_uv) and the layout's size follows.
+    atlas : {"scene", "object"}
+        With `texel_density`: one light-map atlas for the scene, or one per object side by side.
+    atlas_padding : int
+        With `texel_density`: texels between charts.
     cache_spacing : float or None
         Spacing (world units) of the surface cache that carries bounce light (docs/baking.md, "Surface
         cache"): every triangle longer than this gets a barycentric sub-grid of cache points. None: 1/64 of
@@ -121,6 +129,9 @@ class BakeSettings:
     tmax: float | None = None
     direct: str = "shadowed"
     texels: tuple | None = None
+    texel_density: float | None = None
+    atlas: str = "scene"
+    atlas_padding: int = 2
     cache_spacing: float | None = None
     shading_normals: str = "smooth"
     threads: int | None = None
@@ -164,6 +175,15 @@ class BakeSettings:
             if not (1 <= w <= MAX_TEXELS and 1 <= h <= MAX_TEXELS):
                 raise PrtkitError(f"texels: W and H must be in 1..{MAX_TEXELS}, got {w}x{h}")
             object.__setattr__(self, "texels", (w, h))
+        if self.texel_density is not None:
+            if not (_real(self.texel_density) and self.texel_density > 0):
+                raise PrtkitError(f"texel_density must be texels per unit > 0, got {self.texel_density!r}")
+            if self.texels is not None:
+                raise PrtkitError("give texels (a fixed W x H layout) or texel_density (light-map UVs), not both")
+            object.__setattr__(self, "texel_density", float(self.texel_density))
+        if self.atlas not in ("scene", "object"):
+            raise PrtkitError(f"atlas must be scene or object, got {self.atlas!r}")
+        object.__setattr__(self, "atlas_padding", _int(self.atlas_padding, "atlas_padding", 0, 64))
         cs = self.cache_spacing
         if cs is not None and not (isinstance(cs, (int, float, np.integer, np.floating))
                                    and not isinstance(cs, (bool, np.bool_)) and cs > 0 and not np.isnan(cs)):
@@ -200,6 +220,11 @@ class BakeSettings:
         if not self.interreflected:
             return 0
         return MAX_BOUNCES if self.tolerance is not None else self.bounces
+
+    @property
+    def is_texel_bake(self) -> bool:
+        """Whether the output samples are texels (a fixed layout or a texel density)."""
+        return self.texels is not None or self.texel_density is not None
 
     @property
     def shadowed(self) -> bool:

@@ -34,6 +34,13 @@ def _texels(value: str | None):
 @click.option("--tolerance", type=float, default=None,
               help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
 @click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
+@click.option("--texel-density", type=float, default=None, metavar="TEXELS_PER_UNIT",
+              help="Texel bake of a light map at this many texels per unit (metre); receivers without TEXCOORD_1 "
+                   "get light-map UVs from xatlas.")
+@click.option("--atlas", type=click.Choice(("scene", "object")), default="scene", show_default=True,
+              help="With --texel-density: one light-map atlas for the scene, or one per object.")
+@click.option("--atlas-padding", type=int, default=2, show_default=True,
+              help="With --texel-density: texels between light-map charts.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
 @click.option("--bounce-rays", type=int, default=None, help="Rays per sample for the bounces [default: rays/4].")
 @click.option("--bounce-order", type=int, default=None, help="SH order of the bounces [default: order].")
@@ -43,8 +50,8 @@ def _texels(value: str | None):
 @click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
 @click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
-def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, quiet):
+def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, texel_density, atlas, atlas_padding,
+                 seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -55,7 +62,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         raise PrtkitError(f"{output}: the output file must end in .prt")
     settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
                             texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
-                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct)
+                            bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct,
+                            texel_density=texel_density, atlas=atlas, atlas_padding=atlas_padding)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:
@@ -69,7 +77,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         rate = m["rays_per_s"] or 0.0
         extra = ""
         if data.sample_kind == "texels":
-            extra = f" ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
+            w, h = data.texel_resolution
+            extra = f" of {w}x{h} ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
         click.echo(f"baked {data.n_samples} {data.sample_kind}{extra}, order {data.order}, {m['mode']}, "
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "

@@ -5,6 +5,9 @@ an OBJ material group), with the node transform applied. Nothing is merged or re
 forces (`process=False`): PLY, OFF and glTF keep the file's vertex order; an OBJ gets one vertex per distinct
 v/vt pair (trimesh), an STL one vertex per triangle corner (STL stores no shared vertices).
 
+glTF: TEXCOORD_1 (the light-map UV set by convention) is read into `MeshPart.lightmap_uvs`; image URIs are
+percent-decoded (`textures%2Fgrass.webp`), so WebP textures (EXT_texture_webp, decoded by Pillow) load.
+
 Albedo sources, all turned into linear RGB: a glTF material's baseColorFactor (linear) times its
 baseColorTexture (sRGB), an OBJ material's Kd (linear) times its map_Kd (sRGB), 8-bit vertex colours (sRGB).
 """
@@ -19,7 +22,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["MESH_SUFFIXES", "MeshPart", "load_mesh_file", "srgb_to_linear"]
+__all__ = ["MESH_SUFFIXES", "MeshPart", "load_mesh_file", "srgb_to_linear", "uv_area"]
 
 #: File suffixes read as meshes.
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".gltf", ".glb")
@@ -37,6 +40,9 @@ class MeshPart:
     normals : (V, 3) float64 or None
         Normals stored in the file (transformed with the inverse transpose), else None.
     uvs : (V, 2) float64 or None
+        TEXCOORD_0 (texture lookups), v = 0 at the bottom of the image.
+    lightmap_uvs : (V, 2) float64 or None
+        glTF TEXCOORD_1 (a light-map layout), same convention.
     vertex_colors : (V, 3) float64 or None
         Linear RGB in [0, 1].
     base_color : (3,) float64 or None
@@ -53,6 +59,7 @@ class MeshPart:
     normals: np.ndarray | None = None
     uvs: np.ndarray | None = None
     vertex_colors: np.ndarray | None = None
+    lightmap_uvs: np.ndarray | None = None
     base_color: np.ndarray | None = None
     texture: np.ndarray | None = None
     notes: list = field(default_factory=list)
@@ -103,6 +110,19 @@ def _material_albedo(mesh, notes: list) -> tuple[np.ndarray | None, np.ndarray |
     return base, texture, uvs
 
 
+def uv_area(uv: np.ndarray, faces: np.ndarray) -> float:
+    """Total unsigned UV-space area of the faces (half the |cross product| of each triangle's UV edges).
+
+    Examples
+    --------
+    >>> uv_area(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]), np.array([[0, 1, 2]]))
+    0.5
+    """
+    a, b, c = uv[faces[:, 0]], uv[faces[:, 1]], uv[faces[:, 2]]
+    return float(0.5 * np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1])
+                              - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])).sum())
+
+
 def _vertex_colors(mesh) -> np.ndarray | None:
     import trimesh
 
@@ -124,6 +144,15 @@ def _part_from_trimesh(name: str, mesh, transform: np.ndarray) -> MeshPart:
             normals = None
     base, texture, uvs = _material_albedo(mesh, notes)
     colors = _vertex_colors(mesh)
+    lightmap = mesh.vertex_attributes.get(_TEXCOORD_1)
+    if lightmap is not None:
+        lightmap = np.asarray(lightmap, dtype=np.float64).reshape(-1, 2).copy()
+        lightmap[:, 1] = 1.0 - lightmap[:, 1]  # glTF's origin is the top left; trimesh's (and ours) bottom left
+        if len(lightmap) != len(v):
+            lightmap = None
+        elif uv_area(lightmap, f) <= 0.0:  # e.g. every vertex at one point (Godot's mannequiny exports that)
+            notes.append("TEXCOORD_1 has zero UV area (a placeholder, not a light-map layout); ignored")
+            lightmap = None
     if not np.allclose(transform, np.eye(4)):
         m3 = transform[:3, :3]
         v = v @ m3.T + transform[:3, 3]
@@ -132,7 +161,7 @@ def _part_from_trimesh(name: str, mesh, transform: np.ndarray) -> MeshPart:
         if np.linalg.det(m3) < 0:  # a mirroring transform turns the winding inside out: undo it
             f = f[:, ::-1].copy()
     return MeshPart(name=name, vertices=v, faces=f, normals=normals, uvs=uvs, vertex_colors=colors,
-                    base_color=base, texture=texture, notes=notes)
+                    lightmap_uvs=lightmap, base_color=base, texture=texture, notes=notes)
 
 
 def _normalise_obj(text: str) -> str:
@@ -165,9 +194,57 @@ def _normalise_obj(text: str) -> str:
     return "\n".join(out) + "\n"
 
 
+#: Name under which trimesh keeps TEXCOORD_1 (it reads TEXCOORD_0 only, and custom attributes starting "_").
+_TEXCOORD_1 = "_TEXCOORD_1"
+
+
+def _gltf_json_for_trimesh(tree: dict) -> dict:
+    """The glTF JSON with TEXCOORD_1 renamed to `_TEXCOORD_1` (trimesh then keeps it as a vertex attribute) and
+    image URIs percent-decoded (glTF URIs are URI-encoded; trimesh's file resolver looks them up verbatim)."""
+    from urllib.parse import unquote
+
+    for mesh in tree.get("meshes", []):
+        for prim in mesh.get("primitives", []):
+            attrs = prim.get("attributes", {})
+            if "TEXCOORD_1" in attrs and _TEXCOORD_1 not in attrs:
+                attrs[_TEXCOORD_1] = attrs.pop("TEXCOORD_1")
+    for image in tree.get("images", []):
+        uri = image.get("uri")
+        if isinstance(uri, str) and not uri.startswith("data:"):
+            image["uri"] = unquote(uri)
+    return tree
+
+
+def _rewrite_glb(data: bytes) -> bytes:
+    """A GLB container with its JSON chunk passed through `_gltf_json_for_trimesh` (binary chunk unchanged)."""
+    import json
+    import struct
+
+    magic, version, _ = struct.unpack_from("<4sII", data, 0)
+    length, kind = struct.unpack_from("<I4s", data, 12)
+    if magic != b"glTF" or kind != b"JSON":
+        return data  # not a GLB trimesh understands either; let it report the error
+    tree = _gltf_json_for_trimesh(json.loads(data[20:20 + length]))
+    chunk = json.dumps(tree, separators=(",", ":")).encode()
+    chunk += b" " * (-len(chunk) % 4)  # chunks are 4-byte aligned, JSON padded with spaces
+    rest = data[20 + length:]
+    return struct.pack("<4sII", b"glTF", version, 20 + len(chunk) + len(rest)) + \
+        struct.pack("<I4s", len(chunk), b"JSON") + chunk + rest
+
+
 def _load_trimesh(path: Path, suffix: str):
+    import json
+
     import trimesh
 
+    if suffix == ".glb":
+        return trimesh.load(io.BytesIO(_rewrite_glb(path.read_bytes())), file_type="glb", process=False,
+                            force=None)
+    if suffix == ".gltf":
+        tree = _gltf_json_for_trimesh(json.loads(path.read_text(encoding="utf-8")))
+        resolver = trimesh.resolvers.FilePathResolver(str(path))  # buffers and images beside the file
+        return trimesh.load(io.BytesIO(json.dumps(tree).encode()), file_type="gltf", resolver=resolver,
+                            process=False, force=None)
     if suffix != ".obj":
         return trimesh.load(str(path), process=False, force=None)
     text = path.read_text(encoding="utf-8", errors="replace")

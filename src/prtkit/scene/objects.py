@@ -33,6 +33,9 @@ class SceneObject:
     albedo : (V, 3) float64
         Linear diffuse albedo per vertex, in [0, 1] (a constant colour is broadcast).
     role : {"receiver", "blocker"}
+    lightmap_uvs : (V, 2) float64 or None
+        The light-map layout (glTF TEXCOORD_1, or made by `prtkit.scene.lightmap_uv`); texel bakes use it
+        before `uvs`.
     texture : (H, W, 3) float32 or None
         Linear albedo texture (already multiplied by the material factor); texel bakes sample it.
     active : (V,) bool
@@ -54,6 +57,7 @@ class SceneObject:
     active: np.ndarray | None = None
     source: str = ""
     repairs: list = field(default_factory=list)
+    lightmap_uvs: np.ndarray | None = None
 
     def __post_init__(self):
         v = self.vertices
@@ -65,6 +69,8 @@ class SceneObject:
             raise PrtkitError(f"object {self.name!r}: albedo must be (V, 3), got {self.albedo.shape}")
         if self.uvs is not None and self.uvs.shape != (len(v), 2):
             raise PrtkitError(f"object {self.name!r}: uvs must be (V, 2), got {self.uvs.shape}")
+        if self.lightmap_uvs is not None and self.lightmap_uvs.shape != (len(v), 2):
+            raise PrtkitError(f"object {self.name!r}: lightmap_uvs must be (V, 2), got {self.lightmap_uvs.shape}")
         if self.active is None:
             self.active = np.zeros(len(v), dtype=bool)
             self.active[np.unique(self.faces)] = True
@@ -81,7 +87,8 @@ class SceneObject:
         """JSON-serialisable summary (stored in .prt metadata)."""
         a = self.albedo[self.active] if self.active.any() else self.albedo
         return {"name": self.name, "role": self.role, "source": self.source, "vertices": self.n_vertices,
-                "faces": self.n_faces, "has_uvs": self.uvs is not None, "textured": self.texture is not None,
+                "faces": self.n_faces, "has_uvs": self.uvs is not None,
+                "has_lightmap_uvs": self.lightmap_uvs is not None, "textured": self.texture is not None,
                 "mean_albedo": [round(float(x), 4) for x in a.mean(axis=0)], "repairs": list(self.repairs)}
 
 

@@ -60,7 +60,7 @@ def _albedo_value(value, where: str) -> np.ndarray:
 
 def object_from_arrays(name, vertices, faces, *, normals=None, uvs=None, albedo=None, vertex_colors=None,
                        base_color=None, texture=None, role="receiver", orient="auto", source="",
-                       notes=()) -> SceneObject:
+                       notes=(), lightmap_uvs=None) -> SceneObject:
     """Repair a world-space mesh and resolve its albedo into a `SceneObject`.
 
     Albedo precedence: `albedo` (explicit) > texture (times base_color) through UVs > vertex colours >
@@ -95,8 +95,11 @@ def object_from_arrays(name, vertices, faces, *, normals=None, uvs=None, albedo=
     uv = None if uvs is None else np.asarray(uvs, dtype=np.float64)
     if uv is not None and not np.all(np.isfinite(uv)):
         raise PrtkitError(f"object {name!r}: UVs contain NaN or infinite values")
+    lm = None if lightmap_uvs is None else np.asarray(lightmap_uvs, dtype=np.float64)
+    if lm is not None and not np.all(np.isfinite(lm)):
+        raise PrtkitError(f"object {name!r}: light-map UVs (TEXCOORD_1) contain NaN or infinite values")
     return SceneObject(name=str(name), vertices=v, faces=f, normals=n, uvs=uv, albedo=alb, role=role,
-                       texture=tex, active=active, source=source, repairs=repairs)
+                       texture=tex, active=active, source=source, repairs=repairs, lightmap_uvs=lm)
 
 
 def _transform(spec: dict, where: str) -> np.ndarray:
@@ -177,7 +180,7 @@ def _objects_from_entry(spec: dict, base: Path, where: str) -> list[SceneObject]
         out.append(object_from_arrays(pname, part.vertices, part.faces, normals=part.normals, uvs=part.uvs,
                                       albedo=albedo, vertex_colors=part.vertex_colors, base_color=part.base_color,
                                       texture=part.texture, role=role, orient=orient, source=str(mesh_path),
-                                      notes=part.notes))
+                                      notes=part.notes, lightmap_uvs=part.lightmap_uvs))
     return out
 
 
@@ -212,7 +215,7 @@ def load_scene(path) -> Scene:
             objs.append(object_from_arrays(part.name if len(parts) > 1 else path.stem, part.vertices, part.faces,
                                            normals=part.normals, uvs=part.uvs, vertex_colors=part.vertex_colors,
                                            base_color=part.base_color, texture=part.texture, source=str(path),
-                                           notes=part.notes))
+                                           notes=part.notes, lightmap_uvs=part.lightmap_uvs))
         names = [o.name for o in objs]
         for i, o in enumerate(objs):  # glTF node names may repeat
             if names.count(o.name) > 1:
