@@ -74,12 +74,20 @@ class _Builder:
         self.accessors.append(acc)
         return len(self.accessors) - 1
 
+    def view(self, data: bytes) -> int:
+        """A bufferView of raw bytes (an image), no accessor; returns its index."""
+        self.views.append({"buffer": 0, "byteOffset": self.offset, "byteLength": len(data)})
+        pad = (-len(data)) % 4
+        self.chunks.append(data + b"\0" * pad)
+        self.offset += len(data) + pad
+        return len(self.views) - 1
+
     def binary(self) -> bytes:
         return b"".join(self.chunks)
 
 
 def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
-    """The .glb file of a PRTCData vertex bake as bytes (layout in the module docstring).
+    """The .glb file of a PRTCData vertex bake (layout in the module docstring) or texel bake (gltf_texels.py).
 
     Parameters
     ----------
@@ -102,14 +110,17 @@ def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
     """
     if prtc.mesh_vertices is None or prtc.mesh_faces is None or len(prtc.mesh_faces) == 0:
         raise PrtkitError(f"{name}: the bake carries no mesh to export")
+    if prtc.sample_kind == "texels":
+        from .gltf_texels import texel_glb_document
+
+        b = _Builder()
+        doc = texel_glb_document(prtc, b, name, _extension(prtc, b), _unit)
+        return _pack(doc, b, extras)
     if prtc.sample_kind != "vertices":
-        raise PrtkitError(f"{name}: glTF export needs a vertex bake (one transfer per mesh vertex); "
-                          f"this is a {prtc.sample_kind!r} bake")
+        raise PrtkitError(f"{name}: glTF export needs a vertex bake or a texel bake; this is a {prtc.sample_kind!r} bake")
     v = np.asarray(prtc.mesh_vertices, dtype=np.float32)
     n = len(v)
-    basis = np.asarray(prtc.basis, dtype=np.float32)
-    means = np.asarray(prtc.means, dtype=np.float32)
-    K, N, c, n2 = basis.shape
+    N = np.asarray(prtc.basis).shape[1]
     w = np.asarray(prtc.weights)
     int16 = w.dtype == np.int16
     A = max(1, -(-N // 4))
@@ -128,13 +139,7 @@ def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
                                                _ARRAY_BUFFER, normalized=int16)
     indices = b.add(np.asarray(prtc.mesh_faces, dtype=np.uint32).reshape(-1), _UNSIGNED_INT,
                     _ELEMENT_ARRAY_BUFFER)
-    table = np.concatenate([means[:, None], basis], axis=1).reshape(-1)
-    table_acc = b.add(table, _FLOAT, None)
-    ext = {"order": int(prtc.order), "channels": int(c), "clusters": int(K), "vectors": int(N),
-           "weights": "int16" if int16 else "float32", "weightAttributes": A, "table": table_acc,
-           "layout": "[k][j][channel][i]; j = 0 is the mean M_k, j >= 1 the basis B_k(j-1)",
-           "albedoApplied": bool(prtc.albedo_applied),
-           "shConvention": "prtkit: real orthonormal SH, Condon-Shortley phase, index l*l+l+m, +Y up"}
+    ext = _extension(prtc, b)
     doc = {
         "asset": {"version": "2.0", "generator": "prtkit export"},
         "extensionsUsed": [EXTENSION],
@@ -146,10 +151,30 @@ def glb_bytes(prtc, name: str = "prt", extras: dict | None = None) -> bytes:
             "extensions": {EXTENSION: ext}}]}],
         "materials": [{"name": f"{name} albedo", "pbrMetallicRoughness": {
             "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}],
-        "buffers": [{"byteLength": b.offset}],
-        "bufferViews": b.views,
-        "accessors": b.accessors,
     }
+    return _pack(doc, b, extras)
+
+
+def _extension(prtc, b: _Builder) -> dict:
+    """The PRTKIT_cpca_transfer block; the cluster table goes into `b`."""
+    basis = np.asarray(prtc.basis, dtype=np.float32)
+    means = np.asarray(prtc.means, dtype=np.float32)
+    K, N, c, n2 = basis.shape
+    int16 = np.asarray(prtc.weights).dtype == np.int16
+    table = np.concatenate([means[:, None], basis], axis=1).reshape(-1)
+    return {"order": int(prtc.order), "channels": int(c), "clusters": int(K), "vectors": int(N),
+            "weights": "int16" if int16 else "float32", "weightAttributes": max(1, -(-N // 4)),
+            "table": b.add(table, _FLOAT, None),
+            "layout": "[k][j][channel][i]; j = 0 is the mean M_k, j >= 1 the basis B_k(j-1)",
+            "albedoApplied": bool(prtc.albedo_applied),
+            "shConvention": "prtkit: real orthonormal SH, Condon-Shortley phase, index l*l+l+m, +Y up"}
+
+
+def _pack(doc: dict, b: _Builder, extras: dict | None) -> bytes:
+    """The GLB container (header, JSON chunk, BIN chunk) of a document whose arrays are in `b`."""
+    doc["buffers"] = [{"byteLength": b.offset}]
+    doc["bufferViews"] = b.views
+    doc["accessors"] = b.accessors
     if extras:
         doc["asset"]["extras"] = extras
     js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
