@@ -26,6 +26,7 @@ from .sampling import STREAM_SAMPLES, STREAM_SOURCES, cosine_pattern, generate_r
 from .settings import MAX_BAKE_ORDER, MAX_BOUNCES, MAX_RAYS, MAX_TEXELS, MODES, BakeSettings, default_bounce_rays
 from .cache import DEFAULT_SPACING_FRACTION, build_surface_cache
 from .layout import layout_uvs, texel_layout
+from .seams import with_seams
 from .texels import rasterize_uv
 from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, bounce_pass, direct_pass
 
@@ -364,12 +365,13 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         else:
             samples, transfer, parts, meta = _run(world, None, s, progress, [])
     verts, faces, uvs, ids = _receiver_geometry(world)
-    return PRTData(
+    prt = PRTData(
         transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",
         positions=samples.positions.astype(np.float32), normals=samples.normals.astype(np.float32),
         albedo=samples.albedo.astype(np.float32), albedo_applied=not s.albedo_apart, bounces=parts,
         mesh_vertices=verts, mesh_faces=faces, mesh_uvs=uvs, texel_resolution=resolution, texel_coords=coords,
         object_ids=ids, metadata=meta).validate("bake")
+    return prt if coords is None else with_seams(prt, s.stitch_seams)
 
 
 def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSettings | None = None, *,

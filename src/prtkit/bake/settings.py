@@ -91,6 +91,9 @@ class BakeSettings:
         With `texel_density`: one light-map atlas for the scene, or one per object side by side.
     atlas_padding : int
         With `texel_density`: texels between charts.
+    stitch_seams : bool
+        Texel bakes: least-squares stitch of smooth chart seams so bilinear lookups agree across them
+        (prtkit.bake.seams); the seam discontinuity is reported either way.
     cache_spacing : float or None
         Spacing (world units) of the surface cache that carries bounce light (docs/baking.md, "Surface
         cache"): every triangle longer than this gets a barycentric sub-grid of cache points. None: 1/64 of
@@ -132,6 +135,7 @@ class BakeSettings:
     texel_density: float | None = None
     atlas: str = "scene"
     atlas_padding: int = 2
+    stitch_seams: bool = False
     cache_spacing: float | None = None
     shading_normals: str = "smooth"
     threads: int | None = None
@@ -184,6 +188,8 @@ class BakeSettings:
         if self.atlas not in ("scene", "object"):
             raise PrtkitError(f"atlas must be scene or object, got {self.atlas!r}")
         object.__setattr__(self, "atlas_padding", _int(self.atlas_padding, "atlas_padding", 0, 64))
+        if not isinstance(self.stitch_seams, (bool, np.bool_)):
+            raise PrtkitError(f"stitch_seams must be true or false, got {self.stitch_seams!r}")
         cs = self.cache_spacing
         if cs is not None and not (isinstance(cs, (int, float, np.integer, np.floating))
                                    and not isinstance(cs, (bool, np.bool_)) and cs > 0 and not np.isnan(cs)):

@@ -41,6 +41,8 @@ def _texels(value: str | None):
               help="With --texel-density: one light-map atlas for the scene, or one per object.")
 @click.option("--atlas-padding", type=int, default=2, show_default=True,
               help="With --texel-density: texels between light-map charts.")
+@click.option("--stitch-seams", is_flag=True,
+              help="Texel bakes: least-squares stitch so bilinear lookups agree across chart seams.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the ray pattern.")
 @click.option("--bounce-rays", type=int, default=None, help="Rays per sample for the bounces [default: rays/4].")
 @click.option("--bounce-order", type=int, default=None, help="SH order of the bounces [default: order].")
@@ -51,7 +53,7 @@ def _texels(value: str | None):
 @click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, texel_density, atlas, atlas_padding,
-                 seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, quiet):
+                 stitch_seams, seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -63,7 +65,8 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
     settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
                             texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
                             bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct,
-                            texel_density=texel_density, atlas=atlas, atlas_padding=atlas_padding)
+                            texel_density=texel_density, atlas=atlas, atlas_padding=atlas_padding,
+                            stitch_seams=stitch_seams)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     if not quiet:
         for obj in sc.objects:
@@ -79,6 +82,11 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
         if data.sample_kind == "texels":
             w, h = data.texel_resolution
             extra = f" of {w}x{h} ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
+            seams = m.get("seams") or {}
+            if "discontinuity" in seams:
+                after = seams.get("discontinuity_after")
+                extra += f"; seam discontinuity {seams['discontinuity']:.3f}" + \
+                    (f" -> {after:.4f} stitched" if after is not None else "")
         click.echo(f"baked {data.n_samples} {data.sample_kind}{extra}, order {data.order}, {m['mode']}, "
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
