@@ -47,7 +47,8 @@ scene = load_scene(sys.argv[1])
 for o in scene.objects:
     if o.name in json.loads(sys.argv[3]):
         o.role = "blocker"
-s = BakeSettings(order=int(sys.argv[4]), rays=int(sys.argv[5]), bounces=1, texel_density=float(sys.argv[6]))
+s = BakeSettings(order=int(sys.argv[4]), rays=int(sys.argv[5]), bounces=1, texel_density=float(sys.argv[6]),
+                  stitch_seams=True)
 prt = bake(scene, s, progress=False)
 save_prt(sys.argv[2], prt)
 m = prt.metadata
@@ -115,7 +116,7 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
     if not SCENES_DIR.is_dir():
         raise SystemExit(f"{SCENES_DIR}: the scenes folder is missing (set PRTKIT_SCENES)")
-    print(f"order {args.order}, {args.rays} rays, 1 bounce; load average {os.getloadavg()[0]:.2f}")
+    print(f"order {args.order}, {args.rays} rays, 1 bounce, seams stitched; load average {os.getloadavg()[0]:.2f}")
     print(f"{'scene':15s} {'faces':>7s} {'layout':>10s} {'texels':>8s} {'bake s':>7s} {'MB':>6s} {'compr s':>7s} "
           f"{'MB':>6s} {'render s':>8s} {'MB':>6s} {'view s':>6s} {'MB':>6s} {'export s':>8s} {'MB':>6s}")
     rows = []

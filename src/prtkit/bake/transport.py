@@ -44,7 +44,8 @@ RAYS_PER_CHUNK = 1 << 20
 class SampleSet:
     """Points that get transfer: positions/normals (n, 3) float64, albedo (n, 3) float64, active (n,) bool,
     the hash stream of their twist angles, and the directions (n, 3) their ray origins move along (default:
-    the normals)."""
+    the normals). `first_id` is the id of sample 0 (a chunk of a larger set): a sample's rays depend only on the
+    seed, the stream and its id."""
 
     positions: np.ndarray
     normals: np.ndarray
@@ -52,6 +53,7 @@ class SampleSet:
     active: np.ndarray
     stream: int
     offset_dirs: np.ndarray | None = None
+    first_id: int = 0
 
     def __post_init__(self):
         if self.offset_dirs is None:
@@ -181,7 +183,7 @@ def direct_pass(tracer: Tracer, samples: SampleSet, order: int, pattern: np.ndar
 
     def work(a, b):
         sel = ids[a:b]
-        frames = sample_frames(samples.normals[sel], sel, tracer.seed, samples.stream)
+        frames = sample_frames(samples.normals[sel], sel + samples.first_id, tracer.seed, samples.stream)
         o1, d1, o2, d2 = generate_rays(samples.positions[sel], samples.offset_dirs[sel], frames, pattern,
                                        tracer.offset, n_first)
         mm = len(sel)
@@ -306,7 +308,7 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
         sel = ids[a:b]
         got = None if store is None else store.chunks.get(a // m)
         if got is None:
-            frames = sample_frames(samples.normals[sel], sel, tracer.seed, samples.stream)
+            frames = sample_frames(samples.normals[sel], sel + samples.first_id, tracer.seed, samples.stream)
             o1, d1, _, _ = generate_rays(samples.positions[sel], samples.offset_dirs[sel], frames, pattern_hits,
                                          tracer.offset, rb)
             _, counts, tri, u, v = _front_hits(tracer, o1, d1, len(sel), rb)

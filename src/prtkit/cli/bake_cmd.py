@@ -23,8 +23,8 @@ def _texels(value: str | None):
 
 @click.command("bake")
 @click.argument("scene", metavar="SCENE")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
-              help="The .prt file to write.")
+@click.option("--output", "-o", type=click.Path(dir_okay=True, path_type=Path), required=True,
+              help="The .prt file to write, or a .prt.zarr store (chunked, resumable; texel bakes).")
 @click.option("--order", "-n", type=int, default=6, show_default=True, help="SH order (bands), 1..16.")
 @click.option("--rays", "-r", type=int, default=1024, show_default=True, help="Directions per sample.")
 @click.option("--mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")), default="interreflected",
@@ -51,17 +51,28 @@ def _texels(value: str | None):
               help="Direct light that the bounces start from (interreflected mode).")
 @click.option("--tmin", type=float, default=None, help="Ignore hits closer than this (world units).")
 @click.option("--tmax", type=float, default=None, help="Ignore hits farther than this (nearby occluders only).")
+@click.option("--chunk", type=int, default=None,
+              help="With a .prt.zarr output: samples per chunk (rounded up to whole ray batches).")
+@click.option("--workers", type=int, default=None,
+              help="With a .prt.zarr output: bake on a local Dask cluster of this many worker processes.")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:8786",
+              help="With a .prt.zarr output: bake on this Dask scheduler's workers.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, texel_density, atlas, atlas_padding,
-                 stitch_seams, seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, quiet):
+                 stitch_seams, seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, chunk, workers, scheduler, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
-    if output.suffix.lower() != ".prt":
-        raise PrtkitError(f"{output}: the output file must end in .prt")
+    zarr_out = output.name.lower().endswith(".prt.zarr")
+    if output.suffix.lower() != ".prt" and not zarr_out:
+        raise PrtkitError(f"{output}: the output must end in .prt (one file) or .prt.zarr (a chunked store)")
+    if not zarr_out and (chunk is not None or workers is not None or scheduler is not None):
+        raise PrtkitError("--chunk, --workers and --scheduler need a chunked output (-o NAME.prt.zarr)")
+    if workers is not None and scheduler is not None:
+        raise PrtkitError("give --workers (a local cluster) or --scheduler (an existing one), not both")
     settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance,
                             texels=_texels(texels), seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays,
                             bounce_order=bounce_order, tmin=tmin, tmax=tmax, direct=direct,
@@ -72,6 +83,9 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
         for obj in sc.objects:
             for note in obj.repairs:
                 click.echo(f"{obj.name}: {note}", err=True)
+    if zarr_out:
+        _bake_store(sc, output, settings, chunk, workers, scheduler, quiet)
+        return
     data = bake(sc, settings, progress=not quiet)
     path = save_prt(output, data)
     if not quiet:
@@ -92,6 +106,23 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
                    f"{data.n_samples / max(m['time_s'], 1e-9):,.0f} samples/s)")
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+def _bake_store(scene, output, settings, chunk, workers, scheduler, quiet):
+    from ..bake.chunked import bake_to_store
+
+    runner = None
+    if workers is not None or scheduler is not None:
+        from ..bake.distributed import dask_runner
+
+        runner = dask_runner(workers=workers, scheduler=scheduler, echo=None if quiet else
+                             (lambda msg: click.echo(msg, err=True)))
+    r = bake_to_store(scene, output, settings, chunk=chunk, progress=not quiet, runner=runner)
+    if not quiet:
+        again = f", {r['resumed']} found done (resumed)" if r["resumed"] else ""
+        click.echo(f"baked {r['n']} texels in {r['chunks']} chunk(s): {r['baked']} computed now{again}; "
+                   f"{r['time_s']:.1f} s")
+        click.echo(f"wrote {output}")
 
 
 COMMANDS = [bake_command]

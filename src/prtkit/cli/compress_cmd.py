@@ -23,7 +23,7 @@ def _int_list(text: str, name: str) -> list[int]:
 
 
 @click.command("compress")
-@click.argument("input", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("input", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
               help="Output .prtc (or, with --sweep, the PNG plot).")
 @click.option("-k", "--clusters", type=int, default=None, help="Clusters K (default 64; searched with a target).")
@@ -63,11 +63,24 @@ def compress_cmd(input, output, clusters, vectors, mode, weights, uneven, max_er
     from ..compress import compress
     from ..io.prtcfile import save_prtc
 
-    prt = load_prt(input)
-    prtc = compress(prt, clusters=clusters, vectors=vectors, mode=mode, weights=weights, uneven=uneven,
-                    max_error=max_error, max_bytes=max_bytes, seed=seed, max_iter=max_iter)
+    from ..io.zarrstore import is_zarr_bake, load_zarr_bake
+
+    if is_zarr_bake(input):  # a chunked store: static CPCA out of core, one chunk in memory at a time
+        from ..compress.outofcore import compress_chunked
+
+        if mode != "static" or uneven or max_error is not None or max_bytes is not None:
+            raise PrtkitError(f"{input}: a chunked .prt.zarr is compressed out of core with static CPCA at a "
+                              f"given --clusters/--vectors (no --mode iterative, --uneven or targets)")
+        prt = load_zarr_bake(input, lazy=True)
+        prtc = compress_chunked(prt, clusters=64 if clusters is None else clusters,
+                                vectors=8 if vectors is None else vectors, weights=weights, seed=seed)
+    else:
+        prt = load_prt(input)
+        prtc = compress(prt, clusters=clusters, vectors=vectors, mode=mode, weights=weights, uneven=uneven,
+                        max_error=max_error, max_bytes=max_bytes, seed=seed, max_iter=max_iter)
     save_prtc(output, prtc)
     m = prtc.metadata["compression"]
+    m.setdefault("sse", float("nan"))
     click.echo(f"{input} -> {output}: {prt.n_samples} samples, {prt.n_channels} channel(s), order {prt.order}")
     click.echo(f"  mode {m['mode']}, K {m['clusters']}, N {m['vectors']}{' (uneven)' if m['uneven'] else ''}, "
                f"weights {m['weights']}, iterations {m['iterations']}, {m['time_s']:.2f} s")

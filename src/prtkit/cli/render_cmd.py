@@ -75,7 +75,7 @@ def _exposure(text: str):
 
 
 @click.command("render")
-@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--light", "-l", "light_spec", required=True,
               help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
                    "join terms with '+'.")
@@ -174,14 +174,18 @@ def _mib(nbytes: int) -> str:
 
 
 @click.command("info")
-@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 def info_cmd(transfer):
     """Describe a .prt or .prtc file: order, samples, channels, bounces, sizes, metadata, energy per bounce."""
     import json
 
     from ..io.prtfile import PRTData
+    from ..io.zarrstore import is_zarr_bake
     from ..render.source import load_transfer
 
+    if is_zarr_bake(transfer):
+        click.echo(_zarr_info(transfer))
+        return
     data = load_transfer(transfer)
     is_prt = isinstance(data, PRTData)
     out = [f"file          {transfer} ({_mib(transfer.stat().st_size)})",
@@ -220,6 +224,33 @@ def info_cmd(transfer):
             text = val if isinstance(val, str) else json.dumps(val)
             out.append(f"  {key:<11} {text if len(text) <= 100 else text[:97] + '...'}")
     click.echo("\n".join(out))
+
+
+def _zarr_info(path) -> str:
+    """`prtkit info` of a chunked store: the manifest and the chunks, without reading the transfer."""
+    import json
+
+    from ..io.zarrstore import read_manifest
+
+    man = read_manifest(path)
+    n, chunk = int(man["n"]), int(man["chunk"])
+    total = max(1, -(-n // chunk))
+    done = len([p for p in (Path(path) / "done").iterdir() if p.name.isdigit()])
+    size = sum(p.stat().st_size for p in Path(path).rglob("*") if p.is_file())
+    c, n2 = int(man["channels"]), int(man["order"]) ** 2
+    out = [f"file          {path} ({_mib(size)} on disk)",
+           "format        .prt.zarr (chunked transfer, Zarr v3)",
+           f"order         {man['order']} ({n2} coefficients)",
+           f"samples       {n} {man['sample_kind']}",
+           f"channels      {c} ({'RGB' if c == 3 else 'mono'})",
+           f"albedo        {'applied in transfer' if man['albedo_applied'] else 'kept apart'}",
+           f"texels        {man['texel_resolution'][0]}x{man['texel_resolution'][1]} layout",
+           f"chunks        {done} of {total} done ({chunk} samples each)"
+           + ("" if done == total else ": incomplete, run the bake again to resume"),
+           f"  transfer    {(n, c, n2)} float32, {_mib(n * c * n2 * 4)}",
+           f"scene hash    {man['scene_hash'][:16]}",
+           f"settings      {json.dumps(man['settings'])}"]
+    return "\n".join(out)
 
 
 COMMANDS = [render_cmd, info_cmd]

@@ -60,7 +60,7 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 
 
 @click.command("view")
-@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("file", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--port", type=int, default=None, help="Port on 127.0.0.1 (default: a free one).")
 @click.option("--probe", "probes", multiple=True, type=click.Path(dir_okay=False, exists=True, path_type=Path),
               help="Extra light probe image(s) to offer (any layout prtkit reads).")
@@ -100,7 +100,7 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose)
 
 
 @click.command("export")
-@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("file", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--web", "web_dir", type=click.Path(file_okay=False, path_type=Path),
               help="Write the viewer as a static site (index.html + assets + data) into this folder.")
 @click.option("--gltf", "gltf_path", type=click.Path(dir_okay=False, path_type=Path),

@@ -29,8 +29,8 @@ def int16_error_bound(weight_scale: np.ndarray, cluster_ids: np.ndarray) -> np.n
     return np.einsum("ki,ki->k", half, half)[cluster_ids.astype(np.int64)]
 
 
-def encode(model: CPCAModel, x: np.ndarray, prt: PRTData, weights: str = "float32",
-           metadata: dict | None = None) -> PRTCData:
+def encode(model: CPCAModel, x: np.ndarray | None, prt: PRTData, weights: str = "float32",
+           metadata: dict | None = None, w: np.ndarray | None = None) -> PRTCData:
     """Store `model` (fitted on x = flatten_transfer(prt)) as a PRTCData with the geometry of `prt`.
 
     Parameters
@@ -42,10 +42,13 @@ def encode(model: CPCAModel, x: np.ndarray, prt: PRTData, weights: str = "float3
     weights : {'float32', 'int16'}
     metadata : dict, optional
         Stored as metadata["compression"] beside prt.metadata.
+    w : (n, Nmax) float64, optional
+        The projections `model.weights(x)`, when computed elsewhere (out of core, chunk by chunk; x is then
+        not needed).
     """
     k, nmax, d = model.basis.shape
     c, n2 = prt.n_channels, prt.order ** 2
-    w = model.weights(x)
+    w = model.weights(x) if w is None else w
     basis = model.basis.copy()
     if weights == "int16":
         scale = np.zeros((k, nmax))

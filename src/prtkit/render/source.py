@@ -21,10 +21,15 @@ __all__ = ["load_transfer", "radiance_of", "file_format"]
 
 
 def file_format(path) -> str:
-    """'prt' or 'prtc', read from the archive's JSON header (the suffix is only a fallback)."""
+    """'prt', 'prtc' (read from the archive's JSON header; the suffix is only a fallback) or 'zarr' (a chunked
+    bake store, prtkit.io.zarrstore)."""
+    from ..io.zarrstore import is_zarr_bake
+
     path = Path(path)
     if not path.exists():
         raise PrtkitError(f"{path}: no such file")
+    if is_zarr_bake(path):
+        return "zarr"
     if not path.is_file():
         raise PrtkitError(f"{path}: not a file")
     try:
@@ -41,8 +46,14 @@ def file_format(path) -> str:
 
 
 def load_transfer(path):
-    """Load a .prt (PRTData) or .prtc (PRTCData), dispatching on the file's header."""
-    if file_format(path) == "prtc":
+    """Load a .prt (PRTData), .prtc (PRTCData) or .prt.zarr store (PRTData, its transfer read into memory:
+    rendering and viewing need all of it), dispatching on the file's header."""
+    fmt = file_format(path)
+    if fmt == "zarr":
+        from ..io.zarrstore import load_zarr_bake
+
+        return load_zarr_bake(path, lazy=False)
+    if fmt == "prtc":
         from ..io.prtcfile import load_prtc
 
         return load_prtc(path)
