@@ -33,6 +33,27 @@ __all__ = ["BakePlan", "DEFAULT_CHUNK", "bake_to_store"]
 DEFAULT_CHUNK = 1 << 17
 
 
+class _TraceWorld:
+    """What `BakePlan.bake_range` reads of the world (geometry, surface cache), without the Embree scene: it
+    pickles small and builds its Embree scene once where it lands (one per Dask worker, cached there)."""
+
+    def __init__(self, world):
+        self.positions, self.faces, self.face_normals = world.positions, world.faces, world.face_normals
+        self.diag, self.cache = world.diag, world.cache
+        self._caster = None
+
+    @property
+    def caster(self):
+        if self._caster is None:
+            from ..scene.raycast import RayCaster
+
+            self._caster = RayCaster(self.positions, self.faces)  # as _World builds it: same hits
+        return self._caster
+
+    def __getstate__(self):
+        return {k: v for k, v in self.__dict__.items() if k != "_caster"} | {"_caster": None}
+
+
 class BakePlan:
     """What all chunks of a texel bake share (module docstring); `bake_range(a, b)` bakes samples [a, b).
 
@@ -80,6 +101,13 @@ class BakePlan:
             raise PrtkitError(f"chunk must be a number of samples >= 1, got {chunk!r}")
         self.chunk = -(-want // self.batch) * self.batch
         self.setup_s = time.perf_counter() - t0
+
+    def __getstate__(self):
+        """Pickled for Dask workers: the samples, the bounce chain and a `_TraceWorld` (no Embree scene, no
+        scene objects)."""
+        state = dict(self.__dict__)
+        state["world"] = _TraceWorld(self.world) if not isinstance(self.world, _TraceWorld) else self.world
+        return state
 
     def _bounce_chain(self, run) -> list:
         """[prev_0, ..., prev_(B-1)]: (P, c_src, nb2) float32 exit radiance of the bounce sources after the

@@ -1,0 +1,72 @@
+"""Chunked bakes on Dask: a LocalCluster of 2 worker processes gives the single-process bytes, also when a
+worker is killed mid-bake; an unreachable scheduler is one line and exit 2 within seconds."""
+
+import hashlib
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("distributed", reason="the dask extra (pip install 'prtkit[dask]') is not installed")
+
+from prtkit.bake import BakeSettings, bake  # noqa: E402
+from prtkit.bake.chunked import bake_to_store  # noqa: E402
+from prtkit.bake.distributed import dask_runner  # noqa: E402
+from prtkit.io.zarrstore import load_zarr_bake  # noqa: E402
+
+SCENE = Path(__file__).with_name("test_chunked.py")
+
+
+def _scene(tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("chunked_scene", SCENE)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    path = tmp_path / "room.toml"
+    path.write_text(mod.SCENE)
+    return path, mod.KW
+
+
+def _sha(a):
+    return hashlib.sha256(np.ascontiguousarray(a).tobytes()).hexdigest()
+
+
+def test_two_worker_processes_and_a_killed_worker_give_the_single_process_bytes(tmp_path):
+    path, kw = _scene(tmp_path)
+    s = BakeSettings(**kw)
+    ref = _sha(bake(path, progress=False, **kw).transfer)
+    killed = []
+
+    def kill_one(client, k):
+        if killed:
+            return
+        busy = [w for w, tasks in client.processing().items() if tasks]
+        pids = client.run(os.getpid, workers=busy[:1]) if busy else {}
+        for addr, pid in pids.items():  # a worker process this test's LocalCluster started
+            os.kill(pid, signal.SIGKILL)
+            killed.append(addr)
+
+    links = []
+    r = bake_to_store(path, tmp_path / "d.prt.zarr", s, chunk=1024, progress=False,
+                      runner=dask_runner(workers=2, echo=links.append, on_chunk=kill_one))
+    assert r["baked"] == 3 and killed, "a worker should have died mid-bake"
+    assert links and links[0].startswith("dask dashboard: http")
+    assert _sha(load_zarr_bake(tmp_path / "d.prt.zarr", lazy=False).transfer) == ref
+
+
+def test_unreachable_scheduler_is_one_line_exit_2_within_seconds(tmp_path):
+    path, _ = _scene(tmp_path)
+    t = time.time()
+    r = subprocess.run([str(Path(sys.executable).with_name("prtkit")), "bake", str(path), "-o",
+                        str(tmp_path / "x.prt.zarr"), "--texel-density", "4", "--rays", "16", "--order", "1",
+                        "--scheduler", "tcp://127.0.0.1:9", "-q"], capture_output=True, text=True)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and "cannot reach the Dask scheduler" in r.stderr
+    assert time.time() - t < 30  # 5 s connect timeout, plus the world setup of the scene
+
