@@ -13,8 +13,6 @@ from __future__ import annotations
 import argparse
 import os
 import pickle
-import shutil
-import tempfile
 import time
 from pathlib import Path
 

@@ -88,6 +88,11 @@ def test_resume_after_sigkill_equals_an_uninterrupted_bake(room, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "(resumed)" in r.stdout
     assert _sha(load_zarr_bake(out, lazy=False).transfer) == _sha(ref.transfer)
+    info = subprocess.run([PRTKIT, "info", str(out)], capture_output=True, text=True)
+    assert info.returncode == 0 and "chunks        3 of 3 done (1024 samples each)" in info.stdout
+    from prtkit.render.source import load_transfer   # what render and view read
+
+    assert _sha(load_transfer(out).transfer) == _sha(ref.transfer)
     # the same command against other settings is refused, naming what differs, and changes nothing
     before = sorted(str(x) for x in out.rglob("*"))
     r = subprocess.run([("512" if x == "1024" and cmd[i - 1] == "--rays" else x) for i, x in enumerate(cmd)],

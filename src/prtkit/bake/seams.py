@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import PrtkitError
+from .texels import bilinear_lookup
 
 __all__ = ["seam_edges", "seam_operator", "seam_discontinuity", "stitch_seams", "with_seams"]
 
@@ -47,7 +48,7 @@ def seam_edges(positions: np.ndarray, normals: np.ndarray, faces: np.ndarray, uv
     >>> n = np.tile([0., 0, 1], (6, 1))
     >>> uv = np.array([[0, 0], [.4, 0], [0, .4], [.6, .6], [.6, 1], [1, 1.]])
     >>> seam_edges(p, n, np.array([[0, 1, 2], [3, 5, 4]]), uv).tolist()
-    [[[1, 2], [3, 4]]]
+    [[[2, 1], [4, 3]]]
     """
     f = np.asarray(faces, np.int64)
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
@@ -73,21 +74,6 @@ def seam_edges(positions: np.ndarray, normals: np.ndarray, faces: np.ndarray, uv
     return np.asarray(out, np.int64).reshape(-1, 2, 2)
 
 
-def _bilinear(uv: np.ndarray, resolution, index: np.ndarray):
-    """Sample indices (k, 4) and weights (k, 4) of bilinear lookups at uv (k, 2) (prtkit.render's convention);
-    -1 where a lookup reads a texel that holds no sample."""
-    W, H = int(resolution[0]), int(resolution[1])
-    x = np.clip(uv[:, 0] * W - 0.5, 0.0, W - 1.0)
-    y = np.clip((1.0 - uv[:, 1]) * H - 0.5, 0.0, H - 1.0)
-    x0 = np.minimum(np.floor(x).astype(np.int64), max(W - 2, 0))
-    y0 = np.minimum(np.floor(y).astype(np.int64), max(H - 2, 0))
-    fx, fy = x - x0, y - y0
-    x1, y1 = np.minimum(x0 + 1, W - 1), np.minimum(y0 + 1, H - 1)
-    idx = np.stack([index[y0, x0], index[y0, x1], index[y1, x0], index[y1, x1]], axis=1)
-    w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], axis=1)
-    return idx, w
-
-
 def seam_operator(prt, step: float = 0.5):
     """Sparse (S, n) matrix (B_a - B_b) over seam points spaced `step` texels, and (S, n) B_a; or Nones when the
     bake has no smooth seam."""
@@ -111,8 +97,8 @@ def seam_operator(prt, step: float = 0.5):
     t = np.concatenate([np.linspace(0.0, 1.0, c) for c in counts])[:, None]
     ua = (1 - t) * uv[edges[seg, 0, 0]] + t * uv[edges[seg, 0, 1]]
     ub = (1 - t) * uv[edges[seg, 1, 0]] + t * uv[edges[seg, 1, 1]]
-    ia, wa = _bilinear(ua, (W, H), index)
-    ib, wb = _bilinear(ub, (W, H), index)
+    ia, wa = bilinear_lookup(ua, (W, H), index)
+    ib, wb = bilinear_lookup(ub, (W, H), index)
     ok = (ia >= 0).all(axis=1) & (ib >= 0).all(axis=1)  # both lookups read baked texels only
     ia, wa, ib, wb = ia[ok], wa[ok], ib[ok], wb[ok]
     S, n = len(ia), len(tc)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["rasterize_uv", "GUTTER_RADIUS"]
+__all__ = ["rasterize_uv", "bilinear_lookup", "GUTTER_RADIUS"]
 
 #: Texel-centre distance (in texels) to a triangle within which a texel belongs to the gutter.
 GUTTER_RADIUS = 1.5
@@ -112,3 +112,27 @@ def rasterize_uv(uvs: np.ndarray, faces: np.ndarray, resolution: tuple[int, int]
     cols = np.concatenate([cols_i, cols_g])
     coords = np.stack([cols, rows], axis=-1).astype(np.int32)
     return coords, best_f[rows, cols].astype(np.int64), best_b[rows, cols].astype(np.float64), int(len(rows_i))
+
+
+def bilinear_lookup(uv: np.ndarray, resolution, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Bilinear lookup of a W x H texel layout at uv (k, 2): the sample index (k, 4) of the four texels read
+    (from `index` (H, W), the sample each texel holds) and their weights (k, 4) float64.
+
+    Texel (c, r) is centred at u = (c + 0.5) / W, v = 1 - (r + 0.5) / H; lookups clamp at the layout's border.
+
+    Examples
+    --------
+    >>> idx, w = bilinear_lookup(np.array([[0.5, 0.5]]), (2, 2), np.arange(4).reshape(2, 2))
+    >>> idx.tolist(), w.tolist()
+    ([[0, 1, 2, 3]], [[0.25, 0.25, 0.25, 0.25]])
+    """
+    W, H = int(resolution[0]), int(resolution[1])
+    x = np.clip(uv[:, 0] * W - 0.5, 0.0, W - 1.0)
+    y = np.clip((1.0 - uv[:, 1]) * H - 0.5, 0.0, H - 1.0)
+    x0 = np.minimum(np.floor(x).astype(np.int64), max(W - 2, 0))
+    y0 = np.minimum(np.floor(y).astype(np.int64), max(H - 2, 0))
+    fx, fy = x - x0, y - y0
+    x1, y1 = np.minimum(x0 + 1, W - 1), np.minimum(y0 + 1, H - 1)
+    idx = np.stack([index[y0, x0], index[y0, x1], index[y1, x0], index[y1, x1]], axis=1)
+    w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], axis=1)
+    return idx, w

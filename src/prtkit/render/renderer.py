@@ -163,18 +163,10 @@ class View:
 
 def _texel_weights(prt, index, tri_vertices, w_bary):
     """Bilinear texel weights (k, 4) and sample indices (k, 4) at the UV of each hit."""
-    Wt, Ht = int(prt.texel_resolution[0]), int(prt.texel_resolution[1])
+    from ..bake.texels import bilinear_lookup
+
     uv = np.einsum("kj,kjc->kc", w_bary, np.asarray(prt.mesh_uvs, dtype=np.float64)[tri_vertices])
-    # Texel (c, r) is centred at u = (c + 0.5) / W, v = 1 - (r + 0.5) / H.
-    x = np.clip(uv[:, 0] * Wt - 0.5, 0.0, Wt - 1.0)
-    y = np.clip((1.0 - uv[:, 1]) * Ht - 0.5, 0.0, Ht - 1.0)
-    x0 = np.minimum(np.floor(x).astype(np.int64), max(Wt - 2, 0))
-    y0 = np.minimum(np.floor(y).astype(np.int64), max(Ht - 2, 0))
-    fx, fy = x - x0, y - y0
-    x1, y1 = np.minimum(x0 + 1, Wt - 1), np.minimum(y0 + 1, Ht - 1)
-    idx = np.stack([index[y0, x0], index[y0, x1], index[y1, x0], index[y1, x1]], axis=1)
-    w = np.stack([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy], axis=1)
-    return idx, w
+    return bilinear_lookup(uv, prt.texel_resolution, index)
 
 
 def _stratified(j: int, spp: int, n_pix: int, rng) -> np.ndarray:
