@@ -22,9 +22,10 @@ def test_smooth_field_shows_no_seam():
 
 
 def test_stitch_removes_noise_seams_on_the_living_room(data_dir):
-    """A small real-scene texel bake (Godot living room, 4 texels/m, shadowed): independent Monte Carlo noise on
-    the two sides of each seam makes lookups disagree; the stitch brings that down more than tenfold, changes
-    only texels the seams read, and leaves the bounce parts summing to the transfer."""
+    """A small real-scene texel bake (Godot living room, 4 texels/m): lookups on the two sides of its smooth
+    seams disagree (Monte Carlo noise of different texels, and footprints at sub-texel seam edges that reach
+    another chart's texels); the stitch brings that down more than tenfold, changes only texels the seams read,
+    and leaves the bounce parts summing to the transfer."""
     scene = load_scene(data_dir / "scenes" / "godot_living_room.glb")
     kw = dict(order=2, rays=32, bounces=1, texel_density=4, progress=False)
     plain = bake(scene, **kw)
