@@ -12,7 +12,7 @@ STAMP := $(VENV)/.installed
 $(STAMP): pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -c constraints.txt -e ".[test,bench,plot]"
+	$(BIN)/python -m pip install -q -c constraints.txt -e ".[test,bench,plot,dask]"
 	touch $(STAMP)
 
 setup: $(STAMP)

@@ -9,7 +9,7 @@ import click
 
 from .._util import check_memory
 from ..errors import PrtkitError
-from .params import OUTPUT_FILE, FiniteFloat
+from .params import FiniteFloat, StoreOrFileOutput
 
 __all__ = ["COMMANDS", "bake_command"]
 
@@ -64,8 +64,8 @@ def _texels(value: str | None):
 
 @click.command("bake")
 @click.argument("scene", metavar="SCENE")
-@click.option("--output", "-o", type=OUTPUT_FILE, required=True,
-              help="The .prt file to write.")
+@click.option("--output", "-o", type=StoreOrFileOutput(), required=True,
+              help="The .prt file to write, or a .prt.zarr store (chunked, resumable; texel bakes).")
 @click.option("--order", "-n", type=click.IntRange(1, 16), default=6, show_default=True, help="SH order (bands).")
 @click.option("--rays", "-r", type=click.IntRange(1, 1 << 20), default=1024, show_default=True,
               help="Directions per sample.")
@@ -76,6 +76,15 @@ def _texels(value: str | None):
 @click.option("--tolerance", type=FiniteFloat(0.0, 1.0, min_open=True, max_open=True), default=None,
               help="Bounce until a bounce adds less than this fraction of the direct light (overrides --bounces).")
 @click.option("--texels", default=None, metavar="WxH", help="Bake the receivers' UV layout at WxH texels.")
+@click.option("--texel-density", type=FiniteFloat(0.0, min_open=True), default=None, metavar="TEXELS_PER_UNIT",
+              help="Texel bake of a light map at this many texels per unit (metre); receivers without TEXCOORD_1 "
+                   "get light-map UVs from xatlas.")
+@click.option("--atlas", type=click.Choice(("scene", "object")), default="scene", show_default=True,
+              help="With --texel-density: one light-map atlas for the scene, or one per object.")
+@click.option("--atlas-padding", type=click.IntRange(0, 64), default=2, show_default=True,
+              help="With --texel-density: texels between light-map charts.")
+@click.option("--stitch-seams", is_flag=True,
+              help="Texel bakes: least-squares stitch so bilinear lookups agree across chart seams.")
 @click.option("--seed", type=click.IntRange(0, 2 ** 32 - 1), default=0, show_default=True,
               help="Seed of the ray pattern.")
 @click.option("--bounce-rays", type=click.IntRange(min=1), default=None, help="Rays per sample for the bounces [default: rays/4].")
@@ -97,10 +106,16 @@ def _texels(value: str | None):
               help="Normal that shades bounce hits: interpolated vertex normals, or face normals.")
 @click.option("--cache-spacing", type=FiniteFloat(0.0, min_open=True), default=None,
               help="Spacing of the surface cache that carries bounce light [default: scene diagonal / 32].")
+@click.option("--chunk", type=click.IntRange(min=1), default=None,
+              help="With a .prt.zarr output: samples per chunk (rounded up to whole ray batches).")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="With a .prt.zarr output: bake on a local Dask cluster of this many worker processes.")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:8786",
+              help="With a .prt.zarr output: bake on this Dask scheduler's workers.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
-def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
-                 albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, max_edge, shading_normals,
-                 cache_spacing, quiet):
+def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, texel_density, atlas, atlas_padding,
+                 stitch_seams, seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, subsurface, scale,
+                 single_scattering, max_edge, shading_normals, cache_spacing, chunk, workers, scheduler, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -108,15 +123,21 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
-    if output.suffix.lower() != ".prt":
-        raise PrtkitError(f"{output}: the output file must end in .prt")
+    zarr_out = output.name.lower().endswith(".prt.zarr")
+    if output.suffix.lower() != ".prt" and not zarr_out:
+        raise PrtkitError(f"{output}: the output must end in .prt (one file) or .prt.zarr (a chunked store)")
+    if not zarr_out and (chunk is not None or workers is not None or scheduler is not None):
+        raise PrtkitError("--chunk, --workers and --scheduler need a chunked output (-o NAME.prt.zarr)")
+    if workers is not None and scheduler is not None:
+        raise PrtkitError("give --workers (a local cluster) or --scheduler (an existing one), not both")
     tex = _texels(texels)
     sss = SubsurfaceSettings(material_from_spec(subsurface, "--subsurface") if subsurface else None, scale,
                              single_scattering=single_scattering)
     settings = BakeSettings(order=order, rays=rays, mode=mode, bounces=bounces, tolerance=tolerance, texels=tex,
                             seed=seed, albedo_apart=albedo_apart, bounce_rays=bounce_rays, bounce_order=bounce_order,
                             tmin=tmin, tmax=tmax, direct=direct, max_edge=max_edge, shading_normals=shading_normals,
-                            cache_spacing=cache_spacing, subsurface=sss)
+                            cache_spacing=cache_spacing, subsurface=sss, texel_density=texel_density, atlas=atlas,
+                            atlas_padding=atlas_padding, stitch_seams=stitch_seams)
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     what = f"--texels {tex[0]}x{tex[1]}" if tex is not None else f"{scene}"
     check_memory(estimate_bake_bytes(sc, order, mode, bounces, tolerance, tex, bounce_order),
@@ -127,6 +148,9 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
                 click.echo(f"{obj.name}: {note}", err=True)
     for w in _subsurface_warnings(sc, sss):
         click.echo(f"warning: {w}", err=True)
+    if zarr_out:
+        _bake_store(sc, output, settings, chunk, workers, scheduler, quiet)
+        return
     data = bake(sc, settings, progress=not quiet)
     path = save_prt(output, data)
     if not quiet:
@@ -135,7 +159,13 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         rate = m["rays_per_s"] or 0.0
         extra = ""
         if data.sample_kind == "texels":
-            extra = f" ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
+            w, h = data.texel_resolution
+            extra = f" of {w}x{h} ({m['n_inner_texels']} inner + {m['n_gutter_texels']} gutter texels)"
+            seams = m.get("seams") or {}
+            if "discontinuity" in seams:
+                after = seams.get("discontinuity_after")
+                extra += f"; seam discontinuity {seams['discontinuity']:.3f}" + \
+                    (f" -> {after:.4f} stitched" if after is not None else "")
         click.echo(f"baked {data.n_samples} {data.sample_kind}{extra}, order {data.order}, {m['mode']}, "
                    f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
         click.echo(f"rays {m['rays_cast']:,} in {m['time_s']:.2f} s ({rate / 1e6:.2f} M rays/s, "
@@ -155,6 +185,23 @@ def _subsurface_warnings(scene, sss) -> list[str]:
 
     return [f"object {o.name!r} is an open mesh: subsurface light leaks out of its holes (baked anyway)"
             for o in scene.receivers if (o.subsurface or sss.material) and boundary_edge_fraction(o.faces) > 0]
+
+
+def _bake_store(scene, output, settings, chunk, workers, scheduler, quiet):
+    from ..bake.chunked import bake_to_store
+
+    runner = None
+    if workers is not None or scheduler is not None:
+        from ..bake.distributed import dask_runner
+
+        runner = dask_runner(workers=workers, scheduler=scheduler, echo=None if quiet else
+                             (lambda msg: click.echo(msg, err=True)))
+    r = bake_to_store(scene, output, settings, chunk=chunk, progress=not quiet, runner=runner)
+    if not quiet:
+        again = f", {r['resumed']} found done (resumed)" if r["resumed"] else ""
+        click.echo(f"baked {r['n']} texels in {r['chunks']} chunk(s): {r['baked']} computed now{again}; "
+                   f"{r['time_s']:.1f} s")
+        click.echo(f"wrote {output}")
 
 
 COMMANDS = [bake_command]

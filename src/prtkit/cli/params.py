@@ -16,7 +16,7 @@ import click
 from .._util import check_writable
 from ..errors import PrtkitError
 
-__all__ = ["OutputPath", "FiniteFloat", "FINITE", "OUTPUT_FILE", "OUTPUT_DIR"]
+__all__ = ["OutputPath", "StoreOrFileOutput", "FiniteFloat", "FINITE", "OUTPUT_FILE", "OUTPUT_DIR"]
 
 
 class OutputPath(click.Path):
@@ -37,6 +37,23 @@ class OutputPath(click.Path):
         path = super().convert(value, param, ctx)
         try:
             check_writable(path, is_dir=self.is_dir)
+        except PrtkitError as e:
+            self.fail(str(e), param, ctx)
+        return path
+
+
+class StoreOrFileOutput(OutputPath):
+    """An output that is a file, or a folder when its name ends in `.zarr` (a chunked `.prt.zarr` store, which
+    may already exist: a bake resumes into it); checked with `check_writable` at parse time."""
+
+    def __init__(self):
+        super().__init__()
+        self.dir_okay = True
+
+    def convert(self, value, param, ctx):
+        path = click.Path(path_type=Path).convert(value, param, ctx)
+        try:
+            check_writable(path, is_dir=path.name.lower().endswith(".zarr"))
         except PrtkitError as e:
             self.fail(str(e), param, ctx)
         return path
