@@ -79,7 +79,7 @@ def _exposure(text: str):
 
 
 @click.command("render")
-@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--light", "-l", "light_spec", required=True,
               help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
                    "join terms with '+'.")
@@ -112,24 +112,44 @@ def _exposure(text: str):
 @click.option("--time", "anim_time", default=0.0, show_default=True, type=FiniteFloat(0.0, unit="seconds"),
               help=".ldprt: seconds into --animation.")
 @click.option("--frames", default=0, type=click.IntRange(0, 3600),
-              help=".ldprt: frames of the whole --animation (output .gif or .webp).")
+              help="Frames of an animation: an .ldprt's whole --animation, or --object along its path (output "
+                   ".gif or .webp; .png puts --object frames side by side). 0: one image.")
 @click.option("--evaluation", default="full", show_default=True, type=click.Choice(["full", "latlong", "cube"]),
               help=".ldprt: full O(n^2) evaluation or light-specialised tables (64x32 lat-long, 16x16 cube).")
+@click.option("--object", "object_bake", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="A moving object's own vertex bake (.prt), lit by --volume along --object-path.")
+@click.option("--volume", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="The scene's volume samples (.vol, `prtkit volume bake`) that light --object.")
+@click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
+@click.option("--object-scale", default=1.0, show_default=True, type=FiniteFloat(0.0, min_open=True))
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 @window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
                bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames, evaluation,
-               output, window):
-    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
+               object_bake, volume, object_path, object_scale, output, window):
+    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
+    with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
 
     if is_ldprt(transfer):
         render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,
                      curve, background, fps, animation, anim_time, frames, evaluation, output, window)
         return
-    if animation is not None or frames:
+    if animation is not None:
         raise click.BadParameter("only an .ldprt file has animations", param_hint="--animation")
+    if object_bake is not None:
+        from ..render.source import load_transfer
+        from .volume_cmd import path_points, render_moving_object
+
+        if volume is None or object_path is None:
+            raise click.BadParameter("--object needs --volume and --object-path", param_hint="--object")
+        cam = make_camera(load_transfer(transfer), camera, look_at, fov, width, height)
+        render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"),
+                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
+        return
+    if frames:
+        raise click.BadParameter("frames need an .ldprt --animation or an --object path", param_hint="--frames")
     from ..render.background import rotated, scaled
     from ..render.lights import parse_light
     from ..render.output import IMAGE_SUFFIXES, save_render
@@ -239,9 +259,9 @@ def _mib(nbytes: int) -> str:
 
 
 @click.command("info")
-@click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc or .ldprt file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .ldprt or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
@@ -249,10 +269,19 @@ def info_cmd(transfer):
     if is_ldprt(transfer):
         click.echo(describe_ldprt(transfer))
         return
+    if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
+        from .volume_cmd import describe_volume
+
+        click.echo("\n".join(describe_volume(transfer)))
+        return
 
     from ..io.prtfile import PRTData
+    from ..io.zarrstore import is_zarr_bake
     from ..render.source import load_transfer
 
+    if is_zarr_bake(transfer):
+        click.echo(_zarr_info(transfer))
+        return
     data = load_transfer(transfer)
     is_prt = isinstance(data, PRTData)
     out = [f"file          {transfer} ({_mib(transfer.stat().st_size)})",
@@ -291,6 +320,33 @@ def info_cmd(transfer):
             text = val if isinstance(val, str) else json.dumps(val)
             out.append(f"  {key:<11} {text if len(text) <= 100 else text[:97] + '...'}")
     click.echo("\n".join(out))
+
+
+def _zarr_info(path) -> str:
+    """`prtkit info` of a chunked store: the manifest and the chunks, without reading the transfer."""
+    import json
+
+    from ..io.zarrstore import read_manifest
+
+    man = read_manifest(path)
+    n, chunk = int(man["n"]), int(man["chunk"])
+    total = max(1, -(-n // chunk))
+    done = len([p for p in (Path(path) / "done").iterdir() if p.name.isdigit()])
+    size = sum(p.stat().st_size for p in Path(path).rglob("*") if p.is_file())
+    c, n2 = int(man["channels"]), int(man["order"]) ** 2
+    out = [f"file          {path} ({_mib(size)} on disk)",
+           "format        .prt.zarr (chunked transfer, Zarr v3)",
+           f"order         {man['order']} ({n2} coefficients)",
+           f"samples       {n} {man['sample_kind']}",
+           f"channels      {c} ({'RGB' if c == 3 else 'mono'})",
+           f"albedo        {'applied in transfer' if man['albedo_applied'] else 'kept apart'}",
+           f"texels        {man['texel_resolution'][0]}x{man['texel_resolution'][1]} layout",
+           f"chunks        {done} of {total} done ({chunk} samples each)"
+           + ("" if done == total else ": incomplete, run the bake again to resume"),
+           f"  transfer    {(n, c, n2)} float32, {_mib(n * c * n2 * 4)}",
+           f"scene hash    {man['scene_hash'][:16]}",
+           f"settings      {json.dumps(man['settings'])}"]
+    return "\n".join(out)
 
 
 COMMANDS = [render_cmd, info_cmd]
