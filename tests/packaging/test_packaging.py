@@ -87,17 +87,20 @@ def test_the_lower_bounds_are_the_tested_lowest_versions():
 
 def test_runtime_imports_are_exactly_the_declared_dependencies():
     """Every third-party module that src/prtkit imports is declared (runtime, or the `plot` extra for
-    matplotlib), and every declared runtime dependency is imported somewhere (no unused ones, like imageio)."""
+    matplotlib, the `dask` extra for the distributed bake), and every declared runtime dependency is imported somewhere (no unused ones, like imageio)."""
     stdlib = set(sys.stdlib_module_names) | {"__future__"}
     used = {canonical(DIST_OF_IMPORT.get(m, m)): files for m, files in imports_of(REPO / "src" / "prtkit").items()
             if m not in stdlib and m != "prtkit"}
     runtime = {canonical(r.name) for r in requirements()}
     plot = {canonical(r.name) for r in requirements("plot")}
-    undeclared = set(used) - runtime - plot
+    dask = {canonical(r.name) for r in requirements("dask")}
+    undeclared = set(used) - runtime - plot - dask
     assert not undeclared, {u: sorted(used[u]) for u in undeclared}
     assert not runtime - set(used), f"declared but never imported: {sorted(runtime - set(used))}"
     assert plot == {"matplotlib"} and "matplotlib" not in runtime
     assert used["matplotlib"] == {"src/prtkit/cli/compress_cmd.py"}       # only `compress --sweep` plots
+    for name in dask & set(used):                                        # only the distributed bake uses Dask
+        assert used[name] == {"src/prtkit/bake/distributed.py"}, (name, used[name])
 
 
 def test_the_test_extra_alone_has_everything_the_tests_import():
