@@ -34,15 +34,22 @@ def test_full_evaluation_is_the_dot_product_with_the_represented_transfer(model)
     assert np.abs(rad - ref).max() < 1e-5 * np.abs(ref).max()
 
 
+@pytest.fixture(scope="module")
+def model_regularised():
+    return fit_ldprt(sphere_prt(occluded_cosine, order=6, subdivisions=3), FitSettings(lobes=3, regularise=True))
+
+
 @pytest.mark.parametrize("method", ["latlong", "cube"])
-def test_light_specialised_tables_converge_to_full_evaluation(model, method):
-    """Bilinear lookup is second order: doubling the table resolution cuts the error 2.5-5x (4x in the limit), and the error is
-    a few 1e-3 at the talk's sizes (64x32 lat-long, 16x16 cube) for this high-detail model under Uffizi
-    (benchmarks/ldprt_bench.py measures real bakes)."""
+def test_light_specialised_tables_converge_to_full_evaluation(model_regularised, method):
+    """Bilinear lookup is second order: doubling the table resolution cuts the error 2.5-5x (4x in the limit), and with
+    least-squares tables (eq. 10) the error is under the issue's 1e-3 at the talk's sizes (64x32 lat-long, 16x16 cube)
+    for this high-detail model under Uffizi (benchmarks/ldprt_bench.py measures real bakes). The fit is regularised: an
+    unregularised one cancels lobes (|z| ~ 50 here) and multiplies any table's error (docs/ldprt.md)."""
     from prtkit.ldprt.evaluate import cube_tables, latlong_tables, table_radiance
     from prtkit.lighting.probe import load_probe, project_probe
 
     L = project_probe(load_probe(bundled_probe("uffizi")), 6)
+    model = model_regularised
     full = full_radiance(model, L)
 
     def err(scale):
@@ -51,7 +58,7 @@ def test_light_specialised_tables_converge_to_full_evaluation(model, method):
         return float(np.sqrt(((r - full) ** 2).sum() / (full ** 2).sum()))
 
     e1, e2 = err(1), err(2)
-    assert e1 < 3e-3 and e2 < 1e-3
+    assert e1 < 1e-3 and e2 < 3e-4
     assert 2.5 < e1 / e2 < 5.0, (e1, e2)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from ..sh._kernels import _eval_sh_grad_row, _eval_sh_row
+from ..sh.jit import sh_grad_row as _eval_sh_grad_row, sh_row as _eval_sh_row
 
 
 @nb.njit(cache=True, inline="always", boundscheck=False)

@@ -21,15 +21,17 @@ beyond the face edge, so bilinear lookup never reads across faces).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numba as nb
 import numpy as np
 
 from ..errors import PrtkitError
 from ..sh import eval_sh
-from ..sh._kernels import _eval_sh_row, legendre_tables
+from ..sh.jit import legendre_tables, sh_row as _eval_sh_row
 from .zhfit import band_scale
 
-__all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "table_radiance", "radiance"]
+__all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "basis_tables", "table_radiance", "radiance"]
 
 
 def _light(light, order: int) -> np.ndarray:
@@ -106,29 +108,33 @@ def shade_full(axes, zh, L) -> np.ndarray:
     return out
 
 
-def _lit_bands(dirs: np.ndarray, L: np.ndarray, order: int) -> np.ndarray:
-    """(..., order, 3) f_l(d) of eq. (9) at directions (..., 3)."""
-    y = eval_sh(dirs.reshape(-1, 3), order)
-    out = np.empty((len(y), order, 3))
+def _lit_bands(T: np.ndarray, L: np.ndarray, order: int) -> np.ndarray:
+    """(texels, order, 3) f_l of eq. (9) from basis tables T (texels, order**2) (`basis_tables`)."""
+    out = np.empty((len(T), order, 3))
     s = band_scale(order)
     for l in range(order):
         sl = slice(l * l, (l + 1) * (l + 1))
-        out[:, l] = s[l] * (y[:, sl] @ L[sl])
-    return out.reshape(dirs.shape[:-1] + (order, 3))
+        out[:, l] = s[l] * (T[:, sl] @ L[sl])
+    return out
+
+
+def _latlong_dirs(height: int, width: int) -> np.ndarray:
+    """(height, width, 3) texel directions of a lat-long table (see `latlong_tables`)."""
+    th = np.pi * np.arange(height) / (height - 1)
+    ph = 2 * np.pi * np.arange(width) / width
+    st, ct = np.sin(th)[:, None], np.cos(th)[:, None]
+    return np.stack([st * np.cos(ph)[None], np.broadcast_to(ct, (height, width)), st * np.sin(ph)[None]], axis=-1)
 
 
 def latlong_tables(light, order: int, width: int = 64, height: int = 32) -> np.ndarray:
     """(height, width, order, 3) float32 band tables (9) on a lat-long grid, +Y up (docs/conventions.md).
 
     Row j is at polar angle theta = pi j / (height - 1) from +Y (rows 0 and height-1 on the poles), column i at
-    azimuth phi = 2 pi i / width, d = (sin theta cos phi, cos theta, sin theta sin phi); longitude wraps.
+    azimuth phi = 2 pi i / width, d = (sin theta cos phi, cos theta, sin theta sin phi); longitude wraps. Band l
+    holds the least-squares table of f_l for bilinear lookup (`basis_tables`, eq. 10), not point samples.
     """
-    L = _light(light, order)
-    th = np.pi * np.arange(height) / (height - 1)
-    ph = 2 * np.pi * np.arange(width) / width
-    st, ct = np.sin(th)[:, None], np.cos(th)[:, None]
-    d = np.stack([st * np.cos(ph)[None], np.broadcast_to(ct, (height, width)), st * np.sin(ph)[None]], axis=-1)
-    return _lit_bands(d, L, order).astype(np.float32)
+    T = basis_tables(order, "latlong", (height, width))
+    return _lit_bands(T, _light(light, order), order).reshape(height, width, order, 3).astype(np.float32)
 
 
 #: Cube faces: (major axis, u axis, v axis) for +X, -X, +Y, -Y, +Z, -Z; d = major + u_coord u + v_coord v.
@@ -138,19 +144,24 @@ _FACES = np.array([
     [[0, 0, 1], [1, 0, 0], [0, -1, 0]], [[0, 0, -1], [-1, 0, 0], [0, -1, 0]]], dtype=np.float64)
 
 
+def _cube_dirs(size: int) -> np.ndarray:
+    """(6, size+2, size+2, 3) unit texel directions of a bordered cube (see `cube_tables`)."""
+    c = -1.0 + (np.arange(size + 2) - 0.5) * 2.0 / size
+    uu, vv = np.meshgrid(c, c, indexing="xy")                # [j, i]
+    d = (_FACES[:, 0, None, None, :] + uu[None, :, :, None] * _FACES[:, 1, None, None, :]
+         + vv[None, :, :, None] * _FACES[:, 2, None, None, :])
+    return d / np.linalg.norm(d, axis=-1, keepdims=True)
+
+
 def cube_tables(light, order: int, size: int = 16) -> np.ndarray:
     """(6, size+2, size+2, order, 3) float32 band tables (9) on a cube with a one-texel border.
 
     Texel (i, j) of a face, i, j = 0..size+1, is centred at face coordinates u = -1 + (i - 0.5) 2/size (row j
     likewise for v): i = 0 and size+1 lie just beyond the face edge and hold the function there (the border).
+    Each band holds the least-squares table for bilinear lookup (`basis_tables`, eq. 10).
     """
-    L = _light(light, order)
-    c = -1.0 + (np.arange(size + 2) - 0.5) * 2.0 / size
-    uu, vv = np.meshgrid(c, c, indexing="xy")                # [j, i]
-    d = (_FACES[:, 0, None, None, :] + uu[None, :, :, None] * _FACES[:, 1, None, None, :]
-         + vv[None, :, :, None] * _FACES[:, 2, None, None, :])
-    d /= np.linalg.norm(d, axis=-1, keepdims=True)
-    return _lit_bands(d, L, order).astype(np.float32)
+    T = basis_tables(order, "cube", (size + 2, size + 2))
+    return _lit_bands(T, _light(light, order), order).reshape(6, size + 2, size + 2, order, 3).astype(np.float32)
 
 
 @nb.njit(cache=True, inline="always")
@@ -234,6 +245,70 @@ def _table_kernel(axes, zh, tab, cube, H, W, out):
         out[p, 0] = r0
         out[p, 1] = r1
         out[p, 2] = r2
+
+
+@nb.njit(cache=True, boundscheck=False)
+def _taps_kernel(q, cube, H, W, idx, wt):
+    for p in range(q.shape[0]):
+        if cube:
+            r = _cube_taps(H, q[p, 0], q[p, 1], q[p, 2])
+        else:
+            r = _latlong_taps(H, W, q[p, 0], q[p, 1], q[p, 2])
+        idx[p, 0], idx[p, 1], idx[p, 2], idx[p, 3] = r[0], r[1], r[2], r[3]
+        wt[p, 0], wt[p, 1], wt[p, 2], wt[p, 3] = r[4], r[5], r[6], r[7]
+
+
+@lru_cache(maxsize=8)
+def basis_tables(order: int, kind: str, shape: tuple[int, int]) -> np.ndarray:
+    """(texels, order**2) float64 least-squares tables of the SH basis for bilinear lookup (read-only, cached).
+
+    Sampling f at the texel centres and interpolating bilinearly misses a smooth f by (1/2) t (1 - t) h^2 f''
+    per axis; for a band-l function (lap Y_lm = -l (l + 1) Y_lm) that is a bias of about -h^2 l (l + 1) / 12
+    times f plus a zero-mean ripple. Instead of point samples, each basis function gets the texel values T_lm
+    whose bilinear lookup B T_lm is closest to Y_lm over the sphere (a sparse linear least-squares problem,
+    light-independent):
+
+        T_lm = argmin_T  sum_q w_q ((B T)(d_q) - Y_lm(d_q))^2 + eps ||T - Y_lm(texels)||^2                (10)
+
+    with a degree >= 300 quadrature (at least 4 nodes per texel along the equator) (Gauss-Legendre rings about +Y, the lat-long's own pole axis, so polar texels
+    are sampled as densely as the rest) and a tiny ridge towards the point samples for texels that no lookup
+    reaches. Because (9) is linear in Y, f_l = s_l sum_m L_lm T_lm is then the least-squares table of f_l for
+    every light, and filling it costs what sampling costs. On the demo bake's 1-lobe fit under Uffizi this cuts
+    the error of a 64x32 lat-long 2.6x and of a 16x16 cube 3.1x (benchmarks/ldprt_bench.py).
+
+    Parameters
+    ----------
+    order : int
+    kind : "latlong" or "cube"
+    shape : (int, int)
+        The table's (height, width) for a lat-long, (size + 2, size + 2) for a cube.
+
+    Examples
+    --------
+    >>> T = basis_tables(3, "latlong", (8, 16))
+    >>> T.shape, bool(np.allclose(T[:, 0], 0.5 / np.sqrt(np.pi)))   # the constant is represented exactly
+    ((128, 9), True)
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import splu
+
+    from ..sh import sphere_quadrature
+
+    H, W = shape
+    texel_dirs = (_latlong_dirs(H, W) if kind == "latlong" else _cube_dirs(H - 2)).reshape(-1, 3)
+    nt = len(texel_dirs)
+    q, w = sphere_quadrature(max(300, 4 * W if kind == "latlong" else 16 * (H - 2)))   # >= 4 nodes a texel
+    q = np.ascontiguousarray(q[:, [1, 2, 0]])                       # quadrature rings about +Y
+    idx = np.empty((len(q), 4), np.int64)
+    wt = np.empty((len(q), 4))
+    _taps_kernel(q, kind == "cube", H, W, idx, wt)
+    B = sp.csr_matrix((wt.ravel(), (np.repeat(np.arange(len(q)), 4), idx.ravel())), shape=(len(q), nt))
+    eps = 1e-5 * 4.0 * np.pi / nt
+    A = (B.T @ sp.diags(w) @ B + eps * sp.identity(nt)).tocsc()
+    rhs = B.T @ (w[:, None] * eval_sh(q, order)) + eps * eval_sh(texel_dirs, order)
+    T = splu(A).solve(np.ascontiguousarray(rhs))
+    T.flags.writeable = False
+    return T
 
 
 def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:

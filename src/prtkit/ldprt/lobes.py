@@ -80,7 +80,7 @@ def lobe_objective(t, dirs, bands=None, lam: float = 0.0, grad: bool = True):
     >>> bool(f[0] < 1e-20), z[0, 0, 0].round(6).tolist()
     (True, [1.0, 0.5, 0.2])
     """
-    from ..sh._kernels import legendre_tables
+    from ..sh.jit import legendre_tables
     from ._kernels import lobe_objective_kernel
 
     t = np.ascontiguousarray(t, dtype=np.float64)

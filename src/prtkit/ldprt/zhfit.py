@@ -33,7 +33,7 @@ import numba as nb
 import numpy as np
 
 from ..errors import PrtkitError
-from ..sh._kernels import _eval_sh_row, legendre_tables
+from ..sh.jit import legendre_tables, sh_row as _eval_sh_row
 
 __all__ = ["linear_axis", "band_scale", "zh_for_axis", "single_lobe"]
 
