@@ -1,7 +1,10 @@
 // Run the exported GLSL decoding shader in headless Chromium (WebGL2 on SwiftShader) and read back its output.
 // usage: node run_webgl.mjs spec.json out.json
-// spec: {vert, frag: GLSL sources; n: vertices; attributes: {NAME: {b64, type: "FLOAT"|"SHORT", size,
-//        normalized}}; constants: {b64 (RGBA float32 texels), width, height}; uniforms: {uAlbedoMul}; width}
+// spec: {vert, frag: GLSL sources; n: vertices; attributes: {NAME: {b64, type: "FLOAT"|"SHORT"|"UNSIGNED_SHORT",
+//        size, normalized, integer (vertexAttribIPointer)}}; constants: {b64 (RGBA float32 texels), width, height}
+//        bound as uConst on unit 0; textures (optional): {NAME: {b64, width, height, format: "RGBA"|"RGB"}}
+//        on units 1, 2, ...; uniforms: {NAME: number (uniform1f) or {fn: "uniform3fv"|"uniformMatrix4fv"|...,
+//        value}}; width; feedbackOnly (optional: skip the rendering pass, for shaders that place vertices)}
 // out:  {feedback: b64 float32 (n, 3) of vRadiance by transform feedback, pixels: b64 float32 (H, W, 4) of
 //        the fragment shader's output in an RGBA32F target (one point per vertex, row 0 at the bottom),
 //        width, height, renderer} or {error}
@@ -53,25 +56,37 @@ try {
       if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) throw new Error('link: ' + gl.getProgramInfoLog(prog));
       gl.useProgram(prog);
       const vao = gl.createVertexArray(); gl.bindVertexArray(vao);
-      const bind = (name, data, type, size, normalized) => {
+      const bind = (name, data, type, size, normalized, integer) => {
         const loc = gl.getAttribLocation(prog, name);
         if (loc < 0) throw new Error(`attribute ${name} is not active in the shader`);
         const buf = gl.createBuffer(); gl.bindBuffer(gl.ARRAY_BUFFER, buf);
         gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
         gl.enableVertexAttribArray(loc);
-        gl.vertexAttribPointer(loc, size, gl[type], normalized, 0, 0);
+        if (integer) gl.vertexAttribIPointer(loc, size, gl[type], 0, 0);
+        else gl.vertexAttribPointer(loc, size, gl[type], normalized, 0, 0);
       };
-      for (const [name, a] of Object.entries(spec.attributes)) bind(name, unb64(a.b64), a.type, a.size, a.normalized);
-      const tex = gl.createTexture(); gl.activeTexture(gl.TEXTURE0); gl.bindTexture(gl.TEXTURE_2D, tex);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, spec.constants.width, spec.constants.height, 0, gl.RGBA,
-                    gl.FLOAT, new Float32Array(unb64(spec.constants.b64)));
+      for (const [name, a] of Object.entries(spec.attributes))
+        bind(name, unb64(a.b64), a.type, a.size, a.normalized, a.integer);
+      const texture = (unit, t, name) => {
+        const tex = gl.createTexture(); gl.activeTexture(gl.TEXTURE0 + unit); gl.bindTexture(gl.TEXTURE_2D, tex);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        const rgb = t.format === 'RGB';
+        gl.texImage2D(gl.TEXTURE_2D, 0, rgb ? gl.RGB32F : gl.RGBA32F, t.width, t.height, 0, rgb ? gl.RGB : gl.RGBA,
+                      gl.FLOAT, new Float32Array(unb64(t.b64)));
+        gl.uniform1i(gl.getUniformLocation(prog, name), unit);
+      };
+      if (spec.constants) texture(0, spec.constants, 'uConst');
+      Object.entries(spec.textures ?? {}).forEach(([name, t], i) => texture(1 + i, t, name));
       const eye = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
       gl.uniformMatrix4fv(gl.getUniformLocation(prog, 'modelViewMatrix'), false, eye);
       gl.uniformMatrix4fv(gl.getUniformLocation(prog, 'projectionMatrix'), false, eye);
-      gl.uniform1i(gl.getUniformLocation(prog, 'uConst'), 0);
-      gl.uniform1f(gl.getUniformLocation(prog, 'uAlbedoMul'), spec.uniforms.uAlbedoMul);
+      for (const [name, u] of Object.entries(spec.uniforms)) {
+        const loc = gl.getUniformLocation(prog, name);
+        if (typeof u === 'number') gl.uniform1f(loc, u);
+        else if (u.fn.startsWith('uniformMatrix')) gl[u.fn](loc, false, new Float32Array(u.value));
+        else gl[u.fn](loc, new Float32Array(u.value));
+      }
 
       // 1. Transform feedback: vRadiance of every vertex exactly as the vertex shader wrote it.
       const tfBuf = gl.createBuffer(); gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, tfBuf);
@@ -86,6 +101,8 @@ try {
       gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, tfBuf);
       gl.getBufferSubData(gl.TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
       gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, null);
+
+      if (spec.feedbackOnly) return { feedback: b64(feedback.buffer), renderer: gl.getParameter(gl.RENDERER) };
 
       // 2. Rendered: vertex i as a point at the centre of pixel (i % W, i / W) (POSITION is replaced by those
       //    clip coordinates; the matrices are identities), through the fragment shader into RGBA32F.

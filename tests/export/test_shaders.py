@@ -57,7 +57,8 @@ def test_exported_shaders_are_the_shipped_ones(exported):
     _, _, folder = exported["float32-nw4"]
     names = sorted(p.name for p in folder.iterdir())
     assert names == sorted(p.name for p in SHADER_DIR.iterdir() if p.is_file())
-    assert names == ["prt_cpca.frag.glsl", "prt_cpca.hlsl", "prt_cpca.vert.glsl"]
+    assert names == ["ldprt.frag.glsl", "ldprt.hlsl", "ldprt.vert.glsl",          # LDPRT's (tests/ldprt)
+                     "prt_cpca.frag.glsl", "prt_cpca.hlsl", "prt_cpca.vert.glsl"]
     for n in names:
         assert (folder / n).read_bytes() == (SHADER_DIR / n).read_bytes()
 

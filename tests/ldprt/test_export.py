@@ -72,8 +72,9 @@ def test_glb_passes_khronos_validator(fox_glb):
 def test_shaders_compile(table, tmp_path):
     exe = shutil.which("glslangValidator")
     need(exe is not None, "glslangValidator not installed (apt-get install glslang-tools)")
-    for lobes in (1, 4):
-        d = [f"-DLDPRT_TABLE={table}", f"-DLDPRT_LOBES={lobes}", "-DLDPRT_ORDER=6"]
+    for lobes, channels, linear in ((1, 1, 0), (4, 3, 1), (2, 3, 0), (3, 1, 1)):
+        d = [f"-DLDPRT_TABLE={table}", f"-DLDPRT_LOBES={lobes}", "-DLDPRT_ORDER=6", f"-DLDPRT_CHANNELS={channels}",
+             f"-DLDPRT_LINEAR={linear}"]
         r = subprocess.run([exe, "-l", "-S", "vert", *d, str(SHADERS / "ldprt.vert.glsl")], capture_output=True,
                            text=True)
         assert r.returncode == 0, r.stdout + r.stderr

@@ -204,7 +204,7 @@ def accessor_array(doc: dict, binary: bytes, index: int) -> np.ndarray:
     """The accessor's data as a NumPy array (tightly packed views only, as prtkit writes them)."""
     acc = doc["accessors"][index]
     view = doc["bufferViews"][acc["bufferView"]]
-    dtype = {_FLOAT: np.float32, _SHORT: np.int16, _UNSIGNED_INT: np.uint32}[acc["componentType"]]
+    dtype = {_FLOAT: np.float32, _SHORT: np.int16, 5123: np.uint16, _UNSIGNED_INT: np.uint32}[acc["componentType"]]
     width = {v: k for k, v in _TYPES.items()}[acc["type"]]
     start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
     a = np.frombuffer(binary, dtype=dtype, count=acc["count"] * width, offset=start)

@@ -16,7 +16,9 @@ Exit radiance of channel ch for radiance SH light L (prtkit convention, +Y up), 
     L_o[ch] = sum_k sum_l z_kl sqrt(4 pi / (2l+1)) sum_m Y_lm(a_k) L_lm[ch]  (+ linears; x COLOR_0 when the
               asset's extras say albedoApplied is false)
 
-`export/shaders/ldprt_*` evaluate it (full and light-specialised). The skeleton's nodes, the skin and every
+`export/shaders/ldprt.*` evaluate it (full and light-specialised, mono or RGB, with or without linears); they read
+the ZH and linears from a float texture (more than WebGL2's 16 attributes otherwise), which `coefficient_texels`
+packs from the attributes in the order the shaders document. The skeleton's nodes, the skin and every
 animation are written as glTF nodes, skins and animations, so any glTF player poses the mesh.
 """
 
@@ -30,7 +32,7 @@ from .._util import atomic_path
 from ..errors import PrtkitError
 from .gltf import _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER, _FLOAT, _UNSIGNED_INT, _Builder, _unit, pack_glb
 
-__all__ = ["ldprt_glb_bytes", "write_ldprt_glb"]
+__all__ = ["ldprt_glb_bytes", "write_ldprt_glb", "coefficient_texels"]
 
 _UNSIGNED_SHORT = 5123
 
@@ -40,6 +42,35 @@ def _add_mat4(b: _Builder, m: np.ndarray) -> int:
     idx = b.add(np.ascontiguousarray(m.transpose(0, 2, 1), np.float32).reshape(-1, 4), _FLOAT, None)
     b.accessors[idx].update(count=int(len(m)), type="MAT4")
     return idx
+
+
+def coefficient_texels(attributes: dict[str, np.ndarray], lobes: int, channels: int, order: int) -> np.ndarray:
+    """(n * NT, 4) float32 texels of the shaders' coefficient texture uCoef, from the .glb's attribute arrays.
+
+    NT = lobes * channels * NJ (+ channels with explicit linears), NJ = ceil(order / 4); vertex v's texels start at
+    v * NT: `_LDPRT_ZH{k}_C{ch}_{j}` at (k * channels + ch) * NJ + j, then `_LDPRT_LINEAR_C{ch}` at
+    lobes * channels * NJ + ch. In GLSL the texture is 4096 texels wide (row-major, zero padded).
+
+    Parameters
+    ----------
+    attributes : dict of name -> (n, 4) arrays
+        At least the `_LDPRT_ZH*` (and, if present, `_LDPRT_LINEAR_C*`) attributes.
+    lobes, channels, order : int
+        As in the asset's `extras.prtkit_ldprt`.
+
+    Examples
+    --------
+    >>> a = {"_LDPRT_ZH0_C0_0": np.ones((2, 4)), "_LDPRT_ZH0_C0_1": np.zeros((2, 4))}
+    >>> coefficient_texels(a, 1, 1, 6)[:, 0].tolist()
+    [1.0, 0.0, 1.0, 0.0]
+    """
+    nj = -(-order // 4)
+    names = [f"_LDPRT_ZH{k}_C{ch}_{j}" for k in range(lobes) for ch in range(channels) for j in range(nj)]
+    names += [f"_LDPRT_LINEAR_C{ch}" for ch in range(channels) if f"_LDPRT_LINEAR_C{ch}" in attributes]
+    missing = [nm for nm in names if nm not in attributes]
+    if missing:
+        raise PrtkitError(f"LDPRT attributes missing: {', '.join(missing)}")
+    return np.stack([np.asarray(attributes[nm], np.float32) for nm in names], axis=1).reshape(-1, 4)
 
 
 def ldprt_glb_bytes(model, name: str = "ldprt") -> bytes:

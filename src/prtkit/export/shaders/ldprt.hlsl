@@ -1,7 +1,9 @@
 // LDPRT for HLSL (prtkit, docs/exports.md "LDPRT glTF"): skinning of the tangent frame and exit radiance of the
 // zonal-harmonic lobes, full evaluation (LDPRT_TABLE 0, O(n^2) per lobe) or the light-specialised lat-long band
-// table (LDPRT_TABLE 1, O(n) per lobe; layout as in ldprt.vert.glsl). Mono models, RGB light, prtkit SH
-// convention (real orthonormal, Condon-Shortley phase, index l*l+l+m, +Y up).
+// table (LDPRT_TABLE 1, O(n) per lobe; layout as in ldprt.vert.glsl). Mono or RGB models (LDPRT_CHANNELS),
+// explicit linears or not (LDPRT_LINEAR), RGB light, prtkit SH convention (real orthonormal, Condon-Shortley
+// phase, index l*l+l+m, +Y up). The per-vertex ZH and linears come from the buffer uCoef, NT float4 a vertex in
+// the order of ldprt.vert.glsl (prtkit.export.gltf_ldprt.coefficient_texels), indexed by SV_VertexID.
 #ifndef LDPRT_ORDER
 #define LDPRT_ORDER 6
 #endif
@@ -11,7 +13,15 @@
 #ifndef LDPRT_TABLE
 #define LDPRT_TABLE 0
 #endif
+#ifndef LDPRT_CHANNELS
+#define LDPRT_CHANNELS 1
+#endif
+#ifndef LDPRT_LINEAR
+#define LDPRT_LINEAR 0
+#endif
 #define NC (LDPRT_ORDER * LDPRT_ORDER)
+#define NJ ((LDPRT_ORDER + 3) / 4)
+#define NT (LDPRT_LOBES * LDPRT_CHANNELS * NJ + LDPRT_LINEAR * LDPRT_CHANNELS)
 #define MAX_JOINTS 64
 static const float PI = 3.14159265358979;
 
@@ -22,6 +32,7 @@ cbuffer LdprtConstants : register(b0) {
     float uAlbedoApart;
 };
 Texture2D<float4> uBands : register(t0);
+Buffer<float4> uCoef : register(t1);
 
 struct VSIn {
     float3 position : POSITION;
@@ -31,8 +42,7 @@ struct VSIn {
     uint4 joints : BLENDINDICES;
     float4 weights : BLENDWEIGHT;
     float3 axis[LDPRT_LOBES] : LDPRT_AXIS;     // _LDPRT_AXIS{k}
-    float4 zh0[LDPRT_LOBES] : LDPRT_ZH_A;      // _LDPRT_ZH{k}_C0_0
-    float4 zh1[LDPRT_LOBES] : LDPRT_ZH_B;      // _LDPRT_ZH{k}_C0_1
+    uint id : SV_VertexID;
 };
 struct VSOut { float4 pos : SV_Position; float3 radiance : COLOR0; };
 
@@ -65,7 +75,22 @@ void shEval(float3 d, out float Y[NC]) {
     }
 }
 
-float zhAt(float4 z0, float4 z1, int l) { return l < 4 ? z0[l] : z1[l - 4]; }
+// z_l of lobe k for the three colour channels (a mono model's one channel for all three).
+float3 zhAt(uint base, int k, int l) {
+    int j = l / 4, e = l - 4 * j;
+#if LDPRT_CHANNELS == 3
+    return float3(uCoef[base + (3 * k) * NJ + j][e], uCoef[base + (3 * k + 1) * NJ + j][e],
+                  uCoef[base + (3 * k + 2) * NJ + j][e]);
+#else
+    return uCoef[base + k * NJ + j][e];
+#endif
+}
+
+// Explicit linears of channel ch: t_00 L_00 plus band 1 turned as the vector (-t_11, -t_1-1, t_10).
+float linearTerm(float3 t, float3 b, float3 n, float4 c, int ch) {
+    float3 w = t * -c.w + b * -c.y + n * c.z;
+    return c.x * uL[0][ch] - w.y * uL[1][ch] + w.z * uL[2][ch] - w.x * uL[3][ch];
+}
 
 float3 bandLookup(float3 d, int l) {
     float th = acos(clamp(d.y, -1.0, 1.0));
@@ -80,17 +105,17 @@ float3 bandLookup(float3 d, int l) {
     return lerp(a, b, ty);
 }
 
-float3 lobe(float3 a, float4 z0, float4 z1) {
+float3 lobe(float3 a, uint base, int k) {
     float3 acc = 0;
 #if LDPRT_TABLE
-    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(z0, z1, l) * bandLookup(a, l);
+    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(base, k, l) * bandLookup(a, l);
 #else
     float Y[NC];
     shEval(a, Y);
     for (int l = 0; l < LDPRT_ORDER; ++l) {
         float3 band = 0;
         for (int i = l * l; i < (l + 1) * (l + 1); ++i) band += Y[i] * uL[i].xyz;
-        acc += zhAt(z0, z1, l) * sqrt(4.0 * PI / (2.0 * l + 1.0)) * band;
+        acc += zhAt(base, k, l) * sqrt(4.0 * PI / (2.0 * l + 1.0)) * band;
     }
 #endif
     return acc;
@@ -108,9 +133,15 @@ VSOut main(VSIn v) {
     float3 t = normalize(mul(A, v.tangent.xyz));
     t = normalize(t - dot(t, n) * n);
     float3 b = cross(n, t);
+    uint base = v.id * NT;
     float3 L = 0;
     [unroll] for (int k = 0; k < LDPRT_LOBES; ++k)
-        L += lobe(normalize(t * v.axis[k].x + b * v.axis[k].y + n * v.axis[k].z), v.zh0[k], v.zh1[k]);
+        L += lobe(normalize(t * v.axis[k].x + b * v.axis[k].y + n * v.axis[k].z), base, k);
+#if LDPRT_LINEAR
+    uint lin = base + LDPRT_LOBES * LDPRT_CHANNELS * NJ;
+    [unroll] for (int ch = 0; ch < 3; ++ch)
+        L[ch] += linearTerm(t, b, n, uCoef[lin + (LDPRT_CHANNELS == 3 ? ch : 0)], ch);
+#endif
     VSOut o;
     o.radiance = lerp(L, L * v.color, uAlbedoApart);
     o.pos = mul(uViewProj, mul(B, float4(v.position, 1.0)));

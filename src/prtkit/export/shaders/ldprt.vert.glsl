@@ -1,12 +1,17 @@
 #version 300 es
 // LDPRT vertex shader (prtkit, docs/exports.md "LDPRT glTF"): linear blend skinning of the tangent frame, then
 // exit radiance of the zonal-harmonic lobes for SH light uL (prtkit convention: real orthonormal SH, Condon-
-// Shortley phase, index l*l+l+m, +Y up). Mono models (c = 1, attributes _LDPRT_*_C0_*); RGB light.
+// Shortley phase, index l*l+l+m, +Y up). Mono or RGB models (LDPRT_CHANNELS 1 or 3), explicit linears or not
+// (LDPRT_LINEAR), RGB light.
 //   LDPRT_TABLE 0: full evaluation, sum_l z_l s_l sum_m Y_lm(a) L_lm          O(n^2) per lobe
 //   LDPRT_TABLE 1: light-specialised, sum_l z_l f_l(a) from the band table   O(n) per lobe
 // The band table (uBands) is RGB float, 64 x (32 * ORDER): band l in rows 32 l .. 32 l + 31, row j of a band at
 // polar angle pi j / 31 from +Y, column i at azimuth 2 pi i / 64 (longitude wraps), filled per frame with
 // f_l(d) = s_l sum_m Y_lm(d) L_lm (prtkit.ldprt.evaluate.latlong_tables).
+// The per-vertex coefficients are too many for vertex attributes (RGB, order 6, 3 lobes: 18 VEC4; WebGL2 has 16
+// attributes), so they come from an RGBA float texture uCoef, COEF_WIDTH texels a row, NT texels per vertex
+// (index gl_VertexID NT + t): texel (k C + ch) NJ + j is the glTF attribute _LDPRT_ZH{k}_C{ch}_{j}, then with
+// LDPRT_LINEAR texel N C NJ + ch is _LDPRT_LINEAR_C{ch} (prtkit.export.gltf_ldprt.coefficient_texels).
 precision highp float;
 precision highp int;
 #ifndef LDPRT_ORDER
@@ -18,7 +23,16 @@ precision highp int;
 #ifndef LDPRT_TABLE
 #define LDPRT_TABLE 0
 #endif
+#ifndef LDPRT_CHANNELS
+#define LDPRT_CHANNELS 1
+#endif
+#ifndef LDPRT_LINEAR
+#define LDPRT_LINEAR 0
+#endif
 #define NC (LDPRT_ORDER * LDPRT_ORDER)
+#define NJ ((LDPRT_ORDER + 3) / 4)
+#define NT (LDPRT_LOBES * LDPRT_CHANNELS * NJ + LDPRT_LINEAR * LDPRT_CHANNELS)
+#define COEF_WIDTH 4096
 #define MAX_JOINTS 64
 
 in vec3 position;
@@ -28,28 +42,21 @@ in vec3 color;
 in uvec4 joints;
 in vec4 weights;
 in vec3 ldprtAxis0;
-in vec4 ldprtZh0_0;
-in vec4 ldprtZh0_1;
 #if LDPRT_LOBES > 1
 in vec3 ldprtAxis1;
-in vec4 ldprtZh1_0;
-in vec4 ldprtZh1_1;
 #endif
 #if LDPRT_LOBES > 2
 in vec3 ldprtAxis2;
-in vec4 ldprtZh2_0;
-in vec4 ldprtZh2_1;
 #endif
 #if LDPRT_LOBES > 3
 in vec3 ldprtAxis3;
-in vec4 ldprtZh3_0;
-in vec4 ldprtZh3_1;
 #endif
 
 uniform mat4 uJoints[MAX_JOINTS];   // G_joint IBM_joint
 uniform mat4 uViewProj;
 uniform vec3 uL[NC];                // radiance SH of the light, RGB
 uniform sampler2D uBands;
+uniform highp sampler2D uCoef;     // per-vertex ZH and linears (see above)
 uniform float uAlbedoApart;         // 1.0: multiply by COLOR_0
 
 out vec3 vRadiance;
@@ -89,7 +96,20 @@ void shEval(vec3 d, out float Y[NC]) {
     }
 }
 
-float zhAt(vec4 z0, vec4 z1, int l) { return l < 4 ? z0[l] : z1[l - 4]; }
+vec4 coef(int t) {
+    int i = gl_VertexID * NT + t;
+    return texelFetch(uCoef, ivec2(i % COEF_WIDTH, i / COEF_WIDTH), 0);
+}
+
+// z_l of lobe k for the three colour channels (a mono model's one channel for all three).
+vec3 zhAt(int k, int l) {
+    int j = l / 4, e = l - 4 * j;
+#if LDPRT_CHANNELS == 3
+    return vec3(coef((3 * k) * NJ + j)[e], coef((3 * k + 1) * NJ + j)[e], coef((3 * k + 2) * NJ + j)[e]);
+#else
+    return vec3(coef(k * NJ + j)[e]);
+#endif
+}
 
 vec3 bandLookup(vec3 d, int l) {
     float th = acos(clamp(d.y, -1.0, 1.0));
@@ -104,20 +124,27 @@ vec3 bandLookup(vec3 d, int l) {
     return mix(a, b, ty);
 }
 
-vec3 lobe(vec3 axisWorld, vec4 z0, vec4 z1) {
+vec3 lobe(int k, vec3 axisWorld) {
     vec3 acc = vec3(0.0);
 #if LDPRT_TABLE
-    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(z0, z1, l) * bandLookup(axisWorld, l);
+    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(k, l) * bandLookup(axisWorld, l);
 #else
     float Y[NC];
     shEval(axisWorld, Y);
     for (int l = 0; l < LDPRT_ORDER; ++l) {
         vec3 band = vec3(0.0);
         for (int i = l * l; i < (l + 1) * (l + 1); ++i) band += Y[i] * uL[i];
-        acc += zhAt(z0, z1, l) * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
+        acc += zhAt(k, l) * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
     }
 #endif
     return acc;
+}
+
+// Explicit linears of one channel: t_00 L_00 plus band 1 turned as the vector w = (-t_11, -t_1-1, t_10)
+// (prtkit.ldprt.model.band1_to_vector), dotted with L's band 1 as coefficients (-w_y, w_z, -w_x).
+float linear(mat3 F, vec4 t, int ch) {
+    vec3 w = F * vec3(-t.w, -t.y, t.z);
+    return t.x * uL[0][ch] - w.y * uL[1][ch] + w.z * uL[2][ch] - w.x * uL[3][ch];
 }
 
 void main() {
@@ -128,15 +155,24 @@ void main() {
     vec3 t = normalize(A * tangent.xyz);
     t = normalize(t - dot(t, n) * n);
     mat3 F = mat3(t, cross(n, t), n);
-    vec3 L = lobe(normalize(F * ldprtAxis0), ldprtZh0_0, ldprtZh0_1);
+    vec3 L = lobe(0, normalize(F * ldprtAxis0));
 #if LDPRT_LOBES > 1
-    L += lobe(normalize(F * ldprtAxis1), ldprtZh1_0, ldprtZh1_1);
+    L += lobe(1, normalize(F * ldprtAxis1));
 #endif
 #if LDPRT_LOBES > 2
-    L += lobe(normalize(F * ldprtAxis2), ldprtZh2_0, ldprtZh2_1);
+    L += lobe(2, normalize(F * ldprtAxis2));
 #endif
 #if LDPRT_LOBES > 3
-    L += lobe(normalize(F * ldprtAxis3), ldprtZh3_0, ldprtZh3_1);
+    L += lobe(3, normalize(F * ldprtAxis3));
+#endif
+#if LDPRT_LINEAR
+    int lin = LDPRT_LOBES * LDPRT_CHANNELS * NJ;
+#if LDPRT_CHANNELS == 3
+    L += vec3(linear(F, coef(lin), 0), linear(F, coef(lin + 1), 1), linear(F, coef(lin + 2), 2));
+#else
+    vec4 t0 = coef(lin);
+    L += vec3(linear(F, t0, 0), linear(F, t0, 1), linear(F, t0, 2));
+#endif
 #endif
     vRadiance = mix(L, L * color, uAlbedoApart);
     gl_Position = uViewProj * (B * vec4(position, 1.0));
