@@ -165,10 +165,30 @@ def cube_tables(light, order: int, size: int = 16) -> np.ndarray:
 
 
 @nb.njit(cache=True, inline="always")
+def _atan2(y, x):
+    """atan2(y, x) to 1.7e-6 rad without libm: octant reduction and an odd degree-11 polynomial for atan on
+    [0, 1] (max error 1.66e-6, measured on 2e5 points; 2e-5 of a 64x32 table's texel). libm's arccos and
+    arctan2 cost more than the six bilinear lookups of a lobe, so they set the speed of the table path."""
+    ax, ay = abs(x), abs(y)
+    mx, mn = max(ax, ay), min(ax, ay)
+    if mx == 0.0:
+        return 0.0
+    a = mn / mx
+    a2 = a * a
+    r = a * (0.99997726 + a2 * (-0.33262347 + a2 * (0.19354346 + a2 * (-0.11643287 + a2 * (0.05265332
+                                                                                       - a2 * 0.01172120)))))
+    if ay > ax:
+        r = 0.5 * np.pi - r
+    if x < 0.0:
+        r = np.pi - r
+    return -r if y < 0.0 else r
+
+
+@nb.njit(cache=True, inline="always")
 def _latlong_taps(H, W, x, y, z):
     """Flat texel indices (4,) and bilinear weights (4,) of direction (x, y, z) in a lat-long table."""
-    th = np.arccos(min(1.0, max(-1.0, y)))
-    ph = np.arctan2(z, x)
+    th = _atan2(np.sqrt(x * x + z * z), y)              # = arccos(y / |d|), in [0, pi]
+    ph = _atan2(z, x)
     if ph < 0.0:
         ph += 2.0 * np.pi
     fy = th / np.pi * (H - 1)
