@@ -1,7 +1,8 @@
 """LDPRT under deformation: a posed character against a full re-bake of that pose, and the gallery pictures.
 
     .venv/bin/python benchmarks/ldprt_pose_bench.py [--glb mannequiny.glb | --glb bend] [--animation NAME --time T]
-                                                    [--rays 256] [--order 6] [--gallery docs/gallery]
+                                                    [--rays 256] [--order 6] [--parts 3] [--tmax D ...]
+                                                    [--gallery docs/gallery]
 
 Rest pose baked (shadowed) and fitted (3 lobes, regularised, half floats); the pose is baked again from scratch
 (the truth). Exit radiance under the Uffizi probe, relative RMS against the truth, split as
@@ -11,7 +12,9 @@ Rest pose baked (shadowed) and fitted (3 lobes, regularised, half floats); the p
 * unmodellable: the rigidly turned rest transfer     vs the re-bake (occlusion that changed with the pose:
                 shadows between parts that moved, plus skinning distortion)
 
-and the same with the rest pose baked part by part (parts do not shadow each other). Per vertex, the figures
+and the same with the rest pose baked part by part (parts do not shadow each other; --parts 0 leaves it out) and
+with only occluders nearer than each --tmax D (world units; D is also printed as a fraction of the mesh's
+bounding-box diagonal). Per vertex, the figures
 count hidden vertices too (the character's ball joints sit inside the limbs, lit in one pose and enclosed in
 another); the picture figures count what the camera of the gallery picture sees.
 """
@@ -49,6 +52,7 @@ def main():
     ap.add_argument("--rays", type=int, default=256)
     ap.add_argument("--order", type=int, default=6)
     ap.add_argument("--parts", type=int, default=3)
+    ap.add_argument("--tmax", type=float, nargs="*", default=[])
     ap.add_argument("--gallery", default=None)
     args = ap.parse_args()
     if args.glb == "bend":                                   # procedural: a capsule bent 90 degrees at its middle
@@ -70,9 +74,14 @@ def main():
     print(f"re-bake of the pose: {time.perf_counter() - t0:.1f} s")
     models = {}
     view = None
-    for label, parts in (("whole rest bake", None), (f"per-part rest bake (depth {args.parts})", args.parts)):
+    diag = float(np.linalg.norm(np.ptp(mesh.vertices, axis=0)))
+    variants = [("whole rest bake", None, None)]
+    if args.parts:
+        variants.append((f"per-part rest bake (depth {args.parts})", args.parts, None))
+    variants += [(f"rest bake with tmax {d:g} ({d / diag:.3f} of the diagonal)", None, d) for d in args.tmax]
+    for label, parts, tmax in variants:
         t0 = time.perf_counter()
-        rest = bake_skinned(mesh, parts_depth=parts, **kw)
+        rest = bake_skinned(mesh, parts_depth=parts, **kw, **({} if tmax is None else {"tmax": tmax}))
         model = fit_ldprt(rest, FitSettings(lobes=3, regularise=True))
         model.skin = mesh.skin
         models[label] = model
