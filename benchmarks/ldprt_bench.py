@@ -1,7 +1,10 @@
 """LDPRT speed: closed-form single lobe on 1M samples, the 3-lobe fit of the demo bake, and shading by full
 evaluation against light-specialised tables (error and speed), each beside a baseline timed in the same run.
 
-    .venv/bin/python benchmarks/ldprt_bench.py [--prt demo.prt] [--samples 1000000] [--skip-fit]
+    .venv/bin/python benchmarks/ldprt_bench.py [--prt demo.prt] [--samples 1000000] [--skip-fit] [--kernels-only]
+
+Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples): the
+parallel timings of part 3 swing 2x with the machine's load, a single thread much less.
 
 --prt: the `prtkit demo` bake (prtkit-demo/demo.prt); without it the demo scene is baked here at 256 rays
 (same mesh, order 6, interreflected) and cached in $TMPDIR.
@@ -50,8 +53,11 @@ def main():
     ap.add_argument("--prt")
     ap.add_argument("--samples", type=int, default=1_000_000)
     ap.add_argument("--skip-fit", action="store_true")
+    ap.add_argument("--kernels-only", action="store_true", help="only part 4")
     args = ap.parse_args()
     print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()[0]:.1f}")
+    if args.kernels_only:
+        return kernels_one_thread(40172)
     prt, what = demo_prt(args.prt)
     print(f"data: {what}: {prt.n_samples} samples, {prt.n_channels} channels, order {prt.order}")
 
@@ -104,6 +110,35 @@ def main():
               f"lat-long 64x32 {t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster; table fill {t_fill_ll * 1e3:.2f} ms; "
               f"rel. error {rel(r_ll):.2e}); cube 16x16 {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x faster; fill "
               f"{t_fill_c * 1e3:.2f} ms; rel. error {rel(r_c):.2e}); turning frames and axes {t_prep * 1e3:.1f} ms")
+
+    kernels_one_thread(prt.n_samples)
+
+
+def kernels_one_thread(n):
+    """4. full against table shading, the kernels alone on one thread, 1 and 3 lobes of random unit axes."""
+    import numba
+
+    from prtkit.ldprt.evaluate import shade_full, shade_tables
+
+    L = project_probe(load_probe(bundled_probe("uffizi")), 6)
+    tl, tc = latlong_tables(L, 6), cube_tables(L, 6)
+    rng = np.random.default_rng(0)
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        for N in (1, 3):
+            ax = rng.normal(size=(n, N, 3))
+            ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
+            zh = rng.normal(size=(n, N, 3, 6)) * 0.1
+            for tab in (None, tl, tc):
+                (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab))
+            t_full, _ = best_of(lambda: shade_full(ax, zh, L), 7)
+            t_ll, _ = best_of(lambda: shade_tables(ax, zh, tl), 7)
+            t_c, _ = best_of(lambda: shade_tables(ax, zh, tc), 7)
+            print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order 6: full {t_full * 1e3:.2f} ms; lat-long "
+                  f"{t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x)")
+    finally:
+        numba.set_num_threads(threads)
 
 
 if __name__ == "__main__":

@@ -22,7 +22,10 @@ def is_ldprt(path: Path) -> bool:
         if not zipfile.is_zipfile(path):
             return False
         with np.load(path, allow_pickle=False) as z:
-            return "header" in z.files and json.loads(bytes(z["header"]).decode()).get("format") == "prtkit.ldprt"
+            if "header" not in z.files:
+                return False
+            header = json.loads(bytes(z["header"]).decode())
+        return isinstance(header, dict) and header.get("format") == "prtkit.ldprt"   # any other JSON: not ours
     except (OSError, ValueError, zipfile.BadZipFile, KeyError, UnicodeDecodeError):
         return False
 
