@@ -25,7 +25,7 @@ def is_ldprt(path: Path) -> bool:
             if "header" not in z.files:
                 return False
             header = json.loads(bytes(z["header"]).decode())
-        return isinstance(header, dict) and header.get("format") == "prtkit.ldprt"   # any other JSON: not ours
+            return isinstance(header, dict) and header.get("format") == "prtkit.ldprt"
     except (OSError, ValueError, zipfile.BadZipFile, KeyError, UnicodeDecodeError):
         return False
 
