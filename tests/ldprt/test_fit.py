@@ -185,3 +185,20 @@ def test_sanity_of_eval_against_zh_to_sh():
     ref = np.stack([sum(zh_to_sh(z[p, k, 0], a[p, k]) for k in range(2)) for p in range(4)])[:, None]
     assert np.allclose(lobes_to_sh(a, z), ref)
     assert np.allclose(eval_sh(a[0, 0], 5)[0], 1 / np.sqrt(4 * np.pi))
+
+
+def test_restarts_skipped_only_where_the_first_fit_is_already_good():
+    """Samples whose first joint fit leaves < restart_tol of their energy skip the extra starts: they keep
+    exactly the one-start result, the others exactly the all-restart result (the jitter does not depend on
+    which samples restart)."""
+    from prtkit.ldprt.lobes import fit_lobes
+
+    t = random_transfer(300, 1, 5, seed=7, decay=0.8)
+    t[:150, 0, 0] += 3.0                                         # a large DC term: these fit well at once
+    _, _, f1, _ = fit_lobes(t, 2, starts=1)
+    _, _, f_all, _ = fit_lobes(t, 2, starts=3, restart_tol=0.0)
+    _, _, f_tol, _ = fit_lobes(t, 2, starts=3, restart_tol=1e-3)
+    good = f1 <= 1e-3 * (t ** 2).sum(axis=(1, 2))
+    assert 0 < good.sum() < len(t)
+    assert np.array_equal(f_tol[good], f1[good]) and np.array_equal(f_tol[~good], f_all[~good])
+    assert np.all(f_all <= f1 + 1e-15)

@@ -248,14 +248,15 @@ def best_single_axis(t, bands=None, lam: float = 0.0, fallback=None, candidates:
 
 
 def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, max_iter: int = 40,
-              seed: int = 0, fallback=None):
+              seed: int = 0, fallback=None, restart_tol: float = 1e-3):
     """Fit `n_lobes` lobes to every transfer vector: greedy start, joint BFGS, several starts, best kept.
 
     Greedy start (the talk: "iteratively approximate a single lobe, compute residual, repeat"): lobe k is the
     best single lobe (start `best_single_axis`, then `fit_axes`) of the residual left by lobes 1..k-1. The joint
     optimisation of all axes then starts from the greedy axes, and from `starts - 1` random perturbations of
     them (about 30 degrees, seeded, in the sample's `data_frames`), to escape local minima; each sample keeps
-    its best result.
+    its best result. Samples whose first joint fit leaves less than `restart_tol` of their squared norm are not
+    restarted (the jitter is still drawn for every sample, so the others' starts do not depend on which).
 
     Parameters
     ----------
@@ -268,6 +269,8 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
     seed : int
     fallback : (B, 3), optional
         Axis where a transfer vector has no linear part (the normal).
+    restart_tol : float
+        Relative residual (f / |t|^2) under which a sample skips the extra starts; 0 restarts every sample.
 
     Returns
     -------
@@ -289,11 +292,17 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
     best_a, best_f, best_ok = fit_axes(t, A, bands, lam, max_iter)
     if n_lobes > 1:
         rng = np.random.default_rng(seed)
+        # Restart only samples the greedy start left with a residual above restart_tol of their energy: on the
+        # demo bake the 20% below 1e-3 hold 0.6% of what the restarts gain (measured, docs/ldprt.md).
+        redo = np.flatnonzero(~(best_f <= restart_tol * (t ** 2).sum(axis=(1, 2))))
         for _ in range(starts - 1):
             jitter = A + 0.55 * np.einsum("bij,bkj->bki", D, rng.standard_normal(A.shape[1:])[None].repeat(
                 len(A), axis=0))
-            a, f, ok = fit_axes(t, jitter, bands, lam, max_iter)
-            better = f < best_f
-            best_a[better], best_f[better], best_ok[better] = a[better], f[better], ok[better]
+            if len(redo) == 0:
+                continue
+            a, f, ok = fit_axes(t[redo], jitter[redo], bands, lam, max_iter)
+            better = f < best_f[redo]
+            rows = redo[better]
+            best_a[rows], best_f[rows], best_ok[rows] = a[better], f[better], ok[better]
     z = solve_zh(t, best_a, bands, lam)
     return best_a, z, best_f, best_ok
