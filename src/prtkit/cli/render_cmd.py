@@ -204,13 +204,18 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=False, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc or .ldprt file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .ldprt or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
 
     if is_ldprt(transfer):
         click.echo(describe_ldprt(transfer))
+        return
+    if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
+        from .volume_cmd import describe_volume
+
+        click.echo("\n".join(describe_volume(transfer)))
         return
 
     from ..io.prtfile import PRTData
