@@ -38,24 +38,30 @@ class ExitTransfer:
         B(q) = transfer[q, ch] . l[:, ch].
     order : int
     settings : BakeSettings
+    parts : (P, b, c, order**2) float32 or None
+        The same transfer bounce by bounce (part 0: the directly lit surface; part k: its k-th bounce); their
+        sum is `transfer`. The surface matrix bake (prtkit.bake.matrix) keeps them apart.
     """
 
     world: object
     transfer: np.ndarray
     order: int
     settings: BakeSettings
+    parts: np.ndarray | None = None
 
     @property
     def channels(self) -> int:
         return self.transfer.shape[1]
 
-    def at_hits(self, tri, u, v) -> np.ndarray:
-        """(h, c, order**2) float32: the exit transfer interpolated at hits (tri, u, v) (Embree barycentrics)."""
-        out = np.empty((len(tri),) + self.transfer.shape[1:], np.float32)
+    def at_hits(self, tri, u, v, parts: bool = False) -> np.ndarray:
+        """(h, c, order**2) float32: the exit transfer interpolated at hits (tri, u, v) (Embree barycentrics);
+        with `parts`, (h, b, c, order**2): each bounce's part."""
+        src = self.transfer if not parts else self.parts.reshape(len(self.parts), -1, self.transfer.shape[2])
+        out = np.empty((len(tri),) + src.shape[1:], np.float32)
         c = self.world.cache
         _interpolate(np.asarray(tri, np.int32), np.asarray(u, np.float32), np.asarray(v, np.float32), c.tri_level,
-                     c.tri_cells, c.cell_level, c.cell_start, c.ids, self.transfer, out)
-        return out
+                     c.tri_cells, c.cell_level, c.cell_start, c.ids, src, out)
+        return out if not parts else out.reshape((len(tri),) + self.parts.shape[1:])
 
 
 @njit(cache=True, nogil=True)
@@ -70,7 +76,8 @@ def _interpolate(tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids, t
                 out[h, ch, i] = w0 * transfer[x0, ch, i] + w1 * transfer[x1, ch, i] + w2 * transfer[x2, ch, i]
 
 
-def exit_transfer(scene, settings: BakeSettings | None = None, *, progress: bool = True, **kwargs) -> ExitTransfer:
+def exit_transfer(scene, settings: BakeSettings | None = None, *, progress: bool = True, keep_parts: bool = False,
+                  **kwargs) -> ExitTransfer:
     """Bake the exit-radiance transfer of every surface point of `scene` (see the module docstring).
 
     Parameters
@@ -79,6 +86,8 @@ def exit_transfer(scene, settings: BakeSettings | None = None, *, progress: bool
     settings : BakeSettings, optional
         mode "unshadowed", "shadowed" or "interreflected" (with its bounces), order, rays, seed, ...
     progress : bool
+    keep_parts : bool
+        Also keep each bounce's part (`ExitTransfer.parts`).
     **kwargs : fields of BakeSettings.
 
     Returns
@@ -107,16 +116,22 @@ def exit_transfer(scene, settings: BakeSettings | None = None, *, progress: bool
         rho = sources.albedo[:, :c].astype(np.float32)[:, :, None]
         if not s.interreflected:
             d_src = direct_pass(run.tracer, sources, s.order, run.pattern, run.y_pattern, s.shadowed, 0, None)
-            return ExitTransfer(world, np.ascontiguousarray(rho * d_src[:, None, :].astype(np.float32)), s.order, s)
+            t = np.ascontiguousarray(rho * d_src[:, None, :].astype(np.float32))
+            return ExitTransfer(world, t, s.order, s, t[:, None].copy() if keep_parts else None)
         _, d_src = run.direct()
         n2, nb2 = s.order ** 2, s.effective_bounce_order ** 2
         total = rho * d_src[:, None, :].astype(np.float32)
         prev = np.ascontiguousarray(total[:, :, :nb2])
+        parts = [total.copy()] if keep_parts else None
         for k in range(1, s.max_bounces + 1):
             _, g_src = run.bounce(k, prev)
             prev = rho * g_src
             total[:, :, :nb2] += prev
+            if keep_parts:
+                parts.append(np.zeros_like(total))
+                parts[-1][:, :, :nb2] = prev
             if s.tolerance is not None and np.abs(prev[:, :, 0]).mean() <= s.tolerance * np.abs(total[:, :, 0]).mean():
                 break
         assert total.shape[2] == n2
-    return ExitTransfer(world, np.ascontiguousarray(total, np.float32), s.order, s)
+    return ExitTransfer(world, np.ascontiguousarray(total, np.float32), s.order, s,
+                        None if parts is None else np.ascontiguousarray(np.stack(parts, axis=1), np.float32))

@@ -106,6 +106,9 @@ class BakeSettings:
     hit_budget : float or None
         Bytes of ray hits kept for the bounces (default: a quarter of the RAM); beyond it rays are cast again.
         Does not change the result.
+    order_out : int or None
+        Matrix bakes (prtkit.bake.matrix): SH order of the incident radiance (the matrix maps order `order` light
+        to order `order_out` radiance); None: `order`.
 
     Examples
     --------
@@ -138,6 +141,7 @@ class BakeSettings:
     subsurface: object = None
     threads: int | None = None
     hit_budget: float | None = None
+    order_out: int | None = None
 
     def __post_init__(self):
         order = _int(self.order, "order", 1, MAX_BAKE_ORDER)
@@ -192,6 +196,8 @@ class BakeSettings:
             object.__setattr__(self, "threads", _int(self.threads, "threads", 1, 4096))
         if self.hit_budget is not None and not (_real(self.hit_budget) and self.hit_budget >= 0):
             raise PrtkitError(f"hit_budget must be a number of bytes >= 0, got {self.hit_budget!r}")
+        if self.order_out is not None:
+            object.__setattr__(self, "order_out", _int(self.order_out, "order_out", 1, MAX_BAKE_ORDER))
 
     @classmethod
     def from_kwargs(cls, settings: "BakeSettings | None" = None, **kwargs) -> "BakeSettings":
@@ -236,6 +242,8 @@ class BakeSettings:
         sub = self.subsurface
         d = asdict(replace(self, subsurface=None))
         del d["threads"], d["hit_budget"]
+        if d["order_out"] is None:  # vector bakes: the .prt metadata stays as it was
+            del d["order_out"]
         d["subsurface"] = None if sub is None else repr(sub)
         if d["texels"] is not None:
             d["texels"] = list(d["texels"])

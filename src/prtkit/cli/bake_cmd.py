@@ -97,10 +97,15 @@ def _texels(value: str | None):
               help="Normal that shades bounce hits: interpolated vertex normals, or face normals.")
 @click.option("--cache-spacing", type=FiniteFloat(0.0, min_open=True), default=None,
               help="Spacing of the surface cache that carries bounce light [default: scene diagonal / 32].")
+@click.option("--transfer", "transfer_kind", type=click.Choice(("vector", "matrix")), default="vector",
+              show_default=True, help="Diffuse transfer vectors (.prt), or glossy transfer matrices per vertex "
+              "(.prtm: light of order --order to incident radiance of order --order-out).")
+@click.option("--order-out", type=click.IntRange(1, 16), default=None,
+              help="Matrix bakes: SH order of the incident radiance [default: --order].")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
                  albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, max_edge, shading_normals,
-                 cache_spacing, quiet):
+                 cache_spacing, transfer_kind, order_out, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -108,6 +113,11 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
+    if transfer_kind == "matrix":
+        return _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed,
+                            bounce_rays, max_edge, shading_normals, cache_spacing, quiet)
+    if order_out is not None:
+        raise PrtkitError("--order-out: applies to matrix bakes only (--transfer matrix)")
     if output.suffix.lower() != ".prt":
         raise PrtkitError(f"{output}: the output file must end in .prt")
     tex = _texels(texels)
@@ -148,6 +158,36 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
         for note in m.get("notes", []):
             click.echo(f"note: {note}", err=True)
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+def _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed, bounce_rays,
+                 max_edge, shading_normals, cache_spacing, quiet):
+    """`prtkit bake --transfer matrix`: transfer matrices per receiver vertex into a .prtm file."""
+    from ..bake import BakeSettings
+    from ..bake.matrix import bake_matrices, matrix_bake_bytes
+    from ..io.matrixfile import save_prtm
+    from ..scene import demo_scene, load_scene
+
+    if output.suffix.lower() != ".prtm":
+        raise PrtkitError(f"{output}: a matrix bake (--transfer matrix) writes a .prtm file")
+    if texels is not None:
+        raise PrtkitError("--texels: matrix bakes are per vertex only")
+    settings = BakeSettings(order=order, order_out=order_out, rays=rays, mode=mode, bounces=bounces,
+                            tolerance=tolerance, seed=seed, bounce_rays=bounce_rays, max_edge=max_edge,
+                            shading_normals=shading_normals, cache_spacing=cache_spacing)
+    sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
+    n = sum(o.n_vertices for o in sc.receivers)
+    parts = 1 + (settings.max_bounces if mode == "interreflected" else 0)
+    check_memory(matrix_bake_bytes(n, order, order_out or order, 3, parts),
+                 f"matrix bake of {scene} ({n} vertices) at --order {order} --order-out {order_out or order}")
+    data = bake_matrices(sc, settings, progress=not quiet)
+    path = save_prtm(output, data)
+    if not quiet:
+        m = data.metadata
+        click.echo(f"baked {data.n_samples} vertices, matrices {data.order_out ** 2}x{data.order ** 2}, {m['mode']}, "
+                   f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
+        click.echo(f"rays {m['rays_cast']:,} in {m['gather_s']:.2f} s (gather), {m['time_s']:.2f} s in all")
+        click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
 
 
 def _subsurface_warnings(scene, sss) -> list[str]:

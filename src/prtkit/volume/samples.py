@@ -29,9 +29,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._util import n_threads, progress as progress_bar
+from ..bake.matrix import IncidentGather, sphere_pattern
 from ..errors import PrtkitError
 from ..scene.raycast import parallel_chunks
-from ..sh import eval_sh
 from .octahedral import octahedral_directions
 
 __all__ = ["VolumeSamples", "sphere_pattern", "volume_samples", "radiance_probes", "DEPTH_RESOLUTION"]
@@ -127,27 +127,6 @@ def radiance_probes(transfer: np.ndarray, light) -> np.ndarray:
     return np.einsum("ncoi,ic->noc", t, l)
 
 
-def sphere_pattern(n: int, seed: int = 0) -> np.ndarray:
-    """(n, 3) float64 unit directions over the whole sphere, stratified (scrambled Sobol, equal-area map).
-
-    Examples
-    --------
-    >>> d = sphere_pattern(4096)
-    >>> bool(np.allclose(np.linalg.norm(d, axis=1), 1)), bool(abs(d.mean(axis=0)).max() < 0.01)
-    (True, True)
-    """
-    from scipy.stats import qmc
-
-    with warnings.catch_warnings():  # non-power-of-two counts lose a little balance; that is fine here
-        warnings.simplefilter("ignore")
-        u = qmc.Sobol(d=2, scramble=True, seed=np.random.default_rng([seed, 0x50FE])).random(n)
-    z = 1.0 - 2.0 * u[:, 0]
-    r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
-    phi = 2.0 * np.pi * u[:, 1]
-    # +Y up: put the pattern's pole on y (irrelevant for the estimator, kept for readable depth maps)
-    return np.stack([r * np.cos(phi), z, r * np.sin(phi)], axis=-1)
-
-
 def _depth_filter(dirs: np.ndarray, resolution: int) -> np.ndarray:
     """(R, r*r) float32 weights: ray j's share of texel t, max(0, w_j . w_t)^power normalised per texel."""
     texel = octahedral_directions(resolution).reshape(-1, 3)
@@ -196,41 +175,27 @@ def volume_samples(exitance, points, order_in: int = 3, order_out: int = 3, rays
     if order_in > exitance.order:
         raise PrtkitError(f"order_in {order_in} is above the surface bake's order {exitance.order}")
     world = exitance.world
-    dirs = sphere_pattern(int(rays), seed)
-    R = len(dirs)
+    # the kernel the surface matrix bake shares (prtkit.bake.matrix: one Embree call and one GEMM per chunk)
+    gather = IncidentGather(world.caster, world.diag, order_in, order_out, rays, seed, exitance)
+    dirs, R = gather.dirs, gather.R
     nin2, nout2 = order_in ** 2, order_out ** 2
-    y_in = eval_sh(dirs, order_in).astype(np.float32)                                 # (R, nin2)
-    y_out_w = (eval_sh(dirs, order_out) * (4.0 * np.pi / R)).T.astype(np.float32).copy()  # (nout2, R)
     filt = _depth_filter(dirs, DEPTH_RESOLUTION)                                     # (R, r*r)
     cap = float(world.diag if max_depth is None else max_depth)
     c = exitance.channels
-    ex_t = exitance.transfer[:, :, :nin2]
     n = len(p)
     transfer = np.empty((n, c, nout2, nin2), np.float32)
     backface = np.empty(n, np.float32)
     depth = np.empty((n, DEPTH_RESOLUTION, DEPTH_RESOLUTION, 2), np.float32)
-    tmin = 1e-6 * world.diag
-    dirs32 = dirs.astype(np.float32)
+    tmin = gather.tmin
     m = max(1, RAYS_PER_CHUNK // R)
-    scene = world.caster._scene
 
     def work(a, b):
         mm = b - a
-        o = np.repeat(p[a:b, None, :], R, axis=1).astype(np.float32).transpose(1, 0, 2).reshape(-1, 3)
-        d = np.repeat(dirs32[:, None, :], mm, axis=1).reshape(-1, 3)           # ray index j * mm + probe
-        res = scene.run(np.ascontiguousarray(o + tmin * d), np.ascontiguousarray(d), output=1)
-        hit = res["geomID"] >= 0
-        front = hit & (np.einsum("ij,ij->i", res["Ng"], d) < 0)
-        F = np.zeros((R * mm, c, nin2), np.float32)
-        miss = ~hit
-        F[miss] = y_in[np.flatnonzero(miss) // mm][:, None, :]
-        fi = np.flatnonzero(front)
-        F[fi] = exitance.at_hits(res["primID"][fi], res["u"][fi], res["v"][fi])[:, :, :nin2] if len(fi) else 0
-        # one GEMM: (nout2, R) @ (R, mm c nin2)
-        t = (y_out_w @ F.reshape(R, mm * c * nin2)).reshape(nout2, mm, c, nin2)
-        transfer[a:b] = t.transpose(1, 2, 0, 3)
+        t, h = gather.chunk(p[a:b])
+        hit, front = h["hit"], h["front"]
+        transfer[a:b] = t[:, :, 0]
         backface[a:b] = (hit & ~front).reshape(R, mm).mean(axis=0)
-        dist = np.where(hit, np.minimum(res["tfar"] + tmin, cap), cap).reshape(R, mm)
+        dist = np.where(hit, np.minimum(h["tfar"] + tmin, cap), cap).reshape(R, mm)
         mom = filt.T @ np.stack([dist, dist * dist], axis=-1).reshape(R, 2 * mm)     # (r*r, mm*2)
         depth[a:b] = mom.reshape(DEPTH_RESOLUTION, DEPTH_RESOLUTION, mm, 2).transpose(2, 0, 1, 3)
 

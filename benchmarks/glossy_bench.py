@@ -1,0 +1,72 @@
+"""Glossy PRT benchmarks (docs/glossy.md, "Performance"). Prints figures and ratios measured in the same run.
+
+    .venv/bin/python benchmarks/glossy_bench.py [--rays 512] [--order 5]
+
+- gather: the matrix bake's gather (prtkit.bake.matrix, shadowed, order n -> n matrices per vertex of the
+  bunny in tests/data) against its baseline, Embree alone casting the same rays (same origins, directions,
+  chunks and threads, through the same binding). Ratio = gather / Embree alone (goal <= 1.5).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rays", type=int, default=512)
+    ap.add_argument("--order", type=int, default=5)
+    a = ap.parse_args()
+    from threadpoolctl import threadpool_limits
+
+    from prtkit._util import n_threads
+    from prtkit.bake.api import _World
+    from prtkit.bake.matrix import RAYS_PER_CHUNK, IncidentGather
+    from prtkit.bake.settings import BakeSettings
+    from prtkit.scene import load_scene
+    from prtkit.scene.offset import OFFSET_FRACTION
+    from prtkit.scene.raycast import parallel_chunks
+
+    scene = load_scene(ROOT / "tests" / "data" / "meshes" / "bunny.ply")
+    s = BakeSettings(order=a.order, rays=a.rays, mode="shadowed")
+    with threadpool_limits(1):
+        world = _World(scene, s)
+        n = world.n_receiver_vertices
+        origins = world.positions[:n] + OFFSET_FRACTION * world.diag * world.offset_dirs[:n]
+        normals = world.normals[:n]
+        g = IncidentGather(world.caster, world.diag, a.order, a.order, a.rays, 0, None, parts=True)
+        m = max(1, RAYS_PER_CHUNK // g.R * 2)
+        threads = n_threads()
+        out = np.empty((n, 1, a.order ** 2, a.order ** 2), np.float32)
+
+        def gather(i, e):
+            out[i:e] = g.chunk(origins[i:e], normals[i:e])[0][:, :, 0]
+
+        def cast_only(i, e):
+            mm = e - i
+            up = (g.dirs @ normals[i:e].T > 0).reshape(-1)
+            cast = np.flatnonzero(up)
+            d = g.dirs32[cast // mm]
+            o = origins[i:e].astype(np.float32)[cast % mm]
+            world.caster._scene.run(np.ascontiguousarray(o + g.tmin * d), np.ascontiguousarray(d), output=1)
+
+        times = {}
+        for name, fn in (("embree", cast_only), ("gather", gather), ("embree", cast_only), ("gather", gather)):
+            t = time.perf_counter()
+            parallel_chunks(fn, n, m, threads)
+            times.setdefault(name, []).append(time.perf_counter() - t)
+    te, tg = min(times["embree"]), min(times["gather"])
+    print(f"bunny (tests/data, {n} vertices), {a.rays} rays over the sphere (~half cast), order {a.order} -> "
+          f"{a.order} ({a.order ** 4} floats per matrix), {threads} threads, load {os.getloadavg()[0]:.1f}")
+    print(f"embree alone (same rays): {te:.3f} s; matrix gather: {tg:.3f} s; ratio {tg / te:.2f} (goal <= 1.5)")
+
+
+if __name__ == "__main__":
+    main()
