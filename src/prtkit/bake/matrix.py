@@ -219,6 +219,9 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
 
         scene = subdivide_receivers(scene, float(s.max_edge))
     n_out = s.order_out or s.order
+    for o in scene.receivers:  # a lobe sharper than the incident radiance's order cannot be shaded
+        if o.brdf is not None:
+            o.brdf.check_order(n_out, f"object {o.name!r} (order_out {n_out})")
     t0 = time.perf_counter()
     from threadpoolctl import threadpool_limits
 
@@ -262,6 +265,7 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
     meta = {"transfer": "matrix", "mode": s.mode, "bounces": b - 1, "rays": gather.R, "order_in": s.order,
             "order_out": n_out, "settings": s.metadata(), "rays_cast": int(gather.rays_cast),
             "gather_s": gather_s, "time_s": time.perf_counter() - t0, "objects": names,
+            "brdfs": [None if o.brdf is None else o.brdf.to_dict() for o in world.receivers],
             "estimator": "4pi/R sum Y_out(w) F(w) [w.n > 0], shared Sobol sphere pattern, miss: Y_in, front hit: "
                          "exit transfer (bake/exitance.py), back hit: 0"}
     return MatrixData(order=s.order, order_out=n_out, sample_kind="vertices", positions=world.positions[:n],

@@ -43,6 +43,8 @@ class SceneObject:
         What `repair_mesh` changed, in words.
     subsurface : str, dict or None
         The scene file's translucent material (a name or a table; prtkit.bake.subsurface reads it).
+    brdf : prtkit.scene.brdf.BRDF or None
+        The scene file's glossy BRDF (None: Lambertian); glossy shading of matrix bakes reads it.
     """
 
     name: str
@@ -57,6 +59,7 @@ class SceneObject:
     source: str = ""
     repairs: list = field(default_factory=list)
     subsurface: object = None
+    brdf: object = None
 
     def __post_init__(self):
         v = self.vertices

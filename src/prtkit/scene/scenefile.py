@@ -15,6 +15,7 @@ optional albedo overriding the mesh's material, an orientation policy and a tran
     rotate = [0, 0, 0]           # degrees about x, then y, then z
     translate = [0, 0, 0]
     subsurface = "marble"        # translucent (docs/subsurface.md): a material name or a table
+    brdf = { kind = "phong", exponent = 32, specular = 0.5 }   # glossy (docs/glossy.md); default Lambertian
 
     [[objects]]
     name = "ground"
@@ -36,6 +37,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.meshes import MESH_SUFFIXES, MeshPart, load_mesh_file
+from .brdf import brdf_from_spec
 from .objects import ROLES, Scene, SceneObject
 from .repair import repair_mesh
 from .shapes import SHAPES
@@ -47,7 +49,7 @@ __all__ = ["load_scene", "object_from_arrays", "DEFAULT_ALBEDO", "SCENE_SUFFIXES
 DEFAULT_ALBEDO = 0.8
 SCENE_SUFFIXES = (".toml", ".json")
 _OBJECT_KEYS = {"name", "mesh", "shape", "role", "albedo", "orient", "scale", "rotate", "translate", "matrix",
-                "size", "divisions", "inward", "radius", "subdivisions", "segments", "subsurface"}
+                "size", "divisions", "inward", "radius", "subdivisions", "segments", "subsurface", "brdf"}
 
 
 def _albedo_value(value, where: str) -> np.ndarray:
@@ -262,8 +264,10 @@ def load_scene(path) -> Scene:
             own = f"object {entry.get('name')!r}: "   # the object is already named in `where`
             msg = msg[len(own):] if msg.startswith(own) and isinstance(entry.get("name"), str) else msg
             raise PrtkitError(msg if msg.startswith(where) else f"{where}: {msg}") from None
+        brdf = brdf_from_spec(entry["brdf"], where) if "brdf" in entry else None
         for o in new:  # a translucent material, read by the baker (prtkit.bake.subsurface.materials)
             o.subsurface = entry.get("subsurface")
+            o.brdf = brdf
         objs.extend(new)
     try:
         return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
