@@ -113,7 +113,8 @@ def _exposure(text: str):
 @window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
                bounce, background, turntable, fps, animation, anim_time, frames, evaluation, output, window):
-    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin)."""
+    """Relight a .prt, .prtc, .prtm (glossy, view dependent) or .ldprt bake and render it from a camera (an .ldprt
+    in any pose of its skin)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
 
     if is_ldprt(transfer):
@@ -149,7 +150,8 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
     R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, as one line
-        rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce first
+        rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k,   # checks the bounce first
+                          eye=cam.eye)
     if not np.all(np.isfinite(rad)):
         raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the exit radiance overflows "
                           "float32; the lighting is too bright")
@@ -159,7 +161,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
             R0 = np.eye(3) if R is None else R
             yaws = [rotation_matrix((a, 0.0, 0.0)) @ R0 for a in np.linspace(0.0, 360.0, 8, endpoint=False)]
             stops = min(auto_exposure(view.shade(radiance_of(data, light.coeffs, rotation=Rk, intensity=intensity,
-                                                             bounce=k)), view.alpha) for Rk in yaws)
+                                                             bounce=k, eye=cam.eye)), view.alpha) for Rk in yaws)
         frames = turntable_frames(data, view, light.coeffs, turntable, environment=env, rotation=R,
                                   intensity=intensity, bounce=k, exposure=stops, curve=curve, show_progress=True)
         save_animation(output, frames, fps)
@@ -222,6 +224,11 @@ def info_cmd(transfer):
     from ..render.source import load_transfer
 
     data = load_transfer(transfer)
+    from ..io.matrixfile import MatrixData
+
+    if isinstance(data, MatrixData):
+        click.echo("\n".join(_describe_matrix(transfer, data)))
+        return
     is_prt = isinstance(data, PRTData)
     out = [f"file          {transfer} ({_mib(transfer.stat().st_size)})",
            f"format        {'.prt (transfer)' if is_prt else '.prtc (CPCA-compressed transfer)'}",
@@ -259,6 +266,32 @@ def info_cmd(transfer):
             text = val if isinstance(val, str) else json.dumps(val)
             out.append(f"  {key:<11} {text if len(text) <= 100 else text[:97] + '...'}")
     click.echo("\n".join(out))
+
+
+def _describe_matrix(path, data) -> list[str]:
+    """`prtkit info` of a .prtm (transfer matrices, docs/glossy.md)."""
+    import json
+
+    nb = 0 if data.bounces is None else data.bounces.shape[0]
+    out = [f"file          {path} ({_mib(path.stat().st_size)})",
+           "format        .prtm (transfer matrices, glossy)",
+           f"matrices      {data.order_out ** 2}x{data.order ** 2}: light order {data.order} -> incident radiance "
+           f"order {data.order_out}",
+           f"samples       {data.n_samples} {data.sample_kind}",
+           f"channels      {data.n_channels} ({'RGB' if data.n_channels == 3 else 'mono'})",
+           f"parts         {nb} stored (0 = sky, k = bounce k)"]
+    for name, a in (("transfer", data.transfer), ("bounces", data.bounces)):
+        if a is not None:
+            out.append(f"  {name:<11} {tuple(a.shape)} {a.dtype}, {_mib(a.nbytes)}")
+    brdfs = data.metadata.get("brdfs") or []
+    names = data.metadata.get("objects") or []
+    for name, b in zip(names, brdfs):
+        out.append(f"brdf          {name}: " + ("lambert" if b is None else json.dumps(b)))
+    # the sky's share: mean incident DC under a uniform white sky of radiance 1 (1 = nothing blocked, a half
+    # sphere of sky gives 0.5 on a plane)
+    for k in range(nb):
+        out.append(f"  part {k:<6} mean incident DC {float(data.bounces[k][:, :, 0, 0].mean()):.4f} (sky 1: 1.0)")
+    return out
 
 
 COMMANDS = [render_cmd, info_cmd]

@@ -32,17 +32,21 @@ def file_format(path) -> str:
             if "header" in z.files and z["header"].dtype == np.uint8 and z["header"].size < 1 << 24:
                 header = json.loads(bytes(z["header"]).decode("utf-8"))
                 fmt = header.get("format", "") if isinstance(header, dict) else ""
-                if fmt in ("prtkit.prt", "prtkit.prtc"):
+                if fmt in ("prtkit.prt", "prtkit.prtc", "prtkit.prtm"):
                     return fmt.split(".")[1]
     except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError, UnicodeDecodeError, RecursionError):
         pass
-    if path.suffix.lower() in (".prt", ".prtc"):
+    if path.suffix.lower() in (".prt", ".prtc", ".prtm"):
         return path.suffix.lower()[1:]  # let the loader name the problem
-    raise PrtkitError(f"{path}: not a prtkit .prt or .prtc file")
+    raise PrtkitError(f"{path}: not a prtkit .prt, .prtc or .prtm file")
 
 
 def load_transfer(path):
-    """Load a .prt (PRTData) or .prtc (PRTCData), dispatching on the file's header."""
+    """Load a .prt (PRTData), .prtc (PRTCData) or .prtm (MatrixData), dispatching on the file's header."""
+    if file_format(path) == "prtm":
+        from ..io.matrixfile import load_prtm
+
+        return load_prtm(path)
     if file_format(path) == "prtc":
         from ..io.prtcfile import load_prtc
 
@@ -50,6 +54,15 @@ def load_transfer(path):
     return load_prt(path)
 
 
-def radiance_of(data, light, rotation=None, intensity: float = 1.0, bounce=None) -> np.ndarray:
-    """(n_samples, 3) float32 exit radiance of a PRTData or PRTCData: `prtkit.render.exit_radiance`."""
+def radiance_of(data, light, rotation=None, intensity: float = 1.0, bounce=None, eye=None) -> np.ndarray:
+    """(n_samples, 3) float32 exit radiance of a PRTData or PRTCData (`prtkit.render.exit_radiance`), or of a
+    MatrixData toward the eye (`prtkit.render.glossy`)."""
+    from ..io.matrixfile import MatrixData
+
+    if isinstance(data, MatrixData):
+        from .glossy import glossy_exit_radiance
+
+        if eye is None:
+            raise PrtkitError("a matrix bake (.prtm) is view dependent: give the viewer's eye")
+        return glossy_exit_radiance(data, light, eye, rotation=rotation, intensity=intensity, bounce=bounce)
     return exit_radiance(data, light, rotation=rotation, intensity=intensity, bounce=bounce)

@@ -44,7 +44,7 @@ def turntable_frames(prt, view, light, n_frames: int = 36, environment=None, rot
     bar = progress(n_frames, "turntable", "frame", disable=None if show_progress else True)
     for k in range(n_frames):
         R = rotation_matrix((360.0 * k / n_frames, 0.0, 0.0)) @ R0
-        rad = radiance_of(prt, light, rotation=R, intensity=intensity, bounce=bounce)
+        rad = radiance_of(prt, light, rotation=R, intensity=intensity, bounce=bounce, eye=view.camera.eye)
         env = None if environment is None else rotated(environment, R)
         if env is not None and intensity != 1.0:
             env = (lambda e: (lambda d: e(d) * np.float32(intensity)))(env)

@@ -1,0 +1,127 @@
+"""Glossy exit radiance toward the viewer from transfer matrices (Sloan, Kautz and Snyder 2002; docs/glossy.md).
+
+At sample p with normal n, viewed from the eye e (v = unit(e - p)), the incident radiance is L_in = T_p l
+(SH of order n_out, per channel; prtkit.bake.matrix) and the exit radiance is
+
+    L_o(v) = rho_d / pi  c(n) . L_in   +   F(n.v) / rho_s  g(R) . L_in,        R = 2 (n.v) n - v
+
+with c(n) the clamped cosine's ZH rotated to n and g(R) the specular lobe's ZH (prtkit.scene.brdf) rotated to R:
+y_lm = sqrt(4 pi/(2l+1)) z_l Y_lm(axis) (prtkit.sh.zonal.zh_to_sh). Without Fresnel the factor F / rho_s is 1;
+with it, F is Schlick's F0 + (1 - F0)(1 - n.v)^5 with F0 = rho_s (Schlick 1994), evaluated at the reflection
+(n.R = n.v).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import PrtkitError
+from ..sh.zonal import clamped_cosine_zh, zh_to_sh
+from .relight import prepare_light
+
+__all__ = ["incident_radiance", "glossy_exit_radiance", "reflect", "schlick", "object_brdfs"]
+
+
+def reflect(v: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """(k, 3) float64 mirror directions R = 2 (n.v) n - v of unit views v about unit normals n.
+
+    Examples
+    --------
+    >>> reflect(np.array([[1.0, 1.0, 0.0]]) / np.sqrt(2), np.array([[0.0, 1.0, 0.0]])).round(3).tolist()
+    [[-0.707, 0.707, 0.0]]
+    """
+    return 2.0 * np.sum(n * v, axis=-1, keepdims=True) * n - v
+
+
+def schlick(f0, cos_theta) -> np.ndarray:
+    """Schlick's Fresnel approximation F0 + (1 - F0) (1 - cos)^5 (Schlick 1994, eq. 24).
+
+    Examples
+    --------
+    >>> float(schlick(0.04, 1.0)), float(schlick(0.04, 0.0))
+    (0.04, 1.0)
+    """
+    c = np.clip(np.asarray(cos_theta, np.float64), 0.0, 1.0)
+    return f0 + (1.0 - f0) * (1.0 - c) ** 5
+
+
+def incident_radiance(transfer: np.ndarray, light: np.ndarray) -> np.ndarray:
+    """(n, n_out**2, 3) float64 incident radiance SH L_in = T l per channel (c = 1 transfer: broadcast)."""
+    t = np.asarray(transfer)
+    if t.shape[1] == 1:
+        return np.einsum("noi,ic->noc", t[:, 0], light, optimize=True)
+    return np.einsum("ncoi,ic->noc", t, light, optimize=True)
+
+
+def object_brdfs(data):
+    """Per-sample BRDF index and the list of BRDFs (prtkit.scene.brdf.BRDF or None) from the bake's metadata."""
+    from ..scene.brdf import brdf_from_spec
+
+    specs = data.metadata.get("brdfs") or []
+    brdfs = [None if s is None else brdf_from_spec(s, "bake metadata") for s in specs]
+    ids = np.zeros(data.n_samples, np.int64) if data.object_ids is None else np.asarray(data.object_ids, np.int64)
+    if not brdfs:
+        brdfs = [None]
+        ids = np.zeros(data.n_samples, np.int64)
+    return ids, brdfs
+
+
+def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0, bounce=None,
+                         brdf=None) -> np.ndarray:
+    """(n, 3) float32 exit radiance of every sample of a matrix bake toward the eye (module docstring).
+
+    Parameters
+    ----------
+    data : prtkit.io.matrixfile.MatrixData
+    light : (m, 3) array_like
+        Radiance SH (fitted to the bake's n_in, see `prepare_light`).
+    eye : (3,) array_like
+        Where the viewer is (a perspective camera's eye).
+    rotation, intensity : as in prtkit.render.exit_radiance.
+    bounce : None, 'all' or int
+        The total, or one part (0: the sky; k: the k-th bounce).
+    brdf : prtkit.scene.brdf.BRDF, optional
+        Shade every sample with this BRDF instead of the bake's per-object ones.
+
+    Examples
+    --------
+    >>> from prtkit.io.matrixfile import MatrixData
+    >>> T = np.eye(4, dtype=np.float32)[None, None]           # sees the whole sky unchanged
+    >>> m = MatrixData(order=2, order_out=2, transfer=T, sample_kind="points", positions=np.zeros((1, 3)),
+    ...                normals=np.array([[0.0, 1, 0]]), albedo=np.ones((1, 3)), albedo_applied=False)
+    >>> sky = np.zeros((4, 3)); sky[0] = np.sqrt(4 * np.pi)   # radiance 1 everywhere
+    >>> glossy_exit_radiance(m, sky, [0, 5, 0]).round(4).tolist()    # white Lambertian: 1
+    [[1.0, 1.0, 1.0]]
+    """
+    n_in, n_out = data.order, data.order_out
+    l = prepare_light(light, n_in, rotation, intensity)
+    if bounce is None or (isinstance(bounce, str) and bounce.lower() in ("all", "total")):
+        t = data.transfer
+    else:
+        k = int(bounce)
+        if data.bounces is None or not 0 <= k < data.bounces.shape[0]:
+            have = 0 if data.bounces is None else data.bounces.shape[0]
+            raise PrtkitError(f"bounce {k} is not in the bake (it has parts 0..{have - 1})")
+        t = data.bounces[k]
+    lin = incident_radiance(t, l)                                                   # (n, n_out^2, 3)
+    p = np.asarray(data.positions, np.float64)
+    nrm = np.asarray(data.normals, np.float64)
+    nrm = nrm / np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+    v = np.asarray(eye, np.float64)[None, :] - p
+    v /= np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-12)
+    diffuse = np.einsum("no,noc->nc", zh_to_sh(clamped_cosine_zh(n_out), nrm), lin)
+    out = diffuse * (np.asarray(data.albedo, np.float64) / np.pi)
+    ids, brdfs = object_brdfs(data)
+    if brdf is not None:
+        ids, brdfs = np.zeros(len(p), np.int64), [brdf]
+    for k, b in enumerate(brdfs):
+        sel = np.flatnonzero(ids == k)
+        if b is None or b.kind == "lambert" or b.specular == 0 or not len(sel):
+            continue
+        b.check_order(n_out, "glossy shading")
+        R = reflect(v[sel], nrm[sel])
+        spec = np.einsum("no,noc->nc", zh_to_sh(b.lobe_zh(n_out), R), lin[sel])
+        if b.fresnel:
+            spec *= (schlick(b.specular, np.sum(nrm[sel] * v[sel], axis=1)) / b.specular)[:, None]
+        out[sel] += spec
+    return out.astype(np.float32)
