@@ -5,6 +5,8 @@
 - gather: the matrix bake's gather (prtkit.bake.matrix, shadowed, order n -> n matrices per vertex of the
   bunny in tests/data) against its baseline, Embree alone casting the same rays (same origins, directions,
   chunks and threads, through the same binding). Ratio = gather / Embree alone (goal <= 1.5).
+- cpca: CPCA of the matrices of the glossy bunny on a ground plane (order 6 -> 6, shadowed + 1 bounce): relative
+  RMS error against size for a few K x N (goal: >= 10x compression at <= 5% relative error).
 """
 
 from __future__ import annotations
@@ -66,6 +68,28 @@ def main():
     print(f"bunny (tests/data, {n} vertices), {a.rays} rays over the sphere (~half cast), order {a.order} -> "
           f"{a.order} ({a.order ** 4} floats per matrix), {threads} threads, load {os.getloadavg()[0]:.1f}")
     print(f"embree alone (same rays): {te:.3f} s; matrix gather: {tg:.3f} s; ratio {tg / te:.2f} (goal <= 1.5)")
+    cpca_case(a.rays)
+
+
+def cpca_case(rays: int):
+    from prtkit.bake.matrix import bake_matrices
+    from prtkit.compress.matrices import compress_matrices
+    from prtkit.scene import Scene, object_from_arrays
+    from prtkit.scene.brdf import BRDF
+    from prtkit.scene import load_scene
+    from prtkit.scene.shapes import plane_mesh
+
+    bunny = load_scene(ROOT / "tests" / "data" / "meshes" / "bunny.ply").objects[0]
+    bunny.brdf = BRDF("phong", 12.0, 0.6)
+    fv, ff = plane_mesh(24.0, 40)[:2]
+    scene = Scene([bunny, object_from_arrays("ground", fv, ff, albedo=0.5)])
+    m = bake_matrices(scene, mode="interreflected", bounces=1, order=6, order_out=6, rays=rays, bounce_rays=128,
+                      progress=False)
+    print(f"cpca: bunny + ground, {m.n_samples} vertices, matrices 36x36, {rays} rays, shadowed + 1 bounce")
+    print(f"{'mode':<10}{'K':>4}{'N':>4}{'rel. RMS':>10}{'ratio':>8}{'time s':>8}")
+    for k, n, mode in ((64, 4, "static"), (16, 12, "static"), (8, 24, "static"), (16, 10, "iterative")):
+        c = compress_matrices(m, k, n, mode).metadata["compression"]
+        print(f"{mode:<10}{k:>4}{n:>4}{c['rel_rms']:>10.4f}{c['ratio']:>8.1f}{c['time_s']:>8.1f}")
 
 
 if __name__ == "__main__":

@@ -52,7 +52,12 @@ def compress_cmd(input, output, clusters, vectors, mode, weights, uneven, max_er
     the ratio. With --sweep, prints an error/size table over K and N (and plots it to -o PNG).
     """
     from ..io.prtfile import load_prt
+    from ..render.source import file_format
 
+    matrices = input.exists() and file_format(input) == "prtm"
+    if matrices and not sweep:
+        return _compress_matrices(input, output, clusters, vectors, mode, weights, uneven, max_error, max_bytes,
+                                  seed, max_iter)
     if sweep:
         _sweep(input, output, weights, seed, _int_list(sweep_clusters, "sweep-clusters"),
                _int_list(sweep_vectors, "sweep-vectors"))
@@ -94,8 +99,15 @@ def _sweep(input, output, weights, seed, ks, ns):
         except ImportError:
             raise PrtkitError(f"{output}: plotting the sweep needs matplotlib: pip install 'prtkit[plot]' "
                               "(or leave out -o to print the table only)") from None
-    prt = load_prt(input)
-    x = flatten_transfer(prt)
+    from ..render.source import file_format
+
+    if file_format(input) == "prtm":   # transfer matrices: the flattened matrices (docs/glossy.md)
+        from ..io.matrixfile import load_prtm
+
+        t = load_prtm(input).transfer
+        x = np.ascontiguousarray(t.reshape(len(t), -1), dtype=np.float32)
+    else:
+        x = flatten_transfer(load_prt(input))
     ks = [k for k in ks if 1 <= k <= x.shape[0]]
     ns = [v for v in ns if v <= x.shape[1]]
     if not ks or not ns:
@@ -135,6 +147,33 @@ def _sweep(input, output, weights, seed, ks, ns):
         fig.savefig(tmp, format="png", dpi=120)
     plt.close(fig)
     click.echo(f"wrote {output}")
+
+
+def _compress_matrices(input, output, clusters, vectors, mode, weights, uneven, max_error, max_bytes, seed,
+                       max_iter):
+    """`prtkit compress scene.prtm -o scene.prtmc`: CPCA of transfer matrices (prtkit.compress.matrices)."""
+    from ..compress.matrices import compress_matrices, save_prtmc
+    from ..io.matrixfile import load_prtm
+
+    if output is None:
+        raise click.UsageError("missing option -o/--output (the .prtmc to write)")
+    if output.suffix.lower() != ".prtmc":
+        raise PrtkitError(f"{output}: compressed transfer matrices are written as .prtmc")
+    for name, val in (("--weights int16", weights == "int16"), ("--uneven", uneven),
+                      ("--max-error", max_error is not None), ("--max-bytes", max_bytes is not None)):
+        if val:
+            raise PrtkitError(f"{name}: not available for transfer matrices (give -k and -n; --sweep tabulates)")
+    data = load_prtm(input)
+    c = compress_matrices(data, clusters=32 if clusters is None else clusters, vectors=8 if vectors is None
+                          else vectors, mode=mode, seed=seed, max_iter=max_iter)
+    save_prtmc(output, c)
+    m = c.metadata["compression"]
+    click.echo(f"{input} -> {output}: {data.n_samples} samples, {data.n_channels} channel(s), matrices "
+               f"{data.order_out ** 2}x{data.order ** 2}")
+    click.echo(f"  mode {m['mode']}, K {m['clusters']}, N {m['vectors']}, {m['time_s']:.2f} s")
+    click.echo(f"  relative RMS error  {m['rel_rms']:.6g}")
+    click.echo(f"  bytes {m['payload_bytes']} (uncompressed {m['uncompressed_bytes']}), ratio {m['ratio']:.2f}:1, "
+               f"file {output.stat().st_size} bytes")
 
 
 COMMANDS = [compress_cmd]

@@ -224,9 +224,10 @@ def info_cmd(transfer):
     from ..render.source import load_transfer
 
     data = load_transfer(transfer)
+    from ..compress.matrices import CompressedMatrices
     from ..io.matrixfile import MatrixData
 
-    if isinstance(data, MatrixData):
+    if isinstance(data, (MatrixData, CompressedMatrices)):
         click.echo("\n".join(_describe_matrix(transfer, data)))
         return
     is_prt = isinstance(data, PRTData)
@@ -272,15 +273,24 @@ def _describe_matrix(path, data) -> list[str]:
     """`prtkit info` of a .prtm (transfer matrices, docs/glossy.md)."""
     import json
 
-    nb = 0 if data.bounces is None else data.bounces.shape[0]
+    packed = not hasattr(data, "transfer")
+    nb = 0 if packed or data.bounces is None else data.bounces.shape[0]
     out = [f"file          {path} ({_mib(path.stat().st_size)})",
-           "format        .prtm (transfer matrices, glossy)",
+           "format        " + (".prtmc (CPCA-compressed transfer matrices, glossy)" if packed else
+                               ".prtm (transfer matrices, glossy)"),
            f"matrices      {data.order_out ** 2}x{data.order ** 2}: light order {data.order} -> incident radiance "
            f"order {data.order_out}",
            f"samples       {data.n_samples} {data.sample_kind}",
            f"channels      {data.n_channels} ({'RGB' if data.n_channels == 3 else 'mono'})",
            f"parts         {nb} stored (0 = sky, k = bounce k)"]
-    for name, a in (("transfer", data.transfer), ("bounces", data.bounces)):
+    if packed:
+        m = data.metadata.get("compression", {})
+        out.append(f"clusters      {data.n_clusters}, {data.basis.shape[1]} basis matrices each; payload "
+                   f"{_mib(data.payload_bytes())}, ratio {m.get('ratio', float('nan')):.1f}:1, relative RMS "
+                   f"error {m.get('rel_rms', float('nan')):.4g}")
+    arrays = {"means": data.means, "basis": data.basis, "weights": data.weights} if packed else \
+        {"transfer": data.transfer, "bounces": data.bounces}
+    for name, a in arrays.items():
         if a is not None:
             out.append(f"  {name:<11} {tuple(a.shape)} {a.dtype}, {_mib(a.nbytes)}")
     brdfs = data.metadata.get("brdfs") or []

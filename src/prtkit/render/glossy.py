@@ -72,7 +72,7 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
 
     Parameters
     ----------
-    data : prtkit.io.matrixfile.MatrixData
+    data : prtkit.io.matrixfile.MatrixData or prtkit.compress.matrices.CompressedMatrices
     light : (m, 3) array_like
         Radiance SH (fitted to the bake's n_in, see `prepare_light`).
     eye : (3,) array_like
@@ -93,9 +93,16 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
     >>> glossy_exit_radiance(m, sky, [0, 5, 0]).round(4).tolist()    # white Lambertian: 1
     [[1.0, 1.0, 1.0]]
     """
+    from ..compress.matrices import CompressedMatrices, cluster_incident, incident_from_clusters
+
     n_in, n_out = data.order, data.order_out
     l = prepare_light(light, n_in, rotation, intensity)
-    if bounce is None or (isinstance(bounce, str) and bounce.lower() in ("all", "total")):
+    total = bounce is None or (isinstance(bounce, str) and bounce.lower() in ("all", "total"))
+    if isinstance(data, CompressedMatrices):
+        if not total:
+            raise PrtkitError("a compressed matrix bake (.prtmc) holds the total transfer only (no --bounce)")
+        lin = incident_from_clusters(data, cluster_incident(data, l))       # per cluster M_k l, then weights
+    elif total:
         t = data.transfer
     else:
         k = int(bounce)
@@ -103,7 +110,8 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
             have = 0 if data.bounces is None else data.bounces.shape[0]
             raise PrtkitError(f"bounce {k} is not in the bake (it has parts 0..{have - 1})")
         t = data.bounces[k]
-    lin = incident_radiance(t, l)                                                   # (n, n_out^2, 3)
+    if not isinstance(data, CompressedMatrices):
+        lin = incident_radiance(t, l)                                               # (n, n_out^2, 3)
     p = np.asarray(data.positions, np.float64)
     nrm = np.asarray(data.normals, np.float64)
     nrm = nrm / np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)

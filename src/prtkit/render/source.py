@@ -32,17 +32,21 @@ def file_format(path) -> str:
             if "header" in z.files and z["header"].dtype == np.uint8 and z["header"].size < 1 << 24:
                 header = json.loads(bytes(z["header"]).decode("utf-8"))
                 fmt = header.get("format", "") if isinstance(header, dict) else ""
-                if fmt in ("prtkit.prt", "prtkit.prtc", "prtkit.prtm"):
+                if fmt in ("prtkit.prt", "prtkit.prtc", "prtkit.prtm", "prtkit.prtmc"):
                     return fmt.split(".")[1]
     except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError, UnicodeDecodeError, RecursionError):
         pass
-    if path.suffix.lower() in (".prt", ".prtc", ".prtm"):
+    if path.suffix.lower() in (".prt", ".prtc", ".prtm", ".prtmc"):
         return path.suffix.lower()[1:]  # let the loader name the problem
-    raise PrtkitError(f"{path}: not a prtkit .prt, .prtc or .prtm file")
+    raise PrtkitError(f"{path}: not a prtkit .prt, .prtc, .prtm or .prtmc file")
 
 
 def load_transfer(path):
     """Load a .prt (PRTData), .prtc (PRTCData) or .prtm (MatrixData), dispatching on the file's header."""
+    if file_format(path) == "prtmc":
+        from ..compress.matrices import load_prtmc
+
+        return load_prtmc(path)
     if file_format(path) == "prtm":
         from ..io.matrixfile import load_prtm
 
@@ -57,9 +61,10 @@ def load_transfer(path):
 def radiance_of(data, light, rotation=None, intensity: float = 1.0, bounce=None, eye=None) -> np.ndarray:
     """(n_samples, 3) float32 exit radiance of a PRTData or PRTCData (`prtkit.render.exit_radiance`), or of a
     MatrixData toward the eye (`prtkit.render.glossy`)."""
+    from ..compress.matrices import CompressedMatrices
     from ..io.matrixfile import MatrixData
 
-    if isinstance(data, MatrixData):
+    if isinstance(data, (MatrixData, CompressedMatrices)):
         from .glossy import glossy_exit_radiance
 
         if eye is None:
