@@ -81,7 +81,8 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
     bounce : None, 'all' or int
         The total, or one part (0: the sky; k: the k-th bounce).
     brdf : prtkit.scene.brdf.BRDF, optional
-        Shade every sample with this BRDF instead of the bake's per-object ones.
+        Shade every sample with this BRDF instead of the bake's per-object ones, as given: a lobe sharper than
+        n_out holds is truncated, not refused (to measure what that costs; the bake's BRDFs are checked).
 
     Examples
     --------
@@ -126,7 +127,8 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
         sel = np.flatnonzero(ids == k)
         if b is None or b.kind == "lambert" or b.specular == 0 or not len(sel):
             continue
-        b.check_order(n_out, "glossy shading")
+        if brdf is None:
+            b.check_order(n_out, "glossy shading")
         R = reflect(v[sel], nrm[sel])
         spec = np.einsum("no,noc->nc", zh_to_sh(b.lobe_zh(n_out), R), lin[sel])
         if b.fresnel:
