@@ -102,3 +102,22 @@ def test_cli_matrix_bake(tmp_path, capsys, monkeypatch):
     assert main(["bake", "demo", "--transfer", "matrix", "--order", "6", "-q", "-o", str(tmp_path / "y.prtm")]) == 2
     err = capsys.readouterr().err
     assert "needs about" in err and "--order-out 6" in err and len(err.strip().splitlines()) == 1
+
+
+def test_streamed_bake_equals_the_in_memory_one(tmp_path, ball_on_floor, capsys, monkeypatch):
+    from prtkit.cli.main import main
+
+    kw = dict(mode="interreflected", bounces=1, order=2, order_out=3, rays=256, bounce_rays=64, progress=False)
+    ram = bake_matrices(ball_on_floor, **kw)
+    disk = bake_matrices(ball_on_floor, stream_dir=tmp_path, **kw)
+    assert isinstance(disk.transfer, np.memmap) and np.array_equal(disk.transfer, ram.transfer)
+    assert np.array_equal(disk.bounces, ram.bounces)
+    # the CLI: refused in memory with the size, baked through disk with --stream, nothing left behind
+    monkeypatch.setenv("PRTKIT_MAX_MEMORY", "60M")
+    out = tmp_path / "cli" / "d.prtm"
+    out.parent.mkdir()
+    args = ["bake", "demo", "--transfer", "matrix", "--order", "5", "--rays", "16", "--bounces", "0", "-o", str(out)]
+    assert main(args + ["-q"]) == 2 and "--stream keeps them on disk" in capsys.readouterr().err
+    assert main(args + ["--stream"]) == 0
+    assert "streamed through disk" in capsys.readouterr().out
+    assert sorted(p.name for p in out.parent.iterdir()) == ["d.prtm"]

@@ -174,7 +174,8 @@ def matrix_bake_bytes(n: int, order_in: int, order_out: int, channels: int, part
     return int(n) * int(channels) * order_in ** 2 * order_out ** 2 * 4 * (int(parts) + 1)
 
 
-def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool = True, **kwargs):
+def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool = True, stream_dir=None,
+                  **kwargs):
     """Transfer matrices (n_in -> n_out, per channel) at the receivers' vertices (module docstring).
 
     Parameters
@@ -186,6 +187,10 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
         bounces: the first is the directly lit diffuse surfaces the rays hit, each further one a bounce of the
         exit-transfer bake, prtkit.bake.exitance, run with `bounce_rays`), seed, threads.
     progress : bool
+    stream_dir : path, optional
+        Big meshes: keep the matrices in memory-mapped .npy files in this (existing) folder instead of RAM; each
+        chunk's matrices go to disk as it is done, and `save_prtm` streams them into the .prtm. The memory
+        check then counts only the chunks in flight.
     **kwargs : fields of BakeSettings.
 
     Returns
@@ -242,11 +247,17 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
         gather = IncidentGather(None if s.mode == "unshadowed" else world.caster, world.diag, s.order, n_out, s.rays,
                                 s.seed, exitance, parts=True, channels=c)
         b = gather.b
-        check_memory(matrix_bake_bytes(n, s.order, n_out, c, b) + RAYS_PER_CHUNK * c * b * s.order ** 2 * 4 * 2
-                     * (s.threads or n_threads()), f"matrix bake of {n} vertices at order {s.order} -> {n_out} "
-                     f"with {b} part(s)")
+        kept = 0 if stream_dir is not None else matrix_bake_bytes(n, s.order, n_out, c, b)
+        check_memory(kept + RAYS_PER_CHUNK * c * b * s.order ** 2 * 4 * 2 * (s.threads or n_threads()),
+                     f"matrix bake of {n} vertices at order {s.order} -> {n_out} with {b} part(s)")
         nin2, nout2 = s.order ** 2, n_out ** 2
-        parts = np.empty((b, n, c, nout2, nin2), np.float32)
+        if stream_dir is None:
+            parts = np.empty((b, n, c, nout2, nin2), np.float32)
+        else:
+            from pathlib import Path
+
+            parts = np.lib.format.open_memmap(Path(stream_dir) / "bounces.npy", "w+", np.float32,
+                                              (b, n, c, nout2, nin2))
         origins = world.positions[:n] + OFFSET_FRACTION * world.diag * world.offset_dirs[:n]
         normals = world.normals[:n]
 
@@ -259,7 +270,14 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
         with progress_bar(n, "matrix transfer", "vertex", disable=None if progress else True) as bar:
             parallel_chunks(work, n, m, s.threads or n_threads(), on_done=bar.update)
         gather_s = time.perf_counter() - t1
-        transfer = parts.sum(axis=0)
+        if stream_dir is None:
+            transfer = parts.sum(axis=0)
+        else:  # summed chunk by chunk, so that no whole copy is ever in memory
+            transfer = np.lib.format.open_memmap(Path(stream_dir) / "transfer.npy", "w+", np.float32,
+                                                 (n, c, nout2, nin2))
+            step = max(1, (64 << 20) // max(1, b * c * nout2 * nin2 * 4))
+            for a in range(0, n, step):
+                transfer[a:a + step] = parts[:, a:a + step].sum(axis=0)
         v, f, uv, ids = _receiver_geometry(world)
         names = [o.name for o in world.receivers]
     meta = {"transfer": "matrix", "mode": s.mode, "bounces": b - 1, "rays": gather.R, "order_in": s.order,

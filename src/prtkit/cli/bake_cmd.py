@@ -102,10 +102,12 @@ def _texels(value: str | None):
               "(.prtm: light of order --order to incident radiance of order --order-out).")
 @click.option("--order-out", type=click.IntRange(1, 16), default=None,
               help="Matrix bakes: SH order of the incident radiance [default: --order].")
+@click.option("--stream", is_flag=True,
+              help="Matrix bakes: keep the matrices on disk (next to the output) while baking, not in memory.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, seed, bounce_rays, bounce_order,
                  albedo_apart, direct, tmin, tmax, subsurface, scale, single_scattering, max_edge, shading_normals,
-                 cache_spacing, transfer_kind, order_out, quiet):
+                 cache_spacing, transfer_kind, order_out, stream, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -115,7 +117,9 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
 
     if transfer_kind == "matrix":
         return _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed,
-                            bounce_rays, max_edge, shading_normals, cache_spacing, quiet)
+                            bounce_rays, max_edge, shading_normals, cache_spacing, stream, quiet)
+    if stream:
+        raise PrtkitError("--stream: applies to matrix bakes only (--transfer matrix)")
     if order_out is not None:
         raise PrtkitError("--order-out: applies to matrix bakes only (--transfer matrix)")
     if output.suffix.lower() != ".prt":
@@ -161,7 +165,7 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, s
 
 
 def _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed, bounce_rays,
-                 max_edge, shading_normals, cache_spacing, quiet):
+                 max_edge, shading_normals, cache_spacing, stream, quiet):
     """`prtkit bake --transfer matrix`: transfer matrices per receiver vertex into a .prtm file."""
     from ..bake import BakeSettings
     from ..bake.matrix import bake_matrices, matrix_bake_bytes
@@ -178,15 +182,35 @@ def _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance
     sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
     n = sum(o.n_vertices for o in sc.receivers)
     parts = 1 + (settings.max_bounces if mode == "interreflected" else 0)
-    check_memory(matrix_bake_bytes(n, order, order_out or order, 3, parts),
-                 f"matrix bake of {scene} ({n} vertices) at --order {order} --order-out {order_out or order}")
-    data = bake_matrices(sc, settings, progress=not quiet)
-    path = save_prtm(output, data)
-    if not quiet:
+    size = matrix_bake_bytes(n, order, order_out or order, 3, parts)
+    if not stream:
+        check_memory(size, f"matrix bake of {scene} ({n} vertices) at --order {order} --order-out "
+                           f"{order_out or order} (--stream keeps them on disk)")
+
+    def run(stream_dir):
+        data = bake_matrices(sc, settings, progress=not quiet, stream_dir=stream_dir)
+        path = save_prtm(output, data)
         m = data.metadata
-        click.echo(f"baked {data.n_samples} vertices, matrices {data.order_out ** 2}x{data.order ** 2}, {m['mode']}, "
-                   f"{m['bounces']} bounce(s), {data.n_channels} channel(s)")
-        click.echo(f"rays {m['rays_cast']:,} in {m['gather_s']:.2f} s (gather), {m['time_s']:.2f} s in all")
+        return path, (f"baked {data.n_samples} vertices, matrices {data.order_out ** 2}x{data.order ** 2}, "
+                      f"{m['mode']}, {m['bounces']} bounce(s), {data.n_channels} channel(s)"
+                      + (" (streamed through disk)" if stream_dir else ""),
+                      f"rays {m['rays_cast']:,} in {m['gather_s']:.2f} s (gather), {m['time_s']:.2f} s in all")
+
+    if stream:
+        import shutil
+        import tempfile
+
+        free = shutil.disk_usage(output.parent).free
+        if 2 * size > free:
+            raise PrtkitError(f"{output}: a streamed matrix bake needs about {2 * size / 2 ** 30:.1f} GiB of disk "
+                              f"(the matrices and the .prtm), {free / 2 ** 30:.1f} GiB are free")
+        with tempfile.TemporaryDirectory(prefix=".prtm-stream-", dir=output.parent) as tmp:
+            path, lines = run(tmp)
+    else:
+        path, lines = run(None)
+    if not quiet:
+        for line in lines:
+            click.echo(line)
         click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
 
 
