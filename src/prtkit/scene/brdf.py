@@ -17,7 +17,7 @@ reparameterisation, in which the Phong lobe is exactly zonal). The lobes h(t), t
   normal incidence (v = n, so R = n and n.h = sqrt((1 + t)/2)), where it is exactly zonal about R:
   h(t) = rho_s (s + 8)/(8 pi) ((1 + t)/2)^(s/2) max(t, 0); elsewhere it is that lobe about R (the
   reflected-direction approximation of Ramamoorthi and Hanrahan 2002, sec. 5.2; exact at normal incidence).
-  Its coefficients are a Gauss-Legendre quadrature on [0, 1] with enough nodes to be exact for even s.
+  Its coefficients are a Gauss-Legendre quadrature (prtkit.sh.zonal.project_zonal) exact for even s.
 - "lambert": no lobe (rho_s = 0); the diffuse term uses the object's albedo.
 
 A lobe sharper than the SH order can hold rings and loses its peak: `required_order` is the smallest order whose
@@ -38,8 +38,8 @@ __all__ = ["BRDF", "BRDF_KINDS", "phong_zh", "blinn_phong_zh", "brdf_from_spec",
 BRDF_KINDS = ("lambert", "phong", "blinn-phong")
 #: Largest fraction of a lobe's L2 norm (over the sphere) that its SH truncation may drop.
 MAX_LOBE_TAIL = 0.25
-#: Orders searched by `required_order` (beyond: "more than 64").
-MAX_ORDER_SEARCH = 64
+#: Orders searched by `required_order` (prtkit.sh's largest order is 64; beyond: "an order above 63").
+MAX_ORDER_SEARCH = 63
 
 
 def _phong_moment(s: float, l: int) -> float:
@@ -70,16 +70,6 @@ def phong_zh(exponent: float, order: int, specular: float = 1.0) -> np.ndarray:
     return specular * (s + 1.0) * np.sqrt((2 * l + 1) / (4.0 * np.pi)) * m
 
 
-def _legendre(t: np.ndarray, order: int) -> np.ndarray:
-    p = np.empty((order, t.size))
-    p[0] = 1.0
-    if order > 1:
-        p[1] = t
-    for k in range(2, order):
-        p[k] = ((2 * k - 1) * t * p[k - 1] - (k - 1) * p[k - 2]) / k
-    return p
-
-
 def blinn_phong_zh(exponent: float, order: int, specular: float = 1.0) -> np.ndarray:
     """(order,) float64 ZH coefficients of the normalised Blinn-Phong lobe at normal incidence (module docstring).
 
@@ -89,12 +79,15 @@ def blinn_phong_zh(exponent: float, order: int, specular: float = 1.0) -> np.nda
     >>> z.shape, bool(z[0] > 0)
     ((3,), True)
     """
+    from ..sh.zonal import project_zonal
+
     s = float(exponent)
-    x, w = np.polynomial.legendre.leggauss(int(s / 4) + int(order) + 16)  # exact for even s (a polynomial)
-    t, wt = 0.5 * (x + 1.0), 0.5 * w
-    h = specular * (s + 8.0) / (8.0 * np.pi) * ((1.0 + t) / 2.0) ** (s / 2.0) * t
-    y = _legendre(t, int(order)) * np.sqrt((2 * np.arange(int(order)) + 1) / (4.0 * np.pi))[:, None]
-    return 2.0 * np.pi * (y @ (wt * h))
+
+    def h(t):
+        return specular * (s + 8.0) / (8.0 * np.pi) * ((1.0 + t) / 2.0) ** (s / 2.0) * np.maximum(t, 0.0)
+
+    # two panels: the kink at t = 0 is a panel edge, and on (0, 1] h is a polynomial for even s (exact)
+    return project_zonal(h, int(order), panels=2, nodes_per_panel=int(s / 4) + int(order) + 16)
 
 
 @dataclass(frozen=True)
@@ -134,9 +127,9 @@ class BRDF:
         """Fraction of the lobe's L2 norm that SH of `order` bands drop (0 for "lambert")."""
         if self.kind == "lambert" or self.specular == 0:
             return 0.0
-        z = self.lobe_zh(MAX_ORDER_SEARCH + 1) if order <= MAX_ORDER_SEARCH else self.lobe_zh(order + 1)
+        z = self.lobe_zh(MAX_ORDER_SEARCH + 1)
         full = self._norm2()
-        return float(np.sqrt(max(0.0, 1.0 - (z[:order] ** 2).sum() / full)))
+        return float(np.sqrt(max(0.0, 1.0 - (z[:min(order, len(z))] ** 2).sum() / full)))
 
     def _norm2(self) -> float:
         """Int h(t)^2 dw over the sphere, by quadrature of the lobe itself (not of its coefficients)."""
