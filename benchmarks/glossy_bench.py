@@ -5,6 +5,9 @@
 - gather: the matrix bake's gather (prtkit.bake.matrix, shadowed, order n -> n matrices per vertex of the
   bunny in tests/data) against its baseline, Embree alone casting the same rays (same origins, directions,
   chunks and threads, through the same binding). Ratio = gather / Embree alone (goal <= 1.5).
+- relight (CPU, after cpca): a light change (per cluster M_k l, B_ki l) and a view change (per sample the
+  weighted sum and the lobe toward the eye) from the compressed matrices, against relighting the uncompressed
+  matrices (T_p l for every sample, then the same shading).
 - cpca: CPCA of the matrices of the glossy bunny on a ground plane (order 6 -> 6, shadowed + 1 bounce): relative
   RMS error against size for a few K x N (goal: >= 10x compression at <= 5% relative error).
 """
@@ -88,8 +91,37 @@ def cpca_case(rays: int):
     print(f"cpca: bunny + ground, {m.n_samples} vertices, matrices 36x36, {rays} rays, shadowed + 1 bounce")
     print(f"{'mode':<10}{'K':>4}{'N':>4}{'rel. RMS':>10}{'ratio':>8}{'time s':>8}")
     for k, n, mode in ((64, 4, "static"), (16, 12, "static"), (8, 24, "static"), (16, 10, "iterative")):
-        c = compress_matrices(m, k, n, mode).metadata["compression"]
+        cm = compress_matrices(m, k, n, mode)
+        c = cm.metadata["compression"]
         print(f"{mode:<10}{k:>4}{n:>4}{c['rel_rms']:>10.4f}{c['ratio']:>8.1f}{c['time_s']:>8.1f}")
+    relight_case(m, cm)
+
+
+def relight_case(m, cm):
+    from prtkit.compress.matrices import cluster_incident, incident_from_clusters
+    from prtkit.render.glossy import glossy_exit_radiance, incident_radiance
+
+    light = np.random.default_rng(0).normal(0, 0.3, (m.order ** 2, 3))
+    light[0] = 3.0
+    eye = m.positions.max(axis=0) * 3.0
+
+    def best(fn, reps=5):
+        ts = []
+        for _ in range(reps):
+            t = time.perf_counter()
+            fn()
+            ts.append(time.perf_counter() - t)
+        return min(ts)
+
+    t_light_c = best(lambda: cluster_incident(cm, light))
+    proj = cluster_incident(cm, light)
+    t_view_c = best(lambda: incident_from_clusters(cm, proj))
+    t_full = best(lambda: incident_radiance(m.transfer, light))
+    t_shade = best(lambda: glossy_exit_radiance(m, light, eye))
+    print(f"relight (CPU, numpy, K {cm.n_clusters} N {cm.basis.shape[1]}): light change (M_k l, B_ki l) "
+          f"{1e3 * t_light_c:.1f} ms; per-sample weighted sum {1e3 * t_view_c:.1f} ms; uncompressed T_p l for all "
+          f"samples {1e3 * t_full:.1f} ms (ratio {t_full / (t_light_c + t_view_c):.1f}x); whole glossy shading "
+          f"(uncompressed, with the lobe toward the eye) {1e3 * t_shade:.1f} ms")
 
 
 if __name__ == "__main__":
