@@ -112,10 +112,18 @@ def _texels(value: str | None):
               help="With a .prt.zarr output: bake on a local Dask cluster of this many worker processes.")
 @click.option("--scheduler", default=None, metavar="tcp://HOST:8786",
               help="With a .prt.zarr output: bake on this Dask scheduler's workers.")
+@click.option("--transfer", "transfer_kind", type=click.Choice(("vector", "matrix")), default="vector",
+              show_default=True, help="Diffuse transfer vectors (.prt), or glossy transfer matrices per vertex "
+              "(.prtm: light of order --order to incident radiance of order --order-out).")
+@click.option("--order-out", type=click.IntRange(1, 16), default=None,
+              help="Matrix bakes: SH order of the incident radiance [default: --order].")
+@click.option("--stream", is_flag=True,
+              help="Matrix bakes: keep the matrices on disk (next to the output) while baking, not in memory.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
 def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, texel_density, atlas, atlas_padding,
                  stitch_seams, seed, bounce_rays, bounce_order, albedo_apart, direct, tmin, tmax, subsurface, scale,
-                 single_scattering, max_edge, shading_normals, cache_spacing, chunk, workers, scheduler, quiet):
+                 single_scattering, max_edge, shading_normals, cache_spacing, chunk, workers, scheduler,
+                 transfer_kind, order_out, stream, quiet):
     """Bake diffuse PRT transfer for SCENE: a scene file (.toml/.json), a mesh (.obj .ply .stl .off .gltf
     .glb), or `demo` (the built-in bunny on a ground plane)."""
     from ..bake import BakeSettings, bake
@@ -123,6 +131,13 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
     from ..io.prtfile import save_prt
     from ..scene import demo_scene, load_scene
 
+    if transfer_kind == "matrix":
+        return _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed,
+                            bounce_rays, max_edge, shading_normals, cache_spacing, stream, quiet)
+    if stream:
+        raise PrtkitError("--stream: applies to matrix bakes only (--transfer matrix)")
+    if order_out is not None:
+        raise PrtkitError("--order-out: applies to matrix bakes only (--transfer matrix)")
     zarr_out = output.name.lower().endswith(".prt.zarr")
     if output.suffix.lower() != ".prt" and not zarr_out:
         raise PrtkitError(f"{output}: the output must end in .prt (one file) or .prt.zarr (a chunked store)")
@@ -178,6 +193,56 @@ def bake_command(scene, output, order, rays, mode, bounces, tolerance, texels, t
         for note in m.get("notes", []):
             click.echo(f"note: {note}", err=True)
         click.echo(f"wrote {path} ({size / 1e6:.1f} MB)")
+
+
+def _bake_matrix(scene, output, order, order_out, rays, mode, bounces, tolerance, texels, seed, bounce_rays,
+                 max_edge, shading_normals, cache_spacing, stream, quiet):
+    """`prtkit bake --transfer matrix`: transfer matrices per receiver vertex into a .prtm file."""
+    from ..bake import BakeSettings
+    from ..bake.matrix import bake_matrices, matrix_bake_bytes
+    from ..io.matrixfile import save_prtm
+    from ..scene import demo_scene, load_scene
+
+    if output.suffix.lower() != ".prtm":
+        raise PrtkitError(f"{output}: a matrix bake (--transfer matrix) writes a .prtm file")
+    if texels is not None:
+        raise PrtkitError("--texels: matrix bakes are per vertex only")
+    settings = BakeSettings(order=order, order_out=order_out, rays=rays, mode=mode, bounces=bounces,
+                            tolerance=tolerance, seed=seed, bounce_rays=bounce_rays, max_edge=max_edge,
+                            shading_normals=shading_normals, cache_spacing=cache_spacing)
+    sc = demo_scene() if scene == "demo" and not Path(scene).exists() else load_scene(scene)
+    n = sum(o.n_vertices for o in sc.receivers)
+    parts = 1 + (settings.max_bounces if mode == "interreflected" else 0)
+    size = matrix_bake_bytes(n, order, order_out or order, 3, parts)
+    if not stream:
+        check_memory(size, f"matrix bake of {scene} ({n} vertices) at --order {order} --order-out "
+                           f"{order_out or order} (--stream keeps them on disk)")
+
+    def run(stream_dir):
+        data = bake_matrices(sc, settings, progress=not quiet, stream_dir=stream_dir)
+        path = save_prtm(output, data)
+        m = data.metadata
+        return path, (f"baked {data.n_samples} vertices, matrices {data.order_out ** 2}x{data.order ** 2}, "
+                      f"{m['mode']}, {m['bounces']} bounce(s), {data.n_channels} channel(s)"
+                      + (" (streamed through disk)" if stream_dir else ""),
+                      f"rays {m['rays_cast']:,} in {m['gather_s']:.2f} s (gather), {m['time_s']:.2f} s in all")
+
+    if stream:
+        import shutil
+        import tempfile
+
+        free = shutil.disk_usage(output.parent).free
+        if 2 * size > free:
+            raise PrtkitError(f"{output}: a streamed matrix bake needs about {2 * size / 2 ** 30:.1f} GiB of disk "
+                              f"(the matrices and the .prtm), {free / 2 ** 30:.1f} GiB are free")
+        with tempfile.TemporaryDirectory(prefix=".prtm-stream-", dir=output.parent) as tmp:
+            path, lines = run(tmp)
+    else:
+        path, lines = run(None)
+    if not quiet:
+        for line in lines:
+            click.echo(line)
+        click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
 
 
 def _subsurface_warnings(scene, sss) -> list[str]:

@@ -128,7 +128,7 @@ def _exposure(text: str):
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
                bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames, evaluation,
                object_bake, volume, object_path, object_scale, output, window):
-    """Relight a .prt, .prtc or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
+    """Relight a .prt, .prtc, .prtm (glossy, view dependent) or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
     with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
 
@@ -195,7 +195,8 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         if sun_split:
             rad = split_radiance(data, light.coeffs, sun_d, sun_E) * np.float32(intensity)   # checks the bounces
         else:
-            rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k)   # checks the bounce
+            rad = radiance_of(data, light.coeffs, rotation=R, intensity=intensity, bounce=k,   # checks the bounce
+                              eye=cam.eye)
     if not np.all(np.isfinite(rad)):
         raise PrtkitError(f"--light {light_spec!r} (with --intensity {intensity:g}): the exit radiance overflows "
                           "float32; the lighting is too bright")
@@ -213,7 +214,7 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
             R0 = np.eye(3) if R is None else R
             yaws = [rotation_matrix((a, 0.0, 0.0)) @ R0 for a in np.linspace(0.0, 360.0, 8, endpoint=False)]
             stops = min(auto_exposure(view.shade(radiance_of(data, light.coeffs, rotation=Rk, intensity=intensity,
-                                                             bounce=k)), view.alpha) for Rk in yaws)
+                                                             bounce=k, eye=cam.eye)), view.alpha) for Rk in yaws)
         frames = turntable_frames(data, view, light.coeffs, turntable, environment=env, rotation=R,
                                   intensity=intensity, bounce=k, exposure=stops, curve=curve, show_progress=True)
         save_animation(output, frames, fps)
@@ -283,6 +284,12 @@ def info_cmd(transfer):
         click.echo(_zarr_info(transfer))
         return
     data = load_transfer(transfer)
+    from ..compress.matrices import CompressedMatrices
+    from ..io.matrixfile import MatrixData
+
+    if isinstance(data, (MatrixData, CompressedMatrices)):
+        click.echo("\n".join(_describe_matrix(transfer, data)))
+        return
     is_prt = isinstance(data, PRTData)
     out = [f"file          {transfer} ({_mib(transfer.stat().st_size)})",
            f"format        {'.prt (transfer)' if is_prt else '.prtc (CPCA-compressed transfer)'}",
@@ -347,6 +354,41 @@ def _zarr_info(path) -> str:
            f"scene hash    {man['scene_hash'][:16]}",
            f"settings      {json.dumps(man['settings'])}"]
     return "\n".join(out)
+
+
+def _describe_matrix(path, data) -> list[str]:
+    """`prtkit info` of a .prtm (transfer matrices, docs/glossy.md)."""
+    import json
+
+    packed = not hasattr(data, "transfer")
+    nb = 0 if packed or data.bounces is None else data.bounces.shape[0]
+    out = [f"file          {path} ({_mib(path.stat().st_size)})",
+           "format        " + (".prtmc (CPCA-compressed transfer matrices, glossy)" if packed else
+                               ".prtm (transfer matrices, glossy)"),
+           f"matrices      {data.order_out ** 2}x{data.order ** 2}: light order {data.order} -> incident radiance "
+           f"order {data.order_out}",
+           f"samples       {data.n_samples} {data.sample_kind}",
+           f"channels      {data.n_channels} ({'RGB' if data.n_channels == 3 else 'mono'})",
+           f"parts         {nb} stored (0 = sky, k = bounce k)"]
+    if packed:
+        m = data.metadata.get("compression", {})
+        out.append(f"clusters      {data.n_clusters}, {data.basis.shape[1]} basis matrices each; payload "
+                   f"{_mib(data.payload_bytes())}, ratio {m.get('ratio', float('nan')):.1f}:1, relative RMS "
+                   f"error {m.get('rel_rms', float('nan')):.4g}")
+    arrays = {"means": data.means, "basis": data.basis, "weights": data.weights} if packed else \
+        {"transfer": data.transfer, "bounces": data.bounces}
+    for name, a in arrays.items():
+        if a is not None:
+            out.append(f"  {name:<11} {tuple(a.shape)} {a.dtype}, {_mib(a.nbytes)}")
+    brdfs = data.metadata.get("brdfs") or []
+    names = data.metadata.get("objects") or []
+    for name, b in zip(names, brdfs):
+        out.append(f"brdf          {name}: " + ("lambert" if b is None else json.dumps(b)))
+    # the sky's share: mean incident DC under a uniform white sky of radiance 1 (1 = nothing blocked, a half
+    # sphere of sky gives 0.5 on a plane)
+    for k in range(nb):
+        out.append(f"  part {k:<6} mean incident DC {float(data.bounces[k][:, :, 0, 0].mean()):.4f} (sky 1: 1.0)")
+    return out
 
 
 COMMANDS = [render_cmd, info_cmd]
