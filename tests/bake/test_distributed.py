@@ -12,12 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("distributed", reason="the dask extra (pip install 'prtkit[dask]') is not installed")
-
-from prtkit.bake import BakeSettings, bake  # noqa: E402
-from prtkit.bake.chunked import bake_to_store  # noqa: E402
-from prtkit.bake.distributed import dask_runner  # noqa: E402
-from prtkit.io.zarrstore import load_zarr_bake  # noqa: E402
+from prtkit.bake import BakeSettings, bake
+from prtkit.bake.chunked import bake_to_store
+from prtkit.bake.distributed import dask_runner
+from prtkit.io.zarrstore import load_zarr_bake
 
 SCENE = Path(__file__).with_name("test_chunked.py")
 

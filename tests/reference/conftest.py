@@ -152,6 +152,22 @@ def sun_split_reference(prt, cut_probe, sun, samples, n_side=32, max_depth=2, tm
     return ref + A / np.pi * sun.irradiance * (np.maximum(N @ sun.direction, 0) * vis)[:, None]
 
 
+def positive_sky(d):
+    """(n, 3) radiance of a lopsided positive order-3 light: bright towards (0.3, 0.9, 0.3), a blue band, a warm
+    side. Order 3 exactly, so an order-3 bake sees the same light as Mitsuba's envmap of it."""
+    l = np.array([0.3, 0.9, 0.3]) / np.linalg.norm([0.3, 0.9, 0.3])
+    dl = d @ l
+    return np.stack([1.2 + 1.0 * dl + 0.3 * d[:, 0] * d[:, 0],
+                     1.0 + 0.9 * dl + 0.2 * d[:, 0] * d[:, 2],
+                     0.9 + 0.7 * dl + 0.5 * d[:, 2] * d[:, 2]], axis=1)
+
+
+@pytest.fixture(scope="session")
+def sky():
+    """`positive_sky`, the light the bake and glossy reference tests share."""
+    return positive_sky
+
+
 def rel_rms(a, b) -> float:
     """||a - b|| / ||b|| over all points and channels."""
     a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)

@@ -30,15 +30,6 @@ ALL_BOUNCES = 8
 TOL = 0.02
 
 
-def sky(d):
-    """A lopsided positive order-3 light: bright towards (0.3, 0.9, 0.3), a blue band, a warm side."""
-    l = np.array([0.3, 0.9, 0.3]) / np.linalg.norm([0.3, 0.9, 0.3])
-    dl = d @ l
-    return np.stack([1.2 + 1.0 * dl + 0.3 * d[:, 0] * d[:, 0],
-                     1.0 + 0.9 * dl + 0.2 * d[:, 0] * d[:, 2],
-                     0.9 + 0.7 * dl + 0.5 * d[:, 2] * d[:, 2]], axis=1)
-
-
 @pytest.fixture(scope="module")
 def setups(data_dir):
     from prtkit.scene import Scene, object_from_arrays
@@ -87,7 +78,7 @@ def mitsuba_meshes(objects, tmp_path):
 
 
 @pytest.mark.parametrize("name", ["bunny", "bunny_on_ground"])
-def test_bake_matches_mitsuba_per_bounce(name, setups, mitsuba_ref, tmp_path):
+def test_bake_matches_mitsuba_per_bounce(name, setups, mitsuba_ref, tmp_path, sky):
     s = setups[name]
     light = project_function(sky, ORDER)
     prt = bake.bake_points(s["scene"], s["points"], s["normals"], albedo=s["albedo"], order=ORDER, rays=RAYS,

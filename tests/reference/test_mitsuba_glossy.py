@@ -33,17 +33,8 @@ N_SIDE = 24            # Mitsuba rays per point and lobe: 24^2, stratified
 TOL = 0.03
 
 
-def sky(d):
-    """The positive order-3 light of test_mitsuba_bake.py."""
-    l = np.array([0.3, 0.9, 0.3]) / np.linalg.norm([0.3, 0.9, 0.3])
-    dl = d @ l
-    return np.stack([1.2 + 1.0 * dl + 0.3 * d[:, 0] * d[:, 0],
-                     1.0 + 0.9 * dl + 0.2 * d[:, 0] * d[:, 2],
-                     0.9 + 0.7 * dl + 0.5 * d[:, 2] * d[:, 2]], axis=1)
-
-
 @pytest.fixture(scope="module")
-def setup(data_dir, tmp_path_factory):
+def setup(data_dir, tmp_path_factory, sky):
     from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.shapes import plane_mesh
 
