@@ -1,7 +1,7 @@
 """The baker's bounce light on real geometry against Mitsuba 3 (issue #9): rooms of a few large triangles, the
 bunny on a 2-triangle floor, and both shading-normal choices at bounce hits.
 
-The light is the order-3 sky of test_mitsuba_bake.py; Mitsuba's exit radiance is rho * mean(L_in) over 32 x 32
+The light is the order-3 sky of conftest.py (`positive_sky`); Mitsuba's exit radiance is rho * mean(L_in) over 32 x 32
 stratified cosine rays per point (conftest.exit_radiance), path max_depth 1 (direct) and 64 without Russian
 roulette (all bounces). prtkit bakes the same points at its default settings (surface-cache spacing, smooth
 shading normals); only the ray and bounce counts are set, as a budget. Every check is relative RMS over all
@@ -24,7 +24,8 @@ from prtkit.scene import Scene, object_from_arrays
 from prtkit.scene.shapes import plane_mesh
 from prtkit.sh import project_function
 
-from .test_mitsuba_bake import BUNNY_ALBEDO, GROUND_ALBEDO, ORDER, sky
+from .conftest import positive_sky as sky
+from .test_mitsuba_bake import BUNNY_ALBEDO, GROUND_ALBEDO, ORDER
 
 TOL_ALL = 0.01
 TOL_DIRECT = 0.01

@@ -1,5 +1,5 @@
 """Volume samples against Mitsuba 3 (scalar_rgb): incident radiance at points in space beside the small
-Stanford bunny on a blue ground plane, under the order-3 sky of test_mitsuba_bake.
+Stanford bunny on a blue ground plane, under the order-3 sky of conftest.py (`positive_sky`).
 
 Mitsuba: radiance sensors, i.e. path-integrator samples along 64 x 64 stratified directions over the whole sphere
 from each point, projected to SH (4 pi / N sum Y(w) L(w)); max_depth 2 sees the sky and the surfaces' direct
@@ -16,7 +16,8 @@ import trimesh
 
 from prtkit.sh import eval_sh, project_function
 
-from .test_mitsuba_bake import ORDER, mitsuba_meshes, setups, sky  # noqa: F401 (setups: the fixture)
+from .conftest import positive_sky as sky
+from .test_mitsuba_bake import ORDER, mitsuba_meshes, setups  # noqa: F401 (setups: the fixture)
 
 N_SIDE = 64
 TOL = 0.02
