@@ -5,6 +5,10 @@ export {
   PRTMaterial, compressedShading, compressedTexelShading, fullShading, fullTexelShading,
   type CompressedTransfer, type FullTransfer, type PRTShading, type TexelLayout,
 } from './PRTMaterial.js';
+export {
+  GlossyPRTMaterial, MAX_GLOSSY_LOBES, MAX_GLOSSY_ORDER, fillMatrixConstants, glossyShading, shEvalGLSL,
+  type GlossyLobe, type GlossyTransfer,
+} from './GlossyPRTMaterial.js';
 export { fillClusterConstants, fillLightWeights } from './constants.js';
 export { TEX_WIDTH, makeDataTexture, makeIndexTexture } from './dataTexture.js';
 export { projectHDR, type ProjectedHDR } from './hdr.js';

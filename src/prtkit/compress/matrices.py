@@ -23,12 +23,12 @@ import numpy as np
 
 from ..errors import PrtkitError
 from ..io.matrixfile import MatrixData
-from ..io.npzfile import read_npz, write_npz
-from ..io.samples import GEOMETRY_ARRAYS, SampleGeometry
+from ..io.container import SampleContainer
+from ..io.samples import SampleGeometry
 from .cpca import iterative_cpca, static_cpca
 
 __all__ = ["CompressedMatrices", "compress_matrices", "decompress_matrices", "matrix_compression_error",
-           "cluster_incident", "save_prtmc", "load_prtmc"]
+           "cluster_incident", "PRTMC_FILE", "save_prtmc", "load_prtmc"]
 
 FORMAT_VERSION = 1
 
@@ -177,30 +177,18 @@ def incident_from_clusters(c: CompressedMatrices, proj: np.ndarray) -> np.ndarra
     return proj[ids, 0] + np.einsum("ni,nioc->noc", c.weights, proj[ids, 1:], optimize=True)
 
 
-_ARRAYS = ("means", "basis", "weights", "cluster_ids") + tuple(GEOMETRY_ARRAYS)
+#: The .prtmc format in the shared container (prtkit.io.container).
+PRTMC_FILE = SampleContainer(format="prtkit.prtmc", version=FORMAT_VERSION,
+                             arrays={"means": np.float32, "basis": np.float32, "weights": np.float32,
+                                     "cluster_ids": np.uint16},
+                             required=("means", "basis", "weights", "cluster_ids"), header_ints=("order_out",))
 
 
 def save_prtmc(path, c: CompressedMatrices) -> Path:
     """Write a .prtmc file atomically."""
-    c.validate()
-    header = {"format": "prtkit.prtmc", "version": FORMAT_VERSION, "order_out": int(c.order_out),
-              **c.header_fields()}
-    arrays = {"means": c.means.astype(np.float32), "basis": c.basis.astype(np.float32),
-              "weights": c.weights.astype(np.float32), "cluster_ids": c.cluster_ids.astype(np.uint16)}
-    arrays.update(c.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRTMC_FILE.save(path, c)
 
 
 def load_prtmc(path) -> CompressedMatrices:
     """Read a .prtmc file; PrtkitError naming the file on any problem."""
-    header, arrays = read_npz(path, "prtkit.prtmc", FORMAT_VERSION, _ARRAYS)
-    missing = [a for a in ("means", "basis", "weights", "cluster_ids") if a not in arrays]
-    if missing:
-        raise PrtkitError(f"{path}: .prtmc file lacks {', '.join(missing)}")
-    fields = SampleGeometry.fields_from_header(header, path, ".prtmc")
-    n_out = header.get("order_out")
-    if isinstance(n_out, bool) or not isinstance(n_out, int):
-        raise PrtkitError(f"{path}: .prtmc header: order_out must be an integer, got {n_out!r}")
-    geo = {k: arrays.get(k) for k in GEOMETRY_ARRAYS}
-    return CompressedMatrices(**fields, **geo, order_out=n_out, means=arrays["means"], basis=arrays["basis"],
-                              weights=arrays["weights"], cluster_ids=arrays["cluster_ids"]).validate(str(path))
+    return PRTMC_FILE.load(path, CompressedMatrices)

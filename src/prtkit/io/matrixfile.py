@@ -12,10 +12,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
-from .npzfile import read_npz, write_npz
-from .samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
+from .container import SampleContainer
+from .samples import SampleGeometry, check_real_array
 
-__all__ = ["MatrixData", "save_prtm", "load_prtm", "FORMAT_VERSION"]
+__all__ = ["MatrixData", "PRTM_FILE", "save_prtm", "load_prtm", "FORMAT_VERSION"]
 
 FORMAT_VERSION = 1
 
@@ -75,28 +75,17 @@ class MatrixData(SampleGeometry):
         return self
 
 
-_ARRAYS = ("transfer", "bounces") + tuple(GEOMETRY_ARRAYS)
+#: The .prtm format in the shared container (prtkit.io.container).
+PRTM_FILE = SampleContainer(format="prtkit.prtm", version=FORMAT_VERSION,
+                            arrays={"transfer": np.float32, "bounces": np.float32}, required=("transfer",),
+                            header_ints=("order_out",))
 
 
 def save_prtm(path, data: MatrixData) -> Path:
     """Write `data` to `path` (.prtm) atomically (arrays are streamed into the archive, not copied whole)."""
-    data.validate()
-    header = {"format": "prtkit.prtm", "version": FORMAT_VERSION, "order_out": int(data.order_out),
-              **data.header_fields()}
-    arrays = {name: np.asarray(a, dtype=np.float32) for name in ("transfer", "bounces")
-              if (a := getattr(data, name)) is not None}
-    arrays.update(data.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRTM_FILE.save(path, data)
 
 
 def load_prtm(path) -> MatrixData:
     """Read a .prtm file; PrtkitError naming the file if it is missing, corrupt or of another version."""
-    header, arrays = read_npz(path, "prtkit.prtm", FORMAT_VERSION, _ARRAYS)
-    if "transfer" not in arrays:
-        raise PrtkitError(f"{path}: .prtm file has no transfer array")
-    fields = SampleGeometry.fields_from_header(header, path, ".prtm")
-    n_out = header.get("order_out")
-    if isinstance(n_out, bool) or not isinstance(n_out, int):
-        raise PrtkitError(f"{path}: .prtm header: order_out must be an integer, got {n_out!r}")
-    data = MatrixData(**fields, order_out=n_out, **{name: arrays.get(name) for name in _ARRAYS})
-    return data.validate(str(path))
+    return PRTM_FILE.load(path, MatrixData)

@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
-from .npzfile import read_npz, write_npz
+from .container import SampleContainer
 from .prtfile import PRTData
-from .samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
+from .samples import SampleGeometry, check_real_array
 
-__all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "save_prtc", "load_prtc", "decompress"]
+__all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "PRTC_FILE", "save_prtc", "load_prtc", "decompress"]
 
 FORMAT_VERSION = 1
 #: int16 weights q decode to q / INT16_SCALE in [-1, 1] (D3DX NormalizeData).
@@ -173,8 +173,12 @@ def payload_bytes(n_clusters: int, n_vectors, counts, dim: int, weight_kind: str
     return per_cluster + per_sample
 
 
-_ARRAYS = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale") + tuple(GEOMETRY_ARRAYS)
-_REQUIRED = ("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale")
+#: The .prtc format in the shared container (prtkit.io.container); ids and weights keep their dtype (uint8 or
+#: uint16; float32 or int16).
+PRTC_FILE = SampleContainer(format="prtkit.prtc", version=FORMAT_VERSION,
+                            arrays={"means": np.float32, "basis": np.float32, "n_vectors": np.int32,
+                                    "cluster_ids": None, "weights": None, "weight_scale": np.float32},
+                            required=("means", "basis", "n_vectors", "cluster_ids", "weights", "weight_scale"))
 
 
 def save_prtc(path, data: PRTCData) -> Path:
@@ -184,24 +188,12 @@ def save_prtc(path, data: PRTCData) -> Path:
     --------
     >>> save_prtc("bunny.prtc", compress(load_prt("bunny.prt"), clusters=64, vectors=8))   # doctest: +SKIP
     """
-    data.validate()
-    header = {"format": "prtkit.prtc", "version": FORMAT_VERSION, **data.header_fields()}
-    arrays = {"means": np.asarray(data.means, np.float32), "basis": np.asarray(data.basis, np.float32),
-              "n_vectors": np.asarray(data.n_vectors, np.int32), "cluster_ids": np.asarray(data.cluster_ids),
-              "weights": np.asarray(data.weights), "weight_scale": np.asarray(data.weight_scale, np.float32)}
-    arrays.update(data.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRTC_FILE.save(path, data)
 
 
 def load_prtc(path) -> PRTCData:
     """Read a .prtc file; raise PrtkitError naming the file if it is missing, corrupt or of another version."""
-    header, arrays = read_npz(path, "prtkit.prtc", FORMAT_VERSION, _ARRAYS)
-    missing = [name for name in _REQUIRED if name not in arrays]
-    if missing:
-        raise PrtkitError(f"{path}: .prtc file lacks the array(s) {', '.join(missing)}")
-    fields = SampleGeometry.fields_from_header(header, path, ".prtc")
-    data = PRTCData(**fields, **{name: arrays.get(name) for name in _ARRAYS})
-    return data.validate(str(path))
+    return PRTC_FILE.load(path, PRTCData)
 
 
 def decompress(prtc: PRTCData) -> PRTData:

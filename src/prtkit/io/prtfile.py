@@ -13,10 +13,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
-from .npzfile import read_npz, write_npz
-from .samples import GEOMETRY_ARRAYS, SAMPLE_KINDS, SampleGeometry, check_real_array
+from .container import SampleContainer
+from .samples import SAMPLE_KINDS, SampleGeometry, check_real_array
 
-__all__ = ["FORMAT_VERSION", "SAMPLE_KINDS", "PRTData", "save_prt", "load_prt"]
+__all__ = ["FORMAT_VERSION", "SAMPLE_KINDS", "PRTData", "PRT_FILE", "save_prt", "load_prt"]
 
 FORMAT_VERSION = 1
 
@@ -75,7 +75,9 @@ class PRTData(SampleGeometry):
         return self
 
 
-_ARRAYS = ("transfer", "bounces") + tuple(GEOMETRY_ARRAYS)
+#: The .prt format in the shared container (prtkit.io.container).
+PRT_FILE = SampleContainer(format="prtkit.prt", version=FORMAT_VERSION,
+                           arrays={"transfer": np.float32, "bounces": np.float32}, required=("transfer",))
 
 
 def save_prt(path, data: PRTData) -> Path:
@@ -85,19 +87,9 @@ def save_prt(path, data: PRTData) -> Path:
     --------
     >>> save_prt("bunny.prt", data)        # doctest: +SKIP
     """
-    data.validate()
-    header = {"format": "prtkit.prt", "version": FORMAT_VERSION, **data.header_fields()}
-    arrays = {name: np.asarray(a, dtype=np.float32) for name in ("transfer", "bounces")
-              if (a := getattr(data, name)) is not None}
-    arrays.update(data.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRT_FILE.save(path, data)
 
 
 def load_prt(path) -> PRTData:
     """Read a .prt file; raise PrtkitError naming the file if it is missing, corrupt or of another version."""
-    header, arrays = read_npz(path, "prtkit.prt", FORMAT_VERSION, _ARRAYS)
-    if "transfer" not in arrays:
-        raise PrtkitError(f"{path}: .prt file has no transfer array")
-    fields = SampleGeometry.fields_from_header(header, path, ".prt")
-    data = PRTData(**fields, **{name: arrays.get(name) for name in _ARRAYS})
-    return data.validate(str(path))
+    return PRT_FILE.load(path, PRTData)

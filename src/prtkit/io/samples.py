@@ -15,7 +15,8 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["SAMPLE_KINDS", "GEOMETRY_FIELDS", "GEOMETRY_ARRAYS", "SampleGeometry", "check_real_array"]
+__all__ = ["SAMPLE_KINDS", "GEOMETRY_FIELDS", "GEOMETRY_ARRAYS", "SampleGeometry", "check_real_array",
+           "shared_header"]
 
 SAMPLE_KINDS = ("vertices", "texels", "points")
 #: The fields .prt and .prtc share, in order.
@@ -45,6 +46,22 @@ def check_real_array(a, name: str, bad, integer: bool = False, finite: bool = Tr
         bad(f"{name} must hold {'integers' if integer else 'real numbers'}, got dtype {a.dtype.str}")
     if finite and a.dtype.kind == "f" and not np.all(np.isfinite(a)):
         bad(f"{name} contains NaN or infinite values")
+
+
+def shared_header(data) -> dict:
+    """The shared JSON header entries of any sample data (order, sample_kind, albedo_applied, texel_resolution,
+    metadata), in file order; `data` needs those attributes (a SampleGeometry, or an LDPRTData).
+
+    Examples
+    --------
+    >>> g = SampleGeometry(order=2, sample_kind="points", positions=np.zeros((1, 3)), normals=np.ones((1, 3)),
+    ...                    albedo=np.ones((1, 3)))
+    >>> list(shared_header(g))
+    ['order', 'sample_kind', 'albedo_applied', 'texel_resolution', 'metadata']
+    """
+    res = data.texel_resolution
+    return {"order": int(data.order), "sample_kind": data.sample_kind, "albedo_applied": bool(data.albedo_applied),
+            "texel_resolution": None if res is None else [int(x) for x in res], "metadata": data.metadata}
 
 
 @dataclass(kw_only=True)
@@ -100,11 +117,7 @@ class SampleGeometry:
 
     def header_fields(self) -> dict:
         """The shared JSON header entries (order, sample_kind, albedo_applied, texel_resolution, metadata)."""
-        return {"order": int(self.order), "sample_kind": self.sample_kind,
-                "albedo_applied": bool(self.albedo_applied),
-                "texel_resolution": None if self.texel_resolution is None else [int(x) for x in
-                                                                                self.texel_resolution],
-                "metadata": self.metadata}
+        return shared_header(self)
 
     def geometry_arrays(self) -> dict:
         """The shared arrays present, in their file dtypes."""

@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
-from ..io.npzfile import read_npz, write_npz
+from ..io.container import SampleContainer
 from .frames import frames_from
 
-__all__ = ["LDPRT_VERSION", "LDPRTData", "save_ldprt", "load_ldprt", "band1_to_vector", "vector_to_band1"]
+__all__ = ["LDPRT_VERSION", "LDPRTData", "LDPRT_FILE", "save_ldprt", "load_ldprt", "band1_to_vector", "vector_to_band1"]
 
 LDPRT_VERSION = 1
 
@@ -164,39 +164,32 @@ class LDPRTData:
         return t
 
 
-_ARRAYS = ("axes", "zh", "linear", "positions", "normals", "albedo", "mesh_vertices", "mesh_faces", "mesh_uvs",
-           "vertex_normals", "vertex_tangents", "texel_coords", "texel_tri", "texel_bary")
-_DTYPES = {"axes": np.float16, "zh": np.float16, "linear": np.float16, "mesh_faces": np.int32,
-           "texel_coords": np.int32, "texel_tri": np.int32}
+#: The .ldprt format in the shared container (prtkit.io.container): its own array list (lobes in half floats,
+#: the rest frames' sources), no object ids.
+LDPRT_FILE = SampleContainer(
+    format="prtkit.ldprt", version=LDPRT_VERSION, geometry=False,
+    arrays={"axes": np.float16, "zh": np.float16, "linear": np.float16, "positions": np.float32,
+            "normals": np.float32, "albedo": np.float32, "mesh_vertices": np.float32, "mesh_faces": np.int32,
+            "mesh_uvs": np.float32, "vertex_normals": np.float32, "vertex_tangents": np.float32,
+            "texel_coords": np.int32, "texel_tri": np.int32, "texel_bary": np.float32},
+    required=("axes", "zh", "positions", "normals", "albedo", "mesh_vertices", "mesh_faces", "vertex_normals",
+              "vertex_tangents"))
 
 
 def save_ldprt(path, data: LDPRTData) -> Path:
     """Write `data` to `path` (.ldprt) atomically."""
-    data.validate()
-    header = {"format": "prtkit.ldprt", "version": LDPRT_VERSION, "order": int(data.order),
-              "sample_kind": data.sample_kind, "albedo_applied": bool(data.albedo_applied),
-              "texel_resolution": None if data.texel_resolution is None else [int(x) for x in data.texel_resolution],
-              "metadata": data.metadata}
-    arrays = {}
-    for name in _ARRAYS:
-        a = getattr(data, name)
-        if a is not None:
-            arrays[name] = np.asarray(a, dtype=_DTYPES.get(name, np.float32))
-    if data.skin is not None:
-        skin_header, skin_arrays = data.skin.to_arrays()
-        header["skin"] = skin_header
-        arrays.update({f"skin_{k}": v for k, v in skin_arrays.items()})
-    return write_npz(path, header, arrays)
+    if data.skin is None:
+        return LDPRT_FILE.save(path, data)
+    skin_header, skin_arrays = data.skin.to_arrays()
+    return LDPRT_FILE.save(path, data, extra_header={"skin": skin_header},
+                           extra_arrays={f"skin_{k}": v for k, v in skin_arrays.items()})
 
 
 def load_ldprt(path) -> LDPRTData:
     """Read an .ldprt file; PrtkitError naming the file if it is missing, corrupt or of another version."""
     import zipfile
 
-    header, arrays = read_npz(path, "prtkit.ldprt", LDPRT_VERSION, _ARRAYS)
-    for need in ("axes", "zh", "mesh_vertices", "mesh_faces"):
-        if need not in arrays:
-            raise PrtkitError(f"{path}: .ldprt file has no {need} array")
+    header, fields = LDPRT_FILE.read(path)
     skin = None
     if header.get("skin") is not None:
         from .gltfskin import Skin
@@ -204,13 +197,4 @@ def load_ldprt(path) -> LDPRTData:
         with np.load(path, allow_pickle=False) as z:
             skin_arrays = {k[5:]: z[k] for k in z.files if k.startswith("skin_")}
         skin = Skin.from_arrays(header["skin"], skin_arrays, str(path))
-    try:
-        res = header.get("texel_resolution")
-        data = LDPRTData(order=int(header["order"]), sample_kind=header["sample_kind"],
-                         albedo_applied=bool(header.get("albedo_applied", True)),
-                         texel_resolution=None if res is None else (int(res[0]), int(res[1])),
-                         metadata=header.get("metadata", {}), skin=skin,
-                         **{name: arrays.get(name) for name in _ARRAYS})
-    except (KeyError, TypeError, ValueError, zipfile.BadZipFile) as e:
-        raise PrtkitError(f"{path}: .ldprt header is incomplete ({type(e).__name__}: {e})") from None
-    return data.validate(str(path))
+    return LDPRTData(**fields, skin=skin).validate(str(path))
