@@ -1,5 +1,6 @@
 // The payload the Python side writes (prtkit.viewer.payload; docs/viewer.md "Payload"): a manifest.json and
 // raw little-endian arrays. Each fetch is counted so the page can show the bytes it received.
+import type { GlossySet } from './glossySets';
 
 export interface ArrayRef { url: string; dtype: 'float32' | 'int16' | 'uint16' | 'uint8' | 'uint32'; shape: number[] }
 
@@ -11,7 +12,7 @@ export interface CompressedSet {
   clusters: number; vectors: number; weightAttributes: number;
   clusterIds: ArrayRef; weights: ArrayRef; basis: ArrayRef; weightScale: ArrayRef | null;
 }
-export type TransferSet = FullSet | CompressedSet;
+export type TransferSet = FullSet | CompressedSet | GlossySet;
 
 export interface Probe {
   id: string; label: string; sh: number[][]; background: ArrayRef | null;

@@ -6,6 +6,7 @@ import {
   makeIndexTexture, type TexelLayout,
 } from 'three-prt';
 import type { CompressedSet, FullSet, Loader, Manifest, TransferSet } from './data';
+import { buildGlossySet, type GlossySet } from './glossySets';
 
 /** GPU-side state of one transfer set. */
 export interface ActiveSet {
@@ -35,6 +36,7 @@ export async function buildSet(def: TransferSet, m: Manifest, loader: Loader, la
     const shading = layout ? fullTexelShading(t, layout) : fullShading(t);
     return { def, material: new PRTMaterial(shading, m.albedoApplied), attributes: {}, gpuBytes: shading.gpuBytes };
   }
+  if (def.kind === 'glossy') return buildGlossySet(def as GlossySet, m, loader);
   const d = def as CompressedSet;
   const [ids, weights, basis, scale] = await Promise.all([
     loader.array(d.clusterIds), loader.array(d.weights), loader.array(d.basis),

@@ -64,6 +64,10 @@ class CompressedMatrices(SampleGeometry):
     def n_clusters(self) -> int:
         return int(self.means.shape[0])
 
+    def decoded_weights(self) -> np.ndarray:
+        """(n, N) float32 weights as they multiply `basis`."""
+        return np.asarray(self.weights, np.float32)
+
     def payload_bytes(self) -> int:
         """Bytes of what relighting reads: means, basis, weights (float32) and cluster ids (uint16)."""
         return int(self.means.size * 4 + self.basis.size * 4 + self.weights.size * 4 + self.cluster_ids.size * 2)

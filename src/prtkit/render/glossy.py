@@ -19,7 +19,7 @@ from ..errors import PrtkitError
 from ..sh.zonal import clamped_cosine_zh, zh_to_sh
 from .relight import prepare_light
 
-__all__ = ["incident_radiance", "glossy_exit_radiance", "reflect", "schlick", "object_brdfs"]
+__all__ = ["incident_radiance", "glossy_exit_radiance", "reflect", "schlick", "object_brdfs", "diffuse_transfer"]
 
 
 def reflect(v: np.ndarray, n: np.ndarray) -> np.ndarray:
@@ -135,3 +135,45 @@ def glossy_exit_radiance(data, light, eye, rotation=None, intensity: float = 1.0
             spec *= (schlick(b.specular, np.sum(nrm[sel] * v[sel], axis=1)) / b.specular)[:, None]
         out[sel] += spec
     return out.astype(np.float32)
+
+
+def diffuse_transfer(data, chunk: int = 4096) -> np.ndarray:
+    """(n, c, n_in**2) float32 Lambert term of a matrix bake as a diffuse transfer vector (albedo kept apart).
+
+    t_pi = sum_o c_o(n_p) T_p[o, i] / pi with c(n) the clamped cosine's ZH turned to n, so that
+    albedo * (t_p . l) is the first term of `glossy_exit_radiance` for every light l: the same sample seen as a
+    purely diffuse surface (shadowed and interreflected as baked).
+
+    Parameters
+    ----------
+    data : MatrixData or CompressedMatrices
+    chunk : int
+        Samples reconstructed at a time (a compressed bake's matrices are rebuilt chunk by chunk).
+
+    Examples
+    --------
+    >>> from prtkit.io.matrixfile import MatrixData
+    >>> T = np.eye(4, dtype=np.float32)[None, None]               # sees the whole sky unchanged
+    >>> m = MatrixData(order=2, order_out=2, transfer=T, sample_kind="points", positions=np.zeros((1, 3)),
+    ...                normals=np.array([[0.0, 0, 1]]), albedo=np.ones((1, 3)), albedo_applied=False)
+    >>> (diffuse_transfer(m)[0, 0].astype(float) * np.pi).round(4).tolist()    # pi Y00, 2pi/3 Y10(z)
+    [0.8862, 0.0, 1.0233, 0.0]
+    """
+    from ..compress.matrices import CompressedMatrices
+
+    n_out = data.order_out
+    nrm = np.asarray(data.normals, np.float64)
+    nrm = nrm / np.maximum(np.linalg.norm(nrm, axis=1, keepdims=True), 1e-12)
+    cos = zh_to_sh(clamped_cosine_zh(n_out), nrm) / np.pi                      # (n, n_out^2)
+    n, c = data.n_samples, data.n_channels
+    out = np.empty((n, c, data.order ** 2), np.float32)
+    for a in range(0, n, chunk):
+        b = min(n, a + chunk)
+        if isinstance(data, CompressedMatrices):
+            ids = data.cluster_ids[a:b].astype(np.int64)
+            t = data.means[ids] + np.einsum("ni,ni...->n...", data.weights[a:b].astype(np.float32),
+                                            data.basis[ids])
+        else:
+            t = data.transfer[a:b]
+        out[a:b] = np.einsum("no,ncoi->nci", cos[a:b], t, optimize=True)
+    return out

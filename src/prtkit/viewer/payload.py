@@ -132,7 +132,8 @@ def _total_label(prt: PRTData) -> str:
 def build_payload(data, name: str = "bake", probes: list[dict] | None = None, clusters: int = 64,
                   vectors: int = 8, compress: bool = True, server_api: str | None = None,
                   show_progress: bool = True, compressed_form=None, daylight: dict | None = None) -> Payload:
-    """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex or texel bake.
+    """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex or texel bake, or of a matrix
+    bake (.prtm, .prtmc: `prtkit.viewer.payload_glossy`).
 
     Parameters
     ----------
@@ -158,6 +159,11 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
     """
     from ..io.prtcfile import PRTCData
 
+    if getattr(data, "order_out", None) is not None:      # a matrix bake (.prtm, .prtmc): glossy shading
+        from .payload_glossy import glossy_payload
+
+        return glossy_payload(data, name=name, probes=probes, clusters=clusters, vectors=vectors,
+                              server_api=server_api, show_progress=show_progress, daylight=daylight)
     is_prtc = isinstance(data, PRTCData)
     if not isinstance(data, (PRTData, PRTCData)):
         raise PrtkitError(f"{name}: not a PRT bake (got {type(data).__name__})")
