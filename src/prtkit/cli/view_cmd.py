@@ -88,7 +88,7 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
 def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight):
-    """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
+    """Serve FILE (.prt, .prtc, or a matrix bake .prtm / .prtmc: glossy) in the viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
     """
@@ -147,12 +147,13 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
 @click.option("--daylight", default=None, help="With --web: " + DAYLIGHT_HELP)
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
                shader_dir, clusters, vectors, weights, window, daylight):
-    """Export FILE (.prt or .prtc) for the web and for engines."""
+    """Export FILE (.prt, .prtc, or a matrix bake .prtm / .prtmc) for the web and for engines."""
     lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
     if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
         raise click.UsageError("nothing to export: give --web, --gltf, --threejs-probe, --gltf-ibl, --unity-sh, "
                                "--filament-sh or --shaders")
     data = _load(file)
+    matrices = getattr(data, "order_out", None) is not None        # a .prtm / .prtmc: glossy exports
     from ..io.prtcfile import PRTCData
 
     light_name, light = resolve_lighting(lighting or "uffizi", data.order, window) \
@@ -165,7 +166,17 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
                    f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")
-    if gltf_path:
+    if gltf_path and matrices:
+        from ..export import write_glossy_glb
+
+        from ..compress.matrices import CompressedMatrices, compress_matrices
+
+        comp = data if isinstance(data, CompressedMatrices) else compress_matrices(
+            data, clusters=max(1, min(clusters, data.n_samples)), vectors=vectors)
+        write_glossy_glb(gltf_path, comp, name=file.stem, extras={"prtkit": {
+            "source": file.name, "lighting": {"name": light_name, "sh": np.asarray(light).tolist()}}})
+        click.echo(f"prtkit export: {gltf_path} ({gltf_path.stat().st_size / 2**20:.2f} MiB)")
+    elif gltf_path:
         from ..export import write_glb
 
         prtc = data
@@ -191,7 +202,9 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
 
         from .._util import atomic_path
 
-        for f in sorted(SHADER_DIR.glob("prt_cpca*")):  # the CPCA decoders (prtkit ldprt export has its own)
+        # the CPCA decoders (prtkit ldprt export has its own); matrices: the glossy ones + the shared fragment
+        names = ("prt_glossy.vert.glsl", "prt_glossy.hlsl", "prt_cpca.frag.glsl") if matrices else None
+        for f in sorted(SHADER_DIR.glob("prt_cpca*")) if names is None else [SHADER_DIR / n for n in names]:
             if f.is_file():
                 with atomic_path(shader_dir / f.name) as tmp:
                     shutil.copyfile(f, tmp)

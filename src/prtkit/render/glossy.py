@@ -19,7 +19,8 @@ from ..errors import PrtkitError
 from ..sh.zonal import clamped_cosine_zh, zh_to_sh
 from .relight import prepare_light
 
-__all__ = ["incident_radiance", "glossy_exit_radiance", "reflect", "schlick", "object_brdfs", "diffuse_transfer"]
+__all__ = ["incident_radiance", "glossy_exit_radiance", "reflect", "schlick", "object_brdfs", "diffuse_transfer",
+           "shading_tables"]
 
 
 def reflect(v: np.ndarray, n: np.ndarray) -> np.ndarray:
@@ -177,3 +178,45 @@ def diffuse_transfer(data, chunk: int = 4096) -> np.ndarray:
             t = data.transfer[a:b]
         out[a:b] = np.einsum("no,ncoi->nci", cos[a:b], t, optimize=True)
     return out
+
+
+def shading_tables(data, where: str = "glossy shading") -> dict:
+    """The BRDF numbers a shader needs to shade `data` as `glossy_exit_radiance` does (docs/glossy.md, "Viewer").
+
+    Returns
+    -------
+    dict with
+        lobeIds : (n,) uint8, which entry of `lobes` shades each sample (its scene object's BRDF);
+        diffuseZH : list of n_out floats, sqrt(4 pi / (2l + 1)) c_l / pi (c: the clamped cosine's ZH), so the
+            Lambert term is albedo * sum_lm diffuseZH[l] Y_lm(n) L_in,lm;
+        lobes : list of dict, per BRDF: zh (n_out floats sqrt(4 pi / (2l + 1)) g_l, zeros for a Lambertian
+            object; the lobe term is sum_lm zh[l] Y_lm(R) L_in,lm), fresnelF0 (rho_s when the lobe is scaled by
+            Schlick's F(n.v) / rho_s, else 0) and brdf (its scene-file table).
+
+    Examples
+    --------
+    >>> from prtkit.io.matrixfile import MatrixData
+    >>> m = MatrixData(order=2, order_out=3, transfer=np.zeros((1, 1, 9, 4), np.float32), sample_kind="points",
+    ...                positions=np.zeros((1, 3)), normals=np.ones((1, 3)), albedo=np.ones((1, 3)),
+    ...                metadata={"brdfs": [{"kind": "phong", "exponent": 1, "specular": 0.5}]})
+    >>> t = shading_tables(m)            # Phong 1 is rho_s / pi times the clamped cosine: A_l / pi and A_l / 2 pi
+    >>> np.round(t["diffuseZH"], 4).tolist(), np.round(t["lobes"][0]["zh"], 4).tolist()
+    ([1.0, 0.6667, 0.25], [0.5, 0.3333, 0.125])
+    """
+    from ..sh import lambertian_band_factors
+
+    n_out = int(data.order_out)
+    ids, brdfs = object_brdfs(data)
+    band = np.sqrt(4.0 * np.pi / (2 * np.arange(n_out) + 1))
+    lobes = []
+    for b in brdfs:
+        glossy = b is not None and b.kind != "lambert" and b.specular != 0
+        if glossy:
+            b.check_order(n_out, where)                          # as prtkit render refuses it
+        lobes.append({"zh": (band * b.lobe_zh(n_out)).tolist() if glossy else [0.0] * n_out,
+                      "fresnelF0": float(b.specular) if glossy and b.fresnel else 0.0,
+                      "brdf": None if b is None else b.to_dict()})
+    if len(lobes) > 255:
+        raise PrtkitError(f"{where}: {len(lobes)} BRDFs; at most 255 fit the per-sample uint8 index")
+    return {"lobeIds": ids.astype(np.uint8), "diffuseZH": (lambertian_band_factors(n_out) / np.pi).tolist(),
+            "lobes": lobes}

@@ -58,30 +58,19 @@ def glossy_set_arrays(c, name: str = "bake") -> dict:
     >>> a["basis"].shape, a["weights"].shape, a["A"]
     ((2, 4, 1, 4, 4), (8, 4), 1)
     """
-    from ..render.glossy import object_brdfs
-    from ..sh import lambertian_band_factors
+    from ..render.glossy import shading_tables
 
-    n_out = int(c.order_out)
     K, N = c.basis.shape[0], c.basis.shape[1]
     A = max(1, -(-N // 4))
     w = np.zeros((c.n_samples, 4 * A), np.float32)
     w[:, :N] = c.decoded_weights()
-    ids, brdfs = object_brdfs(c)
-    if len(brdfs) > MAX_GLOSSY_LOBES:
-        raise PrtkitError(f"{name}: the viewer shades at most {MAX_GLOSSY_LOBES} BRDFs, the bake has {len(brdfs)}")
-    band = np.sqrt(4.0 * np.pi / (2 * np.arange(n_out) + 1))
-    lobes = []
-    for b in brdfs:
-        glossy = b is not None and b.kind != "lambert" and b.specular != 0
-        if glossy:
-            b.check_order(n_out, name)                          # as prtkit render refuses it
-        lobes.append({"zh": (band * b.lobe_zh(n_out)).tolist() if glossy else [0.0] * n_out,
-                      "fresnelF0": float(b.specular) if glossy and b.fresnel else 0.0,
-                      "brdf": None if b is None else b.to_dict()})
+    tables = shading_tables(c, name)
+    if len(tables["lobes"]) > MAX_GLOSSY_LOBES:
+        raise PrtkitError(f"{name}: the viewer shades at most {MAX_GLOSSY_LOBES} BRDFs, the bake has "
+                          f"{len(tables['lobes'])}")
     return {"basis": np.ascontiguousarray(np.concatenate([c.means[:, None], c.basis], axis=1), np.float32),
             "weights": w, "clusterIds": c.cluster_ids.astype(np.uint8 if K <= 256 else np.uint16),
-            "lobeIds": ids.astype(np.uint8), "diffuseZH": (lambertian_band_factors(n_out) / np.pi).tolist(),
-            "lobes": lobes, "K": int(K), "N": int(N), "A": int(A)}
+            **tables, "K": int(K), "N": int(N), "A": int(A)}
 
 
 def glossy_payload(data, name: str = "bake", probes: list[dict] | None = None, clusters: int = 32,
