@@ -57,5 +57,39 @@ def test_cli_compress_info_render(bake, tmp_path, capsys):
                  "-o", str(tmp_path / "b.png")]) == 0
     assert main(["compress", str(src), "-o", str(tmp_path / "b.prtc")]) == 2
     assert "written as .prtmc" in capsys.readouterr().err
-    assert main(["compress", str(src), "--max-error", "0.05", "-o", str(out)]) == 2
+    assert main(["compress", str(src), "--uneven", "-o", str(out)]) == 2
+    assert "--uneven" in capsys.readouterr().err
+    assert main(["compress", str(src), "--max-error", "0.05", "--weights", "int16", "-o", str(out)]) == 0
+    c = load_prtmc(out)
+    t, r = bake.transfer.astype(np.float64), decompress_matrices(c).astype(np.float64)
+    assert c.weights.dtype == np.int16 and np.sqrt(((t - r) ** 2).sum() / (t ** 2).sum()) <= 0.05
     assert main(["compress", str(src), "--sweep", "--sweep-clusters", "1,4", "--sweep-vectors", "1,4"]) == 0
+
+
+def test_int16_weights_and_targets(bake, tmp_path):
+    """int16 weights cost at most D3DX's rounding bound over float32 and halve the weight bytes; --max-error and
+    --max-bytes searches meet their targets, measured on the decompressed matrices and the stored arrays."""
+    from prtkit.compress.encode import int16_error_bound
+
+    t = bake.transfer.astype(np.float64)
+
+    def sq_err(c):
+        return ((t - decompress_matrices(c).astype(np.float64)) ** 2).reshape(len(t), -1).sum(axis=1)
+
+    f = compress_matrices(bake, clusters=6, vectors=5)
+    q = load_prtmc(save_prtmc(tmp_path / "q.prtmc", compress_matrices(bake, clusters=6, vectors=5,
+                                                                       weights="int16")))
+    assert q.weights.dtype == np.int16 and np.array_equal(q.cluster_ids, f.cluster_ids)
+    scale = np.linalg.norm(q.basis.reshape(6, 5, -1).astype(np.float64), axis=2)   # |B_ki| = s_ki (orthogonal)
+    bound = int16_error_bound(scale, q.cluster_ids)        # |sum_i d_i B_ki|^2 <= sum_i (s_ki / 65534)^2
+    extra = np.sqrt(sq_err(q)) - np.sqrt(sq_err(f))        # triangle inequality: at most sqrt(bound)
+    assert np.all(extra <= np.sqrt(bound) + 1e-6 * np.linalg.norm(t.reshape(len(t), -1), axis=1))
+    assert np.abs(extra).max() > 0
+    assert f.payload_bytes() - q.payload_bytes() == 2 * f.weights.size
+    for target in (0.2, 0.05):
+        c = compress_matrices(bake, clusters=None, vectors=None, max_error=target)
+        assert np.sqrt(sq_err(c).sum() / (t ** 2).sum()) <= target
+    budget = 40_000
+    c = compress_matrices(bake, clusters=None, vectors=None, max_bytes=budget, weights="int16")
+    stored = c.means.nbytes + c.basis.nbytes + c.weights.nbytes + c.cluster_ids.nbytes
+    assert stored <= budget and c.weights.dtype == np.int16

@@ -172,18 +172,20 @@ def _compress_matrices(input, output, clusters, vectors, mode, weights, uneven, 
         raise click.UsageError("missing option -o/--output (the .prtmc to write)")
     if output.suffix.lower() != ".prtmc":
         raise PrtkitError(f"{output}: compressed transfer matrices are written as .prtmc")
-    for name, val in (("--weights int16", weights == "int16"), ("--uneven", uneven),
-                      ("--max-error", max_error is not None), ("--max-bytes", max_bytes is not None)):
-        if val:
-            raise PrtkitError(f"{name}: not available for transfer matrices (give -k and -n; --sweep tabulates)")
+    if uneven:
+        raise PrtkitError("--uneven: not available for transfer matrices (give -k and -n, or a target)")
     data = load_prtm(input)
-    c = compress_matrices(data, clusters=32 if clusters is None else clusters, vectors=8 if vectors is None
-                          else vectors, mode=mode, seed=seed, max_iter=max_iter)
+    targeted = max_error is not None or max_bytes is not None      # then K and N left out are searched
+    c = compress_matrices(data, clusters=32 if clusters is None and not targeted else clusters,
+                          vectors=8 if vectors is None and not targeted else vectors, mode=mode,
+                          seed=seed, max_iter=max_iter, weights=weights, max_error=max_error, max_bytes=max_bytes,
+                          show_progress=True)
     save_prtmc(output, c)
     m = c.metadata["compression"]
     click.echo(f"{input} -> {output}: {data.n_samples} samples, {data.n_channels} channel(s), matrices "
                f"{data.order_out ** 2}x{data.order ** 2}")
-    click.echo(f"  mode {m['mode']}, K {m['clusters']}, N {m['vectors']}, {m['time_s']:.2f} s")
+    click.echo(f"  mode {m['mode']}, K {m['clusters']}, N {m['vectors']}, weights {m['weights']}, "
+               f"{m['time_s']:.2f} s")
     click.echo(f"  relative RMS error  {m['rel_rms']:.6g}")
     click.echo(f"  bytes {m['payload_bytes']} (uncompressed {m['uncompressed_bytes']}), ratio {m['ratio']:.2f}:1, "
                f"file {output.stat().st_size} bytes")

@@ -14,7 +14,7 @@ from ..io.prtcfile import INT16_SCALE, PRTCData
 from ..io.prtfile import PRTData
 from .cpca import CPCAModel
 
-__all__ = ["encode", "int16_error_bound", "flatten_transfer"]
+__all__ = ["encode", "int16_error_bound", "flatten_transfer", "int16_weights"]
 
 
 def flatten_transfer(prt: PRTData) -> np.ndarray:
@@ -27,6 +27,24 @@ def int16_error_bound(weight_scale: np.ndarray, cluster_ids: np.ndarray) -> np.n
     """Largest extra squared error per sample from int16 rounding: sum_i (s_{c_p,i} / 65534)^2, (n,) float64."""
     half = weight_scale.astype(np.float64) / (2.0 * INT16_SCALE)
     return np.einsum("ki,ki->k", half, half)[cluster_ids.astype(np.int64)]
+
+
+def int16_weights(w: np.ndarray, labels: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """(q (n, N) int16, scale (K, N) float64): D3DX NormalizeData of the weights w (n, N) of samples in clusters
+    `labels` (module docstring): s_ki = max_p |w_pi| over cluster k (1 where all are zero), q = round(32767 w / s).
+    The basis must be multiplied by the scale for q / 32767 to stand for w.
+
+    Examples
+    --------
+    >>> q, s = int16_weights(np.array([[0.5, 0.0], [-0.25, 0.0]]), np.array([0, 0]), 1)
+    >>> q.tolist(), s.tolist()
+    ([[32767, 0], [-16384, 0]], [[0.5, 1.0]])
+    """
+    scale = np.zeros((k, w.shape[1]))
+    np.maximum.at(scale, labels, np.abs(w))
+    scale[scale <= 0.0] = 1.0                      # unused or all-zero weights: nothing to normalise
+    q = np.rint(w / scale[labels] * INT16_SCALE)
+    return np.clip(q, -INT16_SCALE, INT16_SCALE).astype(np.int16), scale
 
 
 def encode(model: CPCAModel, x: np.ndarray | None, prt: PRTData, weights: str = "float32",
@@ -51,12 +69,8 @@ def encode(model: CPCAModel, x: np.ndarray | None, prt: PRTData, weights: str = 
     w = model.weights(x) if w is None else w
     basis = model.basis.copy()
     if weights == "int16":
-        scale = np.zeros((k, nmax))
-        np.maximum.at(scale, model.labels, np.abs(w))
-        scale[scale <= 0.0] = 1.0                      # unused or all-zero weights: nothing to normalise
+        wq, scale = int16_weights(w, model.labels, k)
         basis *= scale[:, :, None]
-        q = np.rint(w / scale[model.labels] * INT16_SCALE)
-        wq = np.clip(q, -INT16_SCALE, INT16_SCALE).astype(np.int16)
     elif weights == "float32":
         scale = np.ones((k, nmax))
         wq = w.astype(np.float32)

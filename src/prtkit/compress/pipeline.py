@@ -15,14 +15,13 @@ from .cpca import fit_subspaces, iterative_cpca
 from .encode import encode, flatten_transfer
 from .kmeans import kmeans
 from .metrics import compression_error
-from .ratedistortion import DEFAULT_CLUSTER_GRID, cluster_spectra, plan
+from .ratedistortion import first_meeting, search_candidates
 
 __all__ = ["compress", "MODES", "WEIGHT_KINDS", "MAX_CLUSTERS"]
 
 MODES = ("static", "iterative")
 WEIGHT_KINDS = ("float32", "int16")
 MAX_CLUSTERS = 65536  # uint16 cluster ids
-_SEARCH_TRIES = 8
 
 
 def _check_int(name, value, lo, hi):
@@ -107,33 +106,13 @@ def compress(prt: PRTData, clusters: int | None = None, vectors: int | None = No
             if max_bytes < least:
                 raise PrtkitError(f"max_bytes {max_bytes} is below the smallest possible size, {least} bytes "
                                   f"(one cluster mean and one id byte per sample)")
-        grid_k = [clusters] if clusters is not None else [k for k in DEFAULT_CLUSTER_GRID if k <= kmax]
-        grid_n = [vectors] if vectors is not None else list(range(0, min(d, 64) + 1))
-        spectrum = min(d, 2 * max(grid_n)) if uneven else min(d, max(grid_n))
-        spectra = {}
-        bar = progress(len(grid_k), "rate-distortion search", "K", disable=None if show_progress else True)
-        for k in grid_k:
-            spectra[k] = cluster_spectra(x, k, seed, max(spectrum, 1))
-            bar.update(1)
-        bar.close()
-        cands = plan(spectra, d, energy, weights, uneven, grid_n, max_error, max_bytes)
-        if not cands:
-            what = f"relative RMS error {max_error}" if max_error is not None else f"{max_bytes} bytes"
-            raise PrtkitError(f"no clusters/vectors choice in K {grid_k[0]}..{grid_k[-1]}, N {grid_n[0]}.."
-                              f"{grid_n[-1]} reaches {what}")
+        cands, spectra = search_candidates(x, energy, clusters, vectors, kmax, weights, uneven, max_error,
+                                           max_bytes, seed, show_progress)
         target = {"max_error": max_error, "max_bytes": max_bytes}
-        result = None
-        for cand in cands[:_SEARCH_TRIES]:
-            result = _run(prt, x, cand.clusters, cand.vectors, mode, weights, uneven, seed, max_iter, tol,
-                          spectra[cand.clusters].labels, show_progress)
-            err = compression_error(prt, result)
-            if max_error is not None and err["rel_rms"] <= max_error:
-                break
-            if max_bytes is not None and result.payload_bytes() <= max_bytes:
-                break
-        else:
-            raise PrtkitError(f"the rate-distortion search found no result meeting the target "
-                              f"(max_error {max_error}, max_bytes {max_bytes}) in {_SEARCH_TRIES} tries")
+        result = first_meeting(
+            cands, lambda c: _run(prt, x, c.clusters, c.vectors, mode, weights, uneven, seed, max_iter, tol,
+                                  spectra[c.clusters].labels, show_progress),
+            lambda r: compression_error(prt, r)["rel_rms"], lambda r: r.payload_bytes(), max_error, max_bytes)
     else:
         k = min(64, kmax) if clusters is None else clusters
         nv = min(8, d) if vectors is None else vectors

@@ -16,7 +16,7 @@ from ..io.prtcfile import payload_bytes
 from .cpca import allocate_vectors, fit_subspaces, iterative_cpca
 from .kmeans import kmeans
 
-__all__ = ["Spectra", "cluster_spectra", "Candidate", "plan", "sweep", "DEFAULT_CLUSTER_GRID"]
+__all__ = ["Spectra", "cluster_spectra", "Candidate", "plan", "search_candidates", "first_meeting", "sweep", "DEFAULT_CLUSTER_GRID"]
 
 #: K values the --max-error / --max-bytes search tries (those up to the sample count).
 DEFAULT_CLUSTER_GRID = (1, 2, 4, 8, 16, 32, 64, 128, 256)
@@ -102,6 +102,67 @@ def plan(spectra: dict, dim: int, energy: float, weights: str, uneven: bool, vec
         ok = [c for c in out if c.bytes <= max_bytes]
         ok.sort(key=lambda c: (c.sse, c.bytes))
     return ok
+
+
+def search_candidates(x: np.ndarray, energy: float, clusters: int | None, vectors: int | None, kmax: int,
+                      weights: str, uneven: bool, max_error: float | None, max_bytes: int | None, seed: int,
+                      show_progress: bool = True) -> tuple[list[Candidate], dict]:
+    """The (K, N) candidates meeting a target, best first, and the spectra they came from (K -> Spectra).
+
+    K runs over DEFAULT_CLUSTER_GRID up to `kmax` (or is `clusters`), N over 0..min(D, 64) (or is `vectors`);
+    one k-means per K (module docstring). PrtkitError when no choice on the grid reaches the target.
+
+    Parameters
+    ----------
+    x : (n, D) float32
+        Flattened transfer (vectors or matrices).
+    energy : float
+        sum_p |x_p|^2.
+    clusters, vectors : int or None
+        Fixed K or N, or None to search it.
+    kmax : int
+        Largest K.
+    weights, uneven, max_error, max_bytes, seed : as in `prtkit.compress.compress`.
+    """
+    from .._util import progress
+    from ..errors import PrtkitError
+
+    d = x.shape[1]
+    grid_k = [clusters] if clusters is not None else [k for k in DEFAULT_CLUSTER_GRID if k <= kmax]
+    grid_n = [vectors] if vectors is not None else list(range(0, min(d, 64) + 1))
+    spectrum = min(d, 2 * max(grid_n)) if uneven else min(d, max(grid_n))
+    spectra = {}
+    bar = progress(len(grid_k), "rate-distortion search", "K", disable=None if show_progress else True)
+    for k in grid_k:
+        spectra[k] = cluster_spectra(x, k, seed, max(spectrum, 1))
+        bar.update(1)
+    bar.close()
+    cands = plan(spectra, d, energy, weights, uneven, grid_n, max_error, max_bytes)
+    if not cands:
+        what = f"relative RMS error {max_error}" if max_error is not None else f"{max_bytes} bytes"
+        raise PrtkitError(f"no clusters/vectors choice in K {grid_k[0]}..{grid_k[-1]}, N {grid_n[0]}.."
+                          f"{grid_n[-1]} reaches {what}")
+    return cands, spectra
+
+
+#: Candidates a search fits at most before it gives up.
+SEARCH_TRIES = 8
+
+
+def first_meeting(cands, fit, error_of, bytes_of, max_error: float | None, max_bytes: int | None):
+    """Fit the candidates best first (`fit(candidate)`) and return the first result whose real error
+    (`error_of(result)`) or size (`bytes_of(result)`) meets the target: the prediction is for static CPCA with
+    float weights, so iterative refits and int16 rounding are checked here. PrtkitError after SEARCH_TRIES."""
+    from ..errors import PrtkitError
+
+    for cand in cands[:SEARCH_TRIES]:
+        result = fit(cand)
+        if max_error is not None and error_of(result) <= max_error:
+            return result
+        if max_bytes is not None and bytes_of(result) <= max_bytes:
+            return result
+    raise PrtkitError(f"the rate-distortion search found no result meeting the target "
+                      f"(max_error {max_error}, max_bytes {max_bytes}) in {SEARCH_TRIES} tries")
 
 
 def sweep(x: np.ndarray, clusters_grid, vectors_grid, modes=("static", "iterative"), weights: str = "float32",

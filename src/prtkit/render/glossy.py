@@ -172,8 +172,7 @@ def diffuse_transfer(data, chunk: int = 4096) -> np.ndarray:
         b = min(n, a + chunk)
         if isinstance(data, CompressedMatrices):
             ids = data.cluster_ids[a:b].astype(np.int64)
-            t = data.means[ids] + np.einsum("ni,ni...->n...", data.weights[a:b].astype(np.float32),
-                                            data.basis[ids])
+            t = data.means[ids] + np.einsum("ni,ni...->n...", data.decoded_weights()[a:b], data.basis[ids])
         else:
             t = data.transfer[a:b]
         out[a:b] = np.einsum("no,ncoi->nci", cos[a:b], t, optimize=True)
