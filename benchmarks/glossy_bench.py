@@ -28,7 +28,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rays", type=int, default=512)
     ap.add_argument("--order", type=int, default=5)
+    ap.add_argument("--cpca-only", action="store_true", help="only the CPCA error-against-size table")
     a = ap.parse_args()
+    if a.cpca_only:
+        return cpca_case(a.rays)
     from threadpoolctl import threadpool_limits
 
     from prtkit._util import n_threads
@@ -89,12 +92,24 @@ def cpca_case(rays: int):
     m = bake_matrices(scene, mode="interreflected", bounces=1, order=6, order_out=6, rays=rays, bounce_rays=128,
                       progress=False)
     print(f"cpca: bunny + ground, {m.n_samples} vertices, matrices 36x36, {rays} rays, shadowed + 1 bounce")
-    print(f"{'mode':<10}{'K':>4}{'N':>4}{'rel. RMS':>10}{'ratio':>8}{'time s':>8}")
-    for k, n, mode in ((64, 4, "static"), (16, 12, "static"), (8, 24, "static"), (16, 10, "iterative")):
-        cm = compress_matrices(m, k, n, mode)
+    print(f"{'mode':<10}{'K':>4}{'N':>4}{'weights':>9}{'rel. RMS':>10}{'bytes':>10}{'ratio':>8}{'time s':>8}")
+    runs = [dict(clusters=k, vectors=n, mode=mode, weights=w) for k, n, mode, w in (
+        (64, 4, "static", "float32"), (16, 12, "static", "float32"), (16, 12, "static", "int16"),
+        (8, 24, "static", "float32"), (8, 24, "static", "int16"), (16, 10, "iterative", "float32"),
+        (16, 10, "iterative", "int16"))]
+    runs += [dict(clusters=None, vectors=None, max_error=0.05), dict(clusters=None, vectors=None, max_error=0.05,
+                                                                     weights="int16"),
+             dict(clusters=None, vectors=None, max_bytes=int(m.transfer.nbytes / 20), weights="int16")]
+    for kw in runs:
+        cm = compress_matrices(m, **kw)
         c = cm.metadata["compression"]
-        print(f"{mode:<10}{k:>4}{n:>4}{c['rel_rms']:>10.4f}{c['ratio']:>8.1f}{c['time_s']:>8.1f}")
-    relight_case(m, cm)
+        tag = ("search " + ", ".join(f"{k}={v}" for k, v in kw.items() if k.startswith("max"))) if c["target"] \
+            else c["mode"]
+        print(f"{tag:<10}{c['clusters']:>4}{c['vectors']:>4}{c['weights']:>9}{c['rel_rms']:>10.4f}"
+              f"{c['payload_bytes']:>10}{c['ratio']:>8.1f}{c['time_s']:>8.1f}")
+        if not c["target"] and kw["mode"] == "iterative" and kw["weights"] == "float32":
+            keep = cm
+    relight_case(m, keep)
 
 
 def relight_case(m, cm):
