@@ -116,22 +116,11 @@ def main():
 
 def glossy_bunny():
     """The fixture of tests/viewer/test_glossy_browser.py (bunny Phong 8 with Fresnel on a Lambertian floor)."""
-    import trimesh
+    from conftest import make_glossy_bunny
 
-    from prtkit.bake.matrix import bake_matrices
-    from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.brdf import BRDF
-    from prtkit.scene.shapes import plane_mesh
 
-    m = trimesh.load(REPO / "tests/data/meshes/bunny.ply", process=False)
-    v = np.asarray(m.vertices, np.float64)
-    v = (v - v.mean(0)) / np.ptp(v[:, 1])
-    v[:, 1] -= v[:, 1].min()
-    bunny = object_from_arrays("bunny", v, np.asarray(m.faces), albedo=(0.6, 0.45, 0.3))
-    bunny.brdf = BRDF("phong", 8.0, 0.5, fresnel=True)
-    fv, ff = plane_mesh(2.5, 6)[:2]
-    floor = object_from_arrays("floor", fv, ff, albedo=(0.3, 0.4, 0.6))
-    return bake_matrices(Scene([bunny, floor]), mode="shadowed", order=3, order_out=6, rays=256, progress=False)
+    return make_glossy_bunny(REPO / "tests/data/meshes/bunny.ply", BRDF("phong", 8.0, 0.5, fresnel=True))
 
 
 if __name__ == "__main__":

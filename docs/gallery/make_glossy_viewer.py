@@ -18,26 +18,19 @@ REPO = Path(__file__).resolve().parents[2]
 
 
 def main():
-    import trimesh
+    import sys
+
     from PIL import Image
 
-    from prtkit.bake.matrix import bake_matrices
+    sys.path.insert(0, str(REPO / "tests" / "viewer"))
+    from conftest import make_glossy_bunny
+
     from prtkit.compress.matrices import compress_matrices
-    from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.brdf import BRDF
-    from prtkit.scene.shapes import plane_mesh
     from prtkit.viewer import build_payload, make_server, viewer_probes
 
-    m = trimesh.load(REPO / "tests/data/meshes/bunny.ply", process=False)
-    v = np.asarray(m.vertices, np.float64)
-    v = (v - v.mean(0)) / np.ptp(v[:, 1])
-    v[:, 1] -= v[:, 1].min()
-    bunny = object_from_arrays("bunny", v, np.asarray(m.faces), albedo=(0.55, 0.4, 0.28))
-    bunny.brdf = BRDF("phong", 10.0, 0.35, fresnel=True)
-    fv, ff = plane_mesh(3.0, 24)[:2]
-    scene = Scene([bunny, object_from_arrays("floor", fv, ff, albedo=(0.45, 0.45, 0.5))])
-    data = bake_matrices(scene, mode="interreflected", bounces=1, order=3, order_out=6, rays=1024,
-                         bounce_rays=128, progress=False)
+    data = make_glossy_bunny(REPO / "tests/data/meshes/bunny.ply", BRDF("phong", 10.0, 0.35, fresnel=True),
+                             rays=1024, bounces=1, albedo=(0.55, 0.4, 0.28), floor_divisions=24)
     comp = compress_matrices(data, clusters=32, vectors=8)
     payload = build_payload(comp, name="glossy_bunny.prtmc", probes=viewer_probes(3), show_progress=False)
     srv = make_server(payload)

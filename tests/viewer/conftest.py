@@ -77,6 +77,36 @@ def make_bunny_prt(mesh_path: Path):
                    mesh_vertices=v, mesh_faces=f, metadata={"mode": "interreflected", "source": "test fixture"})
 
 
+def make_glossy_bunny(mesh_path: Path, brdf, rays: int = 256, bounces: int = 0, albedo=(0.6, 0.45, 0.3),
+                      floor_divisions: int = 6):
+    """A matrix bake (prtkit.bake.matrix, order 3 -> 6) of the bunny mesh scaled to unit height on a 2.5-wide
+    Lambertian floor, the bunny shaded with `brdf`: shadowed (bounces 0) or with `bounces` bounces. Shared by
+    tests/viewer/test_glossy_browser.py, benchmarks/glossy_viewer_bench.py and docs/gallery/make_glossy_viewer.py."""
+    import trimesh
+
+    from prtkit.bake.matrix import bake_matrices
+    from prtkit.scene import Scene, object_from_arrays
+    from prtkit.scene.shapes import plane_mesh
+
+    m = trimesh.load(mesh_path, process=False)
+    v = np.asarray(m.vertices, np.float64)
+    v = (v - v.mean(0)) / np.ptp(v[:, 1])
+    v[:, 1] -= v[:, 1].min()
+    bunny = object_from_arrays("bunny", v, np.asarray(m.faces), albedo=albedo)
+    bunny.brdf = brdf
+    fv, ff = plane_mesh(2.5, floor_divisions)[:2]
+    floor = object_from_arrays("floor", fv, ff, albedo=(0.3, 0.4, 0.6))
+    mode = "interreflected" if bounces else "shadowed"
+    extra = {"bounces": bounces, "bounce_rays": 128} if bounces else {}
+    return bake_matrices(Scene([bunny, floor]), mode=mode, order=3, order_out=6, rays=rays, progress=False, **extra)
+
+
+@pytest.fixture(scope="session")
+def glossy_bunny_maker():
+    """make_glossy_bunny (above), for the tests."""
+    return make_glossy_bunny
+
+
 @pytest.fixture(scope="session")
 def bunny(data_dir, tmp_path_factory):
     """(prt_path, PRTData, PRTCData): the fixture bake and its CPCA compression (16 clusters, 4 vectors,

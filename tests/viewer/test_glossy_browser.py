@@ -16,26 +16,13 @@ W, H = 240, 180
 
 
 @pytest.fixture(scope="module")
-def glossy_bunny(data_dir):
+def glossy_bunny(data_dir, glossy_bunny_maker):
     """(MatrixData, CompressedMatrices): the bunny of tests/data on a floor, the bunny Phong 8 (rho_s 0.5,
     Fresnel on) and the floor Lambertian, shadowed order 3 -> 6 matrices (256 rays), and its CPCA (16 x 4)."""
-    import trimesh
-
-    from prtkit.bake.matrix import bake_matrices
     from prtkit.compress.matrices import compress_matrices
-    from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.brdf import BRDF
-    from prtkit.scene.shapes import plane_mesh
 
-    m = trimesh.load(data_dir / "meshes" / "bunny.ply", process=False)
-    v = np.asarray(m.vertices, np.float64)
-    v = (v - v.mean(0)) / np.ptp(v[:, 1])
-    v[:, 1] -= v[:, 1].min()
-    bunny = object_from_arrays("bunny", v, np.asarray(m.faces), albedo=(0.6, 0.45, 0.3))
-    bunny.brdf = BRDF("phong", 8.0, 0.5, fresnel=True)
-    fv, ff = plane_mesh(2.5, 6)[:2]
-    floor = object_from_arrays("floor", fv, ff, albedo=(0.3, 0.4, 0.6))
-    data = bake_matrices(Scene([bunny, floor]), mode="shadowed", order=3, order_out=6, rays=256, progress=False)
+    data = glossy_bunny_maker(data_dir / "meshes" / "bunny.ply", BRDF("phong", 8.0, 0.5, fresnel=True))
     return data, compress_matrices(data, clusters=16, vectors=4)
 
 

@@ -167,13 +167,13 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
                    f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")
     if gltf_path and matrices:
-        from ..export import write_glossy_glb
+        from ..export import write_glb
 
         from ..compress.matrices import CompressedMatrices, compress_matrices
 
         comp = data if isinstance(data, CompressedMatrices) else compress_matrices(
             data, clusters=max(1, min(clusters, data.n_samples)), vectors=vectors)
-        write_glossy_glb(gltf_path, comp, name=file.stem, extras={"prtkit": {
+        write_glb(gltf_path, comp, name=file.stem, extras={"prtkit": {
             "source": file.name, "lighting": {"name": light_name, "sh": np.asarray(light).tolist()}}})
         click.echo(f"prtkit export: {gltf_path} ({gltf_path.stat().st_size / 2**20:.2f} MiB)")
     elif gltf_path:

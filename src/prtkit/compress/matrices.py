@@ -27,7 +27,7 @@ from ..io.matrixfile import MatrixData
 from ..io.container import SampleContainer
 from ..io.samples import SampleGeometry
 from .cpca import fit_subspaces, iterative_cpca, static_cpca
-from ..io.prtcfile import INT16_SCALE
+from ..io.prtcfile import NormalisedWeights
 
 __all__ = ["CompressedMatrices", "compress_matrices", "decompress_matrices", "matrix_compression_error",
            "cluster_incident", "PRTMC_FILE", "save_prtmc", "load_prtmc"]
@@ -36,7 +36,7 @@ FORMAT_VERSION = 1
 
 
 @dataclass(kw_only=True)
-class CompressedMatrices(SampleGeometry):
+class CompressedMatrices(NormalisedWeights, SampleGeometry):
     """CPCA-compressed transfer matrices (module docstring); `order` is n_in.
 
     Attributes
@@ -65,17 +65,6 @@ class CompressedMatrices(SampleGeometry):
     @property
     def n_clusters(self) -> int:
         return int(self.means.shape[0])
-
-    @property
-    def weight_kind(self) -> str:
-        """'int16' or 'float32'."""
-        return "int16" if self.weights.dtype == np.int16 else "float32"
-
-    def decoded_weights(self) -> np.ndarray:
-        """(n, N) float32 weights as they multiply `basis` (int16 q -> q / 32767, as for .prtc)."""
-        if self.weight_kind == "int16":
-            return self.weights.astype(np.float32) * np.float32(1.0 / INT16_SCALE)
-        return np.asarray(self.weights, np.float32)
 
     def payload_bytes(self) -> int:
         """Bytes of what relighting reads: means, basis (float32), weights (4 or 2 bytes) and cluster ids (uint16)."""

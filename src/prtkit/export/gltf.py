@@ -200,9 +200,15 @@ def _unit(normals) -> np.ndarray:
 
 
 def write_glb(path, prtc, name: str | None = None, extras: dict | None = None) -> Path:
-    """Write the .glb atomically (no half-written file on failure); returns the path."""
+    """Write the .glb of a PRTCData, or of compressed transfer matrices (gltf_glossy.py), atomically (no
+    half-written file on failure); returns the path."""
     path = Path(path)
-    data = glb_bytes(prtc, name or path.stem, extras)
+    if getattr(prtc, "order_out", None) is not None:      # compressed transfer matrices: the glossy glb
+        from .gltf_glossy import glossy_glb_bytes
+
+        data = glossy_glb_bytes(prtc, name or path.stem, extras)
+    else:
+        data = glb_bytes(prtc, name or path.stem, extras)
     with atomic_path(path) as tmp:
         tmp.write_bytes(data)
     return path

@@ -24,19 +24,17 @@ channel ch (c(ch) = ch for c == 3, else 0), v = unit(e - p), R = 2 (n.v) n - v, 
     F        = (F0 + (1 - F0)(1 - n.v)^5) / F0 with F0 = lobes[b].fresnelF0 when F0 > 0, else 1
 
 (prtkit.render.glossy; the shaders prt_glossy.*.glsl / .hlsl of `prtkit export --shaders` implement it).
+`prtkit.export.write_glb` writes it for compressed matrices.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from .._util import atomic_path
 from ..errors import PrtkitError
 from .gltf import _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER, _FLOAT, _UNSIGNED_INT, _Builder, _pack, _unit
 
-__all__ = ["GLOSSY_EXTENSION", "glossy_glb_bytes", "write_glossy_glb"]
+__all__ = ["GLOSSY_EXTENSION", "glossy_glb_bytes"]
 
 GLOSSY_EXTENSION = "PRTKIT_glossy_transfer"
 FORMAT_VERSION = 1
@@ -99,12 +97,3 @@ def glossy_glb_bytes(c, name: str = "prt", extras: dict | None = None) -> bytes:
             "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.5}}],
     }
     return _pack(doc, b, extras)
-
-
-def write_glossy_glb(path, c, name: str | None = None, extras: dict | None = None) -> Path:
-    """Write the .glb atomically; returns the path."""
-    path = Path(path)
-    data = glossy_glb_bytes(c, name or path.stem, extras)
-    with atomic_path(path) as tmp:
-        tmp.write_bytes(data)
-    return path

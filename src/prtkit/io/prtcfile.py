@@ -22,15 +22,33 @@ from .container import SampleContainer
 from .prtfile import PRTData
 from .samples import SampleGeometry, check_real_array
 
-__all__ = ["FORMAT_VERSION", "INT16_SCALE", "PRTCData", "PRTC_FILE", "save_prtc", "load_prtc", "decompress"]
+__all__ = ["FORMAT_VERSION", "INT16_SCALE", "NormalisedWeights", "PRTCData", "PRTC_FILE", "save_prtc", "load_prtc", "decompress"]
 
 FORMAT_VERSION = 1
 #: int16 weights q decode to q / INT16_SCALE in [-1, 1] (D3DX NormalizeData).
 INT16_SCALE = 32767.0
 
 
+class NormalisedWeights:
+    """CPCA weights stored as float32 or as D3DX's normalised int16 (q stands for q / INT16_SCALE, the scale
+    folded into the basis); for PRTCData and the compressed matrices (prtkit.compress.matrices)."""
+
+    weights: np.ndarray
+
+    @property
+    def weight_kind(self) -> str:
+        """'int16' or 'float32'."""
+        return "int16" if self.weights.dtype == np.int16 else "float32"
+
+    def decoded_weights(self) -> np.ndarray:
+        """(n, Nmax) float32 weights as they multiply `basis` (int16 q -> q / 32767)."""
+        if self.weight_kind == "int16":
+            return self.weights.astype(np.float32) * np.float32(1.0 / INT16_SCALE)
+        return np.asarray(self.weights, np.float32)
+
+
 @dataclass(kw_only=True)
-class PRTCData(SampleGeometry):
+class PRTCData(NormalisedWeights, SampleGeometry):
     """CPCA-compressed transfer and the geometry it lives on (the shared fields: SampleGeometry).
 
     Attributes
@@ -84,16 +102,6 @@ class PRTCData(SampleGeometry):
     def max_vectors(self) -> int:
         return int(self.basis.shape[1])
 
-    @property
-    def weight_kind(self) -> str:
-        """'int16' or 'float32'."""
-        return "int16" if self.weights.dtype == np.int16 else "float32"
-
-    def decoded_weights(self) -> np.ndarray:
-        """(n, Nmax) float32 weights as they multiply `basis` (int16 q -> q / 32767)."""
-        if self.weight_kind == "int16":
-            return self.weights.astype(np.float32) * np.float32(1.0 / INT16_SCALE)
-        return self.weights
 
     def payload_bytes(self) -> int:
         """Bytes a renderer keeps: means, used basis vectors, per sample the id and its cluster's weights.
