@@ -121,3 +121,21 @@ def test_glossy_shaders_compile(glslang, exported, n, order_out, tmp_path):
     bad = tmp_path / "bad.vert"
     bad.write_text((folder / "prt_glossy.vert.glsl").read_text().replace("shEval(R, YR);", "shEval(Rx, YR);"))
     assert subprocess.run([glslang, "-S", "vert", str(bad)], capture_output=True).returncode != 0
+
+
+def test_export_of_a_points_matrix_bake_is_refused_in_one_line(tmp_path, capsys):
+    from prtkit.cli.main import main
+    from prtkit.compress.matrices import compress_matrices, save_prtmc
+    from prtkit.io.matrixfile import MatrixData
+
+    rng = np.random.default_rng(1)
+    m = MatrixData(order=2, order_out=3, sample_kind="points", positions=rng.normal(size=(20, 3)),
+                   normals=rng.normal(size=(20, 3)), albedo=np.full((20, 3), 0.5), albedo_applied=False,
+                   transfer=rng.normal(size=(20, 1, 9, 4)).astype(np.float32))
+    src = save_prtmc(tmp_path / "p.prtmc", compress_matrices(m, clusters=2, vectors=2))
+    capsys.readouterr()
+    assert main(["export", str(src), "--gltf", str(tmp_path / "p.glb")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no mesh" in err[0] and not (tmp_path / "p.glb").exists()
+    assert main(["export", str(src), "--web", str(tmp_path / "site")]) == 2
+    assert "vertices" in capsys.readouterr().err and not (tmp_path / "site").exists()
