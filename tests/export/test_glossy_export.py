@@ -139,3 +139,68 @@ def test_export_of_a_points_matrix_bake_is_refused_in_one_line(tmp_path, capsys)
     assert len(err) == 1 and "no mesh" in err[0] and not (tmp_path / "p.glb").exists()
     assert main(["export", str(src), "--web", str(tmp_path / "site")]) == 2
     assert "vertices" in capsys.readouterr().err and not (tmp_path / "site").exists()
+
+
+def test_exported_glossy_glsl_runs_to_the_renderers_radiance(exported, run_node, tmp_path):
+    """The exported GLSL, run unmodified but for its documented defines in WebGL2 (headless Chromium,
+    SwiftShader) on the .glb's attributes, with the constants of prtkit.export.matrix_constants: its per-vertex
+    vRadiance (transform feedback) is prtkit.render.glossy's exit radiance toward the eye, to float32 rounding."""
+    import base64
+
+    from prtkit.compress.matrices import load_prtmc
+    from prtkit.export import GLOSSY_EXTENSION, accessor_array, matrix_constants, read_glb
+    from prtkit.render.glossy import glossy_exit_radiance
+
+    doc, binary = read_glb(exported / "s.glb")
+    prim = doc["meshes"][0]["primitives"][0]
+    ext = prim["extensions"][GLOSSY_EXTENSION]
+    K, N, c, no = ext["clusters"], ext["vectors"], ext["channels"], ext["orderOut"]
+    table = accessor_array(doc, binary, ext["table"]).reshape(K, 1 + N, c, no * no, ext["orderIn"] ** 2)
+    light = np.asarray(doc["asset"]["extras"]["prtkit"]["lighting"]["sh"])
+    const = matrix_constants(table, light)                                     # (K, 1 + N, no^2, 3)
+    texels = np.zeros((K * (1 + N) * no * no, 4), np.float32)
+    texels[:, :3] = const.reshape(-1, 3)
+    rows = -(-len(texels) // 4096)
+    texels = np.concatenate([texels, np.zeros((rows * 4096 - len(texels), 4), np.float32)])
+
+    def enc(a):
+        return base64.b64encode(np.ascontiguousarray(a, np.float32).tobytes()).decode()
+
+    names = ["POSITION", "NORMAL", "COLOR_0", "_PRT_CLUSTER", "_PRT_LOBE",
+             *[f"_PRT_WEIGHTS{a}" for a in range(ext["weightAttributes"])]]
+    attributes = {}
+    for name in names:
+        a = accessor_array(doc, binary, prim["attributes"][name])
+        attributes[name] = {"b64": enc(a), "type": "FLOAT", "size": 1 if a.ndim == 1 else a.shape[1],
+                            "normalized": False}
+    lobe_zh = np.zeros((8, no))
+    lobe_zh[:len(ext["lobes"])] = [lb["zh"] for lb in ext["lobes"]]
+    f0 = np.zeros(8)
+    f0[:len(ext["lobes"])] = [lb["fresnelF0"] for lb in ext["lobes"]]
+    eye = [0.7, 2.5, 4.0]
+    src = (exported / "shaders" / "prt_glossy.vert.glsl").read_text()
+    first, rest = src.split("\n", 1)
+    vert = f"{first}\n#define ORDER_OUT {no}\n#define N {N}\n{rest}"
+    identity = np.eye(4).reshape(-1).tolist()
+    spec = {"vert": vert, "frag": (exported / "shaders" / "prt_cpca.frag.glsl").read_text(),
+            "n": len(accessor_array(doc, binary, prim["attributes"]["POSITION"])), "width": 64,
+            "attributes": attributes, "constants": {"b64": enc(texels), "width": 4096, "height": rows},
+            "uniforms": {"modelMatrix": {"fn": "uniformMatrix4fv", "value": identity},
+                         "viewProjectionMatrix": {"fn": "uniformMatrix4fv", "value": identity},
+                         "uEye": {"fn": "uniform3fv", "value": eye},
+                         "uDiffuseZH": {"fn": "uniform1fv", "value": ext["diffuseZH"]},
+                         "uLobeZH": {"fn": "uniform1fv", "value": lobe_zh.reshape(-1).tolist()},
+                         "uLobeF0": {"fn": "uniform1fv", "value": f0.tolist()}},
+            "feedbackOnly": True}
+    (tmp_path / "spec.json").write_text(json.dumps(spec))
+    r = run_node(Path(__file__).resolve().parent / "run_webgl.mjs", tmp_path / "spec.json", tmp_path / "out.json")
+    out = json.loads((tmp_path / "out.json").read_text())
+    assert r.returncode == 0 and "error" not in out, (r.stderr[-2000:], out.get("error"))
+    got = np.frombuffer(base64.b64decode(out["feedback"]), np.float32).reshape(-1, 3).astype(np.float64)
+    ref = glossy_exit_radiance(load_prtmc(exported / "s.prtmc"), light, eye).astype(np.float64)
+    err = np.abs(got - ref).max() / np.abs(ref).max()
+    print(f"exported glossy GLSL vs prtkit.render.glossy: max abs. difference {err:.2e} of the largest radiance")
+    assert err < 1e-4
+    # the comparison can fail: the radiance toward another eye is far off
+    lam = glossy_exit_radiance(load_prtmc(exported / "s.prtmc"), light, [-4.0, 1.0, -1.0])
+    assert np.abs(lam - ref).max() / np.abs(ref).max() > 100 * 1e-4
