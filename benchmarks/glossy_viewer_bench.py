@@ -26,23 +26,8 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 CANVAS = (640, 480)
+#: After viewer_bench.SET_TIMINGS_JS: the per-vertex baseline of a light change.
 BENCH_JS = """
-const v = window.prtViewer.viewer;
-v.bgMesh.visible = false;
-const out = {};
-for (const id of ['glossy', 'total']) {
-  await v.setSet(id);
-  v.setOrbit(30, 20, v.framingDistance());
-  v.renderOnce();
-  const frame = v.benchFrames(FRAMES);
-  v.prtMesh.visible = false;
-  const empty = v.benchFrames(FRAMES);
-  v.prtMesh.visible = true;
-  const tc = performance.now();
-  for (let i = 0; i < 50; i++) v.lightChanged();
-  out[id] = {frameMs: frame, emptyFrameMs: empty, meshPassMs: frame - empty,
-             lightChangeCpuMs: (performance.now() - tc) / 50, gpuBytes: v.stats.gpuBytes};
-}
 // baseline: T_p l for every vertex from the uncompressed matrices (what a page without CPCA does per light)
 const T = new Float32Array(await (await fetch('/data/bench/full.bin')).arrayBuffer());
 const n = v.manifest.nVertices, ni = v.manifest.order ** 2, no = v.manifest.orderOut ** 2, c = CHANNELS;
@@ -65,6 +50,9 @@ return out;
 
 
 def main():
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    from viewer_bench import SET_TIMINGS_JS
+
     from prtkit.compress.matrices import compress_matrices
     from prtkit.viewer import build_payload, make_server
     from prtkit.viewer.probes import probe_from_file
@@ -81,7 +69,8 @@ def main():
         payload.blobs["bench/full.bin"] = np.ascontiguousarray(data.transfer, np.float32).tobytes()
         srv = make_server(payload)
         threading.Thread(target=srv.serve_forever, daemon=True).start()
-        js = (BENCH_JS.replace("FRAMES", "20").replace("REPS", "5")
+        js = (SET_TIMINGS_JS.replace("SET_IDS", "['glossy', 'total']") + BENCH_JS)
+        js = (js.replace("FRAMES", "20").replace("LIGHTS", "20").replace("REPS", "5")
               .replace("CHANNELS", str(data.n_channels)))
         with tempfile.TemporaryDirectory() as tmp:
             spec = Path(tmp) / "spec.json"

@@ -27,11 +27,13 @@ DATA = REPO.parent / "shared" / "data"
 sys.path.insert(0, str(REPO / "tests" / "viewer"))
 
 CANVAS = (640, 480)
-BENCH_JS = """
+#: Per transfer set: synced frame, empty frame, mesh pass, light change (CPU only, and with a frame); the page
+#: script of both viewer benchmarks (benchmarks/glossy_viewer_bench.py too), SET_IDS a JS array of set ids.
+SET_TIMINGS_JS = """
 const v = window.prtViewer.viewer;
 v.bgMesh.visible = false;
 const out = {};
-for (const id of ['compressed', 'total']) {
+for (const id of SET_IDS) {
   await v.setSet(id);
   v.setOrbit(30, 20, v.framingDistance());
   v.renderOnce();
@@ -46,6 +48,8 @@ for (const id of ['compressed', 'total']) {
   out[id] = {frameMs: frame, emptyFrameMs: empty, meshPassMs: frame - empty, lightChangeCpuMs: cpuMs,
              lightChangeWithFrameMs: lc.withFrameMs, gpuBytes: v.stats.gpuBytes};
 }
+"""
+BENCH_JS = SET_TIMINGS_JS.replace("SET_IDS", "['compressed', 'total']") + """
 // baseline: relight every vertex on the CPU from the full transfer (n x c x n2 dot products), per light change
 const set = v.manifest.sets.find(s => s.id === 'total');
 const T = new Float32Array(await (await fetch(new URL(set.transfer.url, v.loader.base))).arrayBuffer());
