@@ -68,7 +68,7 @@ def test_glb_passes_khronos_validator(fox_glb):
     assert report["info"]["animationCount"] == 3
 
 
-@pytest.mark.parametrize("table", [0, 1])
+@pytest.mark.parametrize("table", [0, 1, 2])
 def test_shaders_compile(table, tmp_path):
     exe = shutil.which("glslangValidator")
     need(exe is not None, "glslangValidator not installed (apt-get install glslang-tools)")

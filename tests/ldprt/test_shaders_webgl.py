@@ -1,6 +1,6 @@
 """The exported LDPRT GLSL, run unmodified in WebGL2 (headless Chromium on SwiftShader): per vertex of a posed,
 skinned model, its exit radiance equals the CPU's `prtkit.ldprt.evaluate.radiance` of the same pose (full
-evaluation and the 64x32 lat-long table), for mono and RGB models, with and without explicit linears.
+evaluation, the 64x32 lat-long table and the bordered 16x16 cube), for mono and RGB models, with and without explicit linears.
 
 The shader runs on the .glb's own attributes; the per-vertex coefficient texture is packed from the .glb's
 `_LDPRT_*` attributes by the layout the shader documents, the band texture from `latlong_tables`. The vertex
@@ -18,7 +18,7 @@ import pytest
 
 from prtkit.export.gltf import accessor_array, read_glb
 from prtkit.export.gltf_ldprt import write_ldprt_glb
-from prtkit.ldprt.evaluate import latlong_tables, radiance
+from prtkit.ldprt.evaluate import cube_tables, latlong_tables, radiance
 from prtkit.ldprt.fit import FitSettings, fit_ldprt
 from prtkit.ldprt.skinning import posed_frames, procedural_bend
 
@@ -29,8 +29,10 @@ SHADERS = REPO / "src" / "prtkit" / "export" / "shaders"
 COEF_WIDTH = 4096
 ORDER = 6
 # case: (lobes, channels, explicit linears, LDPRT_TABLE)
+# LDPRT_TABLE: 0 full, 1 lat-long 64x32, 2 cube 16x16 with borders
 CASES = {"rgb-3-full": (3, 3, False, 0), "rgb-2-linear-table": (2, 3, True, 1), "mono-2-linear-full": (2, 1, True, 0),
-         "mono-1-table": (1, 1, False, 1)}
+         "mono-1-table": (1, 1, False, 1), "rgb-3-cube": (3, 3, False, 2), "mono-2-linear-cube": (2, 1, True, 2)}
+METHOD = {0: "full", 1: "latlong", 2: "cube"}
 
 
 def b64(a: np.ndarray) -> str:
@@ -79,7 +81,10 @@ def run_glsl(run_node, glb: Path, light: np.ndarray, joints: np.ndarray, table: 
     assert np.array_equal(texels, coefficient_texels(arrays, N, c, order))
     rows = -(-len(texels) // COEF_WIDTH)
     texels = np.concatenate([texels, np.zeros((rows * COEF_WIDTH - len(texels), 4), np.float32)])
-    bands = latlong_tables(light, order).transpose(2, 0, 1, 3).reshape(32 * order, 64, 3)
+    if table == 2:   # (6, 18, 18, order, 3) -> rows (6 l + f) 18 + j, 18 columns (the shader's header)
+        bands = cube_tables(light, order).transpose(3, 0, 1, 2, 4).reshape(6 * 18 * order, 18, 3)
+    else:
+        bands = latlong_tables(light, order).transpose(2, 0, 1, 3).reshape(32 * order, 64, 3)
     names = {"POSITION": "position", "NORMAL": "normal", "TANGENT": "tangent", "COLOR_0": "color",
              "JOINTS_0": "joints", "WEIGHTS_0": "weights", **{f"_LDPRT_AXIS{k}": f"ldprtAxis{k}" for k in range(N)}}
     attributes = {}
@@ -95,7 +100,8 @@ def run_glsl(run_node, glb: Path, light: np.ndarray, joints: np.ndarray, table: 
     n = len(arrays["POSITION"])
     spec = {"vert": f"{first}\n{defines}{rest}", "frag": (SHADERS / "ldprt.frag.glsl").read_text(), "n": n,
             "width": 64, "attributes": attributes, "feedbackOnly": True,
-            "textures": {"uBands": {"b64": b64(bands), "width": 64, "height": 32 * order, "format": "RGB"},
+            "textures": {"uBands": {"b64": b64(bands), "width": bands.shape[1], "height": bands.shape[0],
+                                    "format": "RGB"},
                          "uCoef": {"b64": b64(texels), "width": COEF_WIDTH, "height": rows}},
             "uniforms": {"uAlbedoApart": 0.0 if ext["albedoApplied"] else 1.0,
                          "uL": {"fn": "uniform3fv", "value": light[:order * order].ravel().tolist()},
@@ -123,7 +129,7 @@ def test_glsl_matches_cpu_radiance_of_the_pose(case, posed_models, run_node, tmp
         ORDER * ORDER)[:, :1]
     got = run_glsl(run_node, glb, light, joints, table, tmp_path)
     frames, _ = posed_frames(model, "bend", 0.7)
-    ref = radiance(model, light, frames, "latlong" if table else "full").astype(np.float64)
+    ref = radiance(model, light, frames, METHOD[table]).astype(np.float64)
     scale = np.abs(ref).max()
     assert scale > 0.5
     # float32 throughout on the GPU (frames, SH recurrence, sums of 3 x 6 products): 2e-5 of the largest value;
@@ -133,7 +139,7 @@ def test_glsl_matches_cpu_radiance_of_the_pose(case, posed_models, run_node, tmp
     err = np.abs(got - ref).max()
     assert err < tol, (case, err / scale)
     # The comparison can fail: the rest pose, or channel 0 for all three channels, is far off.
-    rest = radiance(model, light, None, "latlong" if table else "full")
+    rest = radiance(model, light, None, METHOD[table])
     assert np.abs(rest - ref).max() > 20 * tol
     if c == 3:
         mono = radiance(model.__class__(**{**model.__dict__, "zh": model.zh[:, :, :1],

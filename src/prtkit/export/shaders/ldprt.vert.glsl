@@ -4,10 +4,16 @@
 // Shortley phase, index l*l+l+m, +Y up). Mono or RGB models (LDPRT_CHANNELS 1 or 3), explicit linears or not
 // (LDPRT_LINEAR), RGB light.
 //   LDPRT_TABLE 0: full evaluation, sum_l z_l s_l sum_m Y_lm(a) L_lm          O(n^2) per lobe
-//   LDPRT_TABLE 1: light-specialised, sum_l z_l f_l(a) from the band table   O(n) per lobe
-// The band table (uBands) is RGB float, 64 x (32 * ORDER): band l in rows 32 l .. 32 l + 31, row j of a band at
-// polar angle pi j / 31 from +Y, column i at azimuth 2 pi i / 64 (longitude wraps), filled per frame with
-// f_l(d) = s_l sum_m Y_lm(d) L_lm (prtkit.ldprt.evaluate.latlong_tables).
+//   LDPRT_TABLE 1: light-specialised, sum_l z_l f_l(a) from the band table   O(n) per lobe, 64x32 lat-long
+//   LDPRT_TABLE 2: the same from a 16x16 cube with a one-texel border
+// The lat-long band table (uBands) is RGB float, 64 x (32 * ORDER): band l in rows 32 l .. 32 l + 31, row j of a
+// band at polar angle pi j / 31 from +Y, column i at azimuth 2 pi i / 64 (longitude wraps), filled per light with
+// f_l(d) = s_l sum_m Y_lm(d) L_lm (prtkit.ldprt.evaluate.latlong_tables). The cube table is RGB float,
+// 18 x (6 * 18 * ORDER): face f (+X, -X, +Y, -Y, +Z, -Z) of band l in rows (6 l + f) 18 .. + 17, texel (i, j) at
+// face coordinates u, v = -1 + (i - 0.5) / 8 (prtkit.ldprt.evaluate.cube_tables: rows 0 and 17, columns 0 and 17
+// are the border).
+// The text between the ">>> ldprt-functions" and "<<< ldprt-functions" lines is three-prt's LDPRTMaterial
+// shader chunk verbatim (js/three-prt/src/ldprtChunks.ts, written by tools/gen_ldprt_chunks.py; a test checks).
 // The per-vertex coefficients are too many for vertex attributes (RGB, order 6, 3 lobes: 18 VEC4; WebGL2 has 16
 // attributes), so they come from an RGBA float texture uCoef, COEF_WIDTH texels a row, NT texels per vertex
 // (index gl_VertexID NT + t): texel (k C + ch) NJ + j is the glTF attribute _LDPRT_ZH{k}_C{ch}_{j}, then with
@@ -29,10 +35,6 @@ precision highp int;
 #ifndef LDPRT_LINEAR
 #define LDPRT_LINEAR 0
 #endif
-#define NC (LDPRT_ORDER * LDPRT_ORDER)
-#define NJ ((LDPRT_ORDER + 3) / 4)
-#define NT (LDPRT_LOBES * LDPRT_CHANNELS * NJ + LDPRT_LINEAR * LDPRT_CHANNELS)
-#define COEF_WIDTH 4096
 #define MAX_JOINTS 64
 
 in vec3 position;
@@ -54,14 +56,23 @@ in vec3 ldprtAxis3;
 
 uniform mat4 uJoints[MAX_JOINTS];   // G_joint IBM_joint
 uniform mat4 uViewProj;
-uniform vec3 uL[NC];                // radiance SH of the light, RGB
-uniform sampler2D uBands;
-uniform highp sampler2D uCoef;     // per-vertex ZH and linears (see above)
 uniform float uAlbedoApart;         // 1.0: multiply by COLOR_0
 
 out vec3 vRadiance;
 
-const float PI = 3.14159265358979;
+// >>> ldprt-functions
+#define NC (LDPRT_ORDER * LDPRT_ORDER)
+#define NJ ((LDPRT_ORDER + 3) / 4)
+#define NT (LDPRT_LOBES * LDPRT_CHANNELS * NJ + LDPRT_LINEAR * LDPRT_CHANNELS)
+#define COEF_WIDTH 4096
+
+#ifndef PI
+#define PI 3.141592653589793
+#endif
+
+uniform vec3 uL[NC];                // radiance SH of the light, RGB
+uniform highp sampler2D uBands;     // band table (LDPRT_TABLE 1: lat-long, 2: cube; see above)
+uniform highp sampler2D uCoef;      // per-vertex ZH and linears (see above)
 
 // Y_lm(d) for l < LDPRT_ORDER by the recurrence of prtkit.sh.basis (Sloan, JCGT 2013).
 void shEval(vec3 d, out float Y[NC]) {
@@ -111,6 +122,28 @@ vec3 zhAt(int k, int l) {
 #endif
 }
 
+#if LDPRT_TABLE == 2
+// Bilinear lookup of band l in the bordered cube (the face and coordinates of prtkit.ldprt.evaluate._cube_taps).
+vec3 bandLookup(vec3 d, int l) {
+    vec3 q = abs(d);
+    int f;
+    float u, v;
+    if (q.x >= q.y && q.x >= q.z) {
+        if (d.x > 0.0) { f = 0; u = -d.z / q.x; v = -d.y / q.x; } else { f = 1; u = d.z / q.x; v = -d.y / q.x; }
+    } else if (q.y >= q.z) {
+        if (d.y > 0.0) { f = 2; u = d.x / q.y; v = d.z / q.y; } else { f = 3; u = d.x / q.y; v = -d.z / q.y; }
+    } else {
+        if (d.z > 0.0) { f = 4; u = d.x / q.z; v = -d.y / q.z; } else { f = 5; u = -d.x / q.z; v = -d.y / q.z; }
+    }
+    float fx = (u + 1.0) * 8.0 + 0.5, fy = (v + 1.0) * 8.0 + 0.5;
+    int i0 = min(int(fx), 16), j0 = min(int(fy), 16);
+    float tx = fx - float(i0), ty = fy - float(j0);
+    int r = (6 * l + f) * 18 + j0;
+    vec3 a = mix(texelFetch(uBands, ivec2(i0, r), 0).rgb, texelFetch(uBands, ivec2(i0 + 1, r), 0).rgb, tx);
+    vec3 b = mix(texelFetch(uBands, ivec2(i0, r + 1), 0).rgb, texelFetch(uBands, ivec2(i0 + 1, r + 1), 0).rgb, tx);
+    return mix(a, b, ty);
+}
+#else
 vec3 bandLookup(vec3 d, int l) {
     float th = acos(clamp(d.y, -1.0, 1.0));
     float ph = atan(d.z, d.x);
@@ -123,6 +156,7 @@ vec3 bandLookup(vec3 d, int l) {
     vec3 b = mix(texelFetch(uBands, ivec2(i0, r + 1), 0).rgb, texelFetch(uBands, ivec2(i1, r + 1), 0).rgb, tx);
     return mix(a, b, ty);
 }
+#endif
 
 vec3 lobe(int k, vec3 axisWorld) {
     vec3 acc = vec3(0.0);
@@ -147,33 +181,45 @@ float linear(mat3 F, vec4 t, int ch) {
     return t.x * uL[0][ch] - w.y * uL[1][ch] + w.z * uL[2][ch] - w.x * uL[3][ch];
 }
 
-void main() {
-    mat4 B = weights.x * uJoints[joints.x] + weights.y * uJoints[joints.y]
-           + weights.z * uJoints[joints.z] + weights.w * uJoints[joints.w];
-    mat3 A = mat3(B);
-    vec3 n = normalize(transpose(inverse(A)) * normal);
-    vec3 t = normalize(A * tangent.xyz);
+// Exit radiance (RGB, albedo not applied) of the vertex's lobes and linears. A: the vertex's blended skinning
+// matrix (rest pose to world, linear part); n0, t0: its rest normal and tangent; axes: its lobe axes in the
+// tangent frame. The frame follows the skin as in prtkit.ldprt.skinning.pose_mesh: tangents by A, normals by
+// A's cofactor (A^-T up to scale), then Gram-Schmidt.
+vec3 ldprtRadiance(mat3 A, vec3 n0, vec3 t0, vec3 axes[LDPRT_LOBES]) {
+    vec3 n = normalize(transpose(inverse(A)) * n0);
+    vec3 t = normalize(A * t0);
     t = normalize(t - dot(t, n) * n);
     mat3 F = mat3(t, cross(n, t), n);
-    vec3 L = lobe(0, normalize(F * ldprtAxis0));
-#if LDPRT_LOBES > 1
-    L += lobe(1, normalize(F * ldprtAxis1));
-#endif
-#if LDPRT_LOBES > 2
-    L += lobe(2, normalize(F * ldprtAxis2));
-#endif
-#if LDPRT_LOBES > 3
-    L += lobe(3, normalize(F * ldprtAxis3));
-#endif
+    vec3 L = vec3(0.0);
+    for (int k = 0; k < LDPRT_LOBES; ++k) L += lobe(k, normalize(F * axes[k]));
 #if LDPRT_LINEAR
     int lin = LDPRT_LOBES * LDPRT_CHANNELS * NJ;
 #if LDPRT_CHANNELS == 3
     L += vec3(linear(F, coef(lin), 0), linear(F, coef(lin + 1), 1), linear(F, coef(lin + 2), 2));
 #else
-    vec4 t0 = coef(lin);
-    L += vec3(linear(F, t0, 0), linear(F, t0, 1), linear(F, t0, 2));
+    vec4 t0c = coef(lin);
+    L += vec3(linear(F, t0c, 0), linear(F, t0c, 1), linear(F, t0c, 2));
 #endif
 #endif
+    return L;
+}
+// <<< ldprt-functions
+
+void main() {
+    mat4 B = weights.x * uJoints[joints.x] + weights.y * uJoints[joints.y]
+           + weights.z * uJoints[joints.z] + weights.w * uJoints[joints.w];
+    vec3 axes[LDPRT_LOBES];
+    axes[0] = ldprtAxis0;
+#if LDPRT_LOBES > 1
+    axes[1] = ldprtAxis1;
+#endif
+#if LDPRT_LOBES > 2
+    axes[2] = ldprtAxis2;
+#endif
+#if LDPRT_LOBES > 3
+    axes[3] = ldprtAxis3;
+#endif
+    vec3 L = ldprtRadiance(mat3(B), normal, tangent.xyz, axes);
     vRadiance = mix(L, L * color, uAlbedoApart);
     gl_Position = uViewProj * (B * vec4(position, 1.0));
 }
