@@ -4,20 +4,24 @@
 //   stage.ts (renderer, camera, output pass)   data.ts (payload loading)   transferSets.ts (sets -> materials)
 //   viewer.ts (mesh, probes, light rotation)   sun.ts (sun + shadow map)  output.ts (background, tone map)
 //   ui.ts (panel, light drag, drop)            probeUpload.ts (.hdr upload)  stats.ts (info line, timings)
+//   ldprtUi.ts, ldprtViewer.ts (an LDPRT payload: the skinned glTF, its animations, full/table evaluation)
 // window.prtViewer = {ready, errors, viewer} is the page's scripting API (benchmarks and tests drive it).
 import { bindUi, panelEvents, showMessage } from './ui';
+import { isLDPRTManifest, startLDPRT } from './ldprtUi';
 import { Viewer } from './viewer';
 
 declare global { interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer } } }
 
 async function start() {
   const params = new URLSearchParams(location.search);
+  const manifestUrl = params.get('data') ?? 'data/manifest.json';
+  if (await isLDPRTManifest(manifestUrl)) return startLDPRT(params, manifestUrl, showMessage);   // ldprtUi.ts
   let viewer: Viewer | undefined;
   viewer = new Viewer(document.getElementById('view') as HTMLCanvasElement, new URL('.', location.href),
                       panelEvents(params.get('exposure'), () => viewer), params.get('msaa'));
   const api: Window['prtViewer'] = window.prtViewer = { ready: false, errors: [], viewer };
   try {
-    await viewer.load(params.get('data') ?? 'data/manifest.json', { probe: params.get('probe'), set: params.get('set') });
+    await viewer.load(manifestUrl, { probe: params.get('probe'), set: params.get('set') });
     bindUi(viewer, params.get('exposure'));
     api.ready = true;
   } catch (err) {

@@ -88,20 +88,30 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
 def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight):
-    """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
+    """Serve FILE (.prt, .prtc or .ldprt) in the interactive viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
     """
     from ..viewer import build_payload, make_server
+    from ..viewer.payload_ldprt import build_ldprt_payload, is_ldprt_file
     from ..viewer.server import PROBE_API
 
-    data = _load(file)
-    if port:
-        _check_port(port)  # before the compression, which can take a while
-    day = _daylight(daylight, data.order)
-    click.echo(f"prtkit view: preparing {file.name} ...", err=True)
-    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window), clusters=clusters,
-                            vectors=vectors, server_api=PROBE_API, daylight=day)
+    if is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
+        from ..ldprt.model import load_ldprt
+
+        model = load_ldprt(file)
+        if port:
+            _check_port(port)
+        payload = build_ldprt_payload(model, name=file.name, probes=_probes(model.order, probes, window),
+                                      server_api=PROBE_API)
+    else:
+        data = _load(file)
+        if port:
+            _check_port(port)  # before the compression, which can take a while
+        day = _daylight(daylight, data.order)
+        click.echo(f"prtkit view: preparing {file.name} ...", err=True)
+        payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window),
+                                clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
     click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "

@@ -239,17 +239,7 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
             compressed(prtc, "total", f"compressed ({K} clusters, {N} vectors{extra})")
             default = "compressed"
 
-    probes = probes or []
-    probe_entries = []
-    for i, pr in enumerate(probes):
-        entry = {"id": pr["id"], "label": pr["label"], "sh": np.asarray(pr["sh"], dtype=float)[: order * order].tolist(),
-                 "background": None}
-        if pr.get("background") is not None:
-            entry["background"] = p.add_array(f"probes/{i}_{_safe(pr['id'])}.bin",
-                                              np.asarray(pr["background"], dtype=np.float32))
-        probe_entries.append(entry)
-    if not probe_entries:
-        raise PrtkitError("the viewer needs at least one lighting probe")
+    probe_entries = add_probes(p, probes, order)
 
     p.manifest = {
         "format": "prtkit.view", "version": FORMAT_VERSION, "name": name, "order": order,
@@ -292,6 +282,21 @@ def _texel_layout(p: Payload, data, name: str):
     texels = {"resolution": [W, H], "index": p.add_array("texels/index.bin", index.astype(np.float32)),
               "albedo": p.add_array("texels/albedo.bin", albedo4)}
     return texels, vertex_normals, vertex_albedo
+
+
+def add_probes(p: Payload, probes: list[dict] | None, order: int) -> list[dict]:
+    """The manifest's probe entries (SH cut to `order`, backgrounds stored in `p`); PrtkitError if none."""
+    entries = []
+    for i, pr in enumerate(probes or []):
+        entry = {"id": pr["id"], "label": pr["label"], "sh": np.asarray(pr["sh"], dtype=float)[: order * order].tolist(),
+                 "background": None}
+        if pr.get("background") is not None:
+            entry["background"] = p.add_array(f"probes/{i}_{_safe(pr['id'])}.bin",
+                                              np.asarray(pr["background"], dtype=np.float32))
+        entries.append(entry)
+    if not entries:
+        raise PrtkitError("the viewer needs at least one lighting probe")
+    return entries
 
 
 def _safe(s: str) -> str:
