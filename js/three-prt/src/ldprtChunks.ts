@@ -54,19 +54,19 @@ vec4 coef(int t) {
     return texelFetch(uCoef, ivec2(i % COEF_WIDTH, i / COEF_WIDTH), 0);
 }
 
-// z_l of lobe k for the three colour channels (a mono model's one channel for all three).
-vec3 zhAt(int k, int l) {
-    int j = l / 4, e = l - 4 * j;
 #if LDPRT_CHANNELS == 3
-    return vec3(coef((3 * k) * NJ + j)[e], coef((3 * k + 1) * NJ + j)[e], coef((3 * k + 2) * NJ + j)[e]);
+#define ZC 3
 #else
-    return vec3(coef(k * NJ + j)[e]);
+#define ZC 1
 #endif
-}
+
+// The four texels and weights of a bilinear lookup of direction d in band 0 of the table; band l adds l * RS
+// rows. Computed once per lobe (the angles or the cube face cost more than a band's four fetches).
+struct Taps { int c0, c1, r0, rs; float tx, ty; };
 
 #if LDPRT_TABLE == 2
-// Bilinear lookup of band l in the bordered cube (the face and coordinates of prtkit.ldprt.evaluate._cube_taps).
-vec3 bandLookup(vec3 d, int l) {
+// Bordered cube: the face and coordinates of prtkit.ldprt.evaluate._cube_taps.
+Taps tableTaps(vec3 d) {
     vec3 q = abs(d);
     int f;
     float u, v;
@@ -79,40 +79,54 @@ vec3 bandLookup(vec3 d, int l) {
     }
     float fx = (u + 1.0) * 8.0 + 0.5, fy = (v + 1.0) * 8.0 + 0.5;
     int i0 = min(int(fx), 16), j0 = min(int(fy), 16);
-    float tx = fx - float(i0), ty = fy - float(j0);
-    int r = (6 * l + f) * 18 + j0;
-    vec3 a = mix(texelFetch(uBands, ivec2(i0, r), 0).rgb, texelFetch(uBands, ivec2(i0 + 1, r), 0).rgb, tx);
-    vec3 b = mix(texelFetch(uBands, ivec2(i0, r + 1), 0).rgb, texelFetch(uBands, ivec2(i0 + 1, r + 1), 0).rgb, tx);
-    return mix(a, b, ty);
+    return Taps(i0, i0 + 1, f * 18 + j0, 6 * 18, fx - float(i0), fy - float(j0));
 }
 #else
-vec3 bandLookup(vec3 d, int l) {
+// Lat-long: rows from the pole angle, columns from the azimuth (wrapping).
+Taps tableTaps(vec3 d) {
     float th = acos(clamp(d.y, -1.0, 1.0));
     float ph = atan(d.z, d.x);
     if (ph < 0.0) ph += 2.0 * PI;
     float fy = th / PI * 31.0, fx = ph / (2.0 * PI) * 64.0;
-    int j0 = min(int(fy), 30), i0 = int(fx) % 64, i1 = (i0 + 1) % 64;
-    float ty = fy - float(j0), tx = fx - floor(fx);
-    int r = 32 * l + j0;
-    vec3 a = mix(texelFetch(uBands, ivec2(i0, r), 0).rgb, texelFetch(uBands, ivec2(i1, r), 0).rgb, tx);
-    vec3 b = mix(texelFetch(uBands, ivec2(i0, r + 1), 0).rgb, texelFetch(uBands, ivec2(i1, r + 1), 0).rgb, tx);
-    return mix(a, b, ty);
+    int j0 = min(int(fy), 30), i0 = int(fx) % 64;
+    return Taps(i0, (i0 + 1) % 64, j0, 32, fx - floor(fx), fy - float(j0));
 }
 #endif
 
+// f_l at the taps: bilinear in band l's rows.
+vec3 bandAt(Taps p, int l) {
+    int r = p.r0 + l * p.rs;
+    vec3 a = mix(texelFetch(uBands, ivec2(p.c0, r), 0).rgb, texelFetch(uBands, ivec2(p.c1, r), 0).rgb, p.tx);
+    vec3 b = mix(texelFetch(uBands, ivec2(p.c0, r + 1), 0).rgb, texelFetch(uBands, ivec2(p.c1, r + 1), 0).rgb, p.tx);
+    return mix(a, b, p.ty);
+}
+
+// Lobe k's exit radiance: its z_l (ZC NJ texels, fetched once) times the lit band sums at its world axis.
 vec3 lobe(int k, vec3 axisWorld) {
+    vec4 z[ZC * NJ];
+    for (int i = 0; i < ZC * NJ; ++i) z[i] = coef(k * ZC * NJ + i);
     vec3 acc = vec3(0.0);
 #if LDPRT_TABLE
-    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(k, l) * bandLookup(axisWorld, l);
+    Taps p = tableTaps(axisWorld);
 #else
     float Y[NC];
     shEval(axisWorld, Y);
+#endif
     for (int l = 0; l < LDPRT_ORDER; ++l) {
+        int j = l / 4, e = l - 4 * j;
+#if LDPRT_CHANNELS == 3
+        vec3 zl = vec3(z[j][e], z[NJ + j][e], z[2 * NJ + j][e]);
+#else
+        vec3 zl = vec3(z[j][e]);
+#endif
+#if LDPRT_TABLE
+        acc += zl * bandAt(p, l);
+#else
         vec3 band = vec3(0.0);
         for (int i = l * l; i < (l + 1) * (l + 1); ++i) band += Y[i] * uL[i];
-        acc += zhAt(k, l) * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
-    }
+        acc += zl * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
 #endif
+    }
     return acc;
 }
 

@@ -1,0 +1,128 @@
+"""LDPRT in the viewer: frame cost of full evaluation against the light-specialised tables, in headless Chromium
+(software WebGL2 on SwiftShader: CPU figures, not a GPU's), and the per-light-change table fill.
+
+The model is a dense sphere (`--subdivisions 7`: 163,842 vertices) rigged by `procedural_bend` and posed half-way
+through its bend, RGB, order 6, 3 lobes with random axes and coefficients (the shader's cost does not depend on the
+values). The canvas is small (160 x 120) so that the vertex shader, where the lobes are shaded, dominates the
+frame. Baseline in the same page: the same frame with the mesh hidden (what the frame costs without LDPRT).
+
+Run: .venv/bin/python benchmarks/ldprt_viewer_bench.py [--subdivisions 7] [--lobes 3] [--frames 20]
+(needs node, chromium and viewer/node_modules: make browser-deps)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+DATA = REPO / "tests" / "data"
+
+BENCH_JS = """
+const v = window.prtViewer.viewer;
+v.bgMesh.visible = false;
+v.setAnimation('bend'); v.setTime(0.5);
+v.setOrbit(30, 20, v.framingDistance());
+const out = {};
+for (const e of ['full', 'latlong', 'cube', 'full', 'latlong', 'cube']) {
+  v.setEvaluation(e);
+  v.renderOnce(); v.renderOnce();
+  const ms = v.benchFrames(FRAMES);
+  (out[e] = out[e] || []).push(ms);
+}
+v.mesh.visible = false;
+out.empty = [v.benchFrames(FRAMES)];
+v.mesh.visible = true;
+const fills = {};
+for (const e of ['latlong', 'cube']) {
+  v.setEvaluation(e);
+  let s = 0;
+  for (let i = 0; i < 50; i++) { v.setLightRotation([Math.cos(i), 0, Math.sin(i), 0, 1, 0, -Math.sin(i), 0, Math.cos(i)]); s += v.tableFillMs; }
+  fills[e] = s / 50;
+}
+out.fills = fills;
+out.renderer = (() => { const gl = v.stage.renderer.getContext(); const d = gl.getExtension('WEBGL_debug_renderer_info');
+  return d ? gl.getParameter(d.UNMASKED_RENDERER_WEBGL) : 'unknown'; })();
+return out;
+"""
+
+
+def dense_model(subdivisions: int, lobes: int, order: int = 6, seed: int = 0):
+    """An LDPRTData on a bend-rigged sphere with random lobes (RGB)."""
+    from prtkit.ldprt.model import LDPRTData
+    from prtkit.ldprt.skinning import procedural_bend
+    from prtkit.scene.shapes import sphere_mesh
+
+    v, f, _ = sphere_mesh(1.0, subdivisions)
+    v = v.astype(np.float32)
+    n = v / np.linalg.norm(v, axis=1, keepdims=True)
+    t = np.cross(n, [0.0, 1.0, 0.0])
+    t[np.linalg.norm(t, axis=1) < 1e-6] = [1.0, 0, 0]
+    t /= np.linalg.norm(t, axis=1, keepdims=True)
+    rng = np.random.default_rng(seed)
+    axes = rng.normal(size=(len(v), lobes, 3))
+    axes[..., 2] = np.abs(axes[..., 2])
+    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+    zh = (rng.normal(size=(len(v), lobes, 3, order)) * np.exp(-0.5 * np.arange(order))).astype(np.float16)
+    skin = procedural_bend(v, f, 60.0).skin
+    return LDPRTData(order=order, sample_kind="vertices", axes=axes.astype(np.float16), zh=zh, positions=v,
+                     normals=n.astype(np.float32), albedo=np.full((len(v), 3), 0.8, np.float32), mesh_vertices=v,
+                     mesh_faces=f.astype(np.int32), vertex_normals=n.astype(np.float32),
+                     vertex_tangents=t.astype(np.float32), skin=skin)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--subdivisions", type=int, default=7)
+    ap.add_argument("--lobes", type=int, default=3)
+    ap.add_argument("--frames", type=int, default=20)
+    args = ap.parse_args()
+    from prtkit.viewer import make_server
+    from prtkit.viewer.payload_ldprt import build_ldprt_payload
+    from prtkit.viewer.probes import probe_from_file
+
+    model = dense_model(args.subdivisions, args.lobes)
+    probe = probe_from_file(DATA / "probes" / "uffizi_latlong_256x128.hdr", 6, "uffizi", "uffizi")
+    payload = build_ldprt_payload(model, name="sphere.ldprt", probes=[probe])
+    srv = make_server(payload)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{srv.server_address[1]}/?exposure=0"
+    spec = {"url": url, "width": 160, "height": 120, "timeoutMs": 590000,
+            "steps": [{"eval": BENCH_JS.replace("FRAMES", str(args.frames))}]}
+    with tempfile.TemporaryDirectory() as tmp:
+        sp, op = Path(tmp) / "spec.json", Path(tmp) / "out.json"
+        sp.write_text(json.dumps(spec))
+        t0 = time.perf_counter()
+        r = subprocess.run(["node", str(REPO / "tests" / "viewer" / "drive.mjs"), str(sp), str(op)],
+                           capture_output=True, text=True, timeout=900)
+        wall = time.perf_counter() - t0
+        srv.shutdown()
+        if r.returncode != 0 or not op.exists():
+            raise SystemExit(f"drive.mjs failed: {r.stderr[-2000:]}")
+        res = json.loads(op.read_text())["results"][0]
+    if "evalError" in res:
+        raise SystemExit(res["evalError"])
+    best = {k: min(res[k]) for k in ("full", "latlong", "cube", "empty")}
+    load = os.getloadavg()[0]
+    print(f"LDPRT viewer benchmark: {len(model.mesh_vertices):,} vertices, RGB, order 6, {args.lobes} lobes, "
+          f"skinned (2 joints), canvas 160x120; {res['renderer']}; load average {load:.1f}; page run {wall:.0f} s")
+    print(f"  frame (synced, best of 2 x {args.frames}): full {best['full']:.1f} ms, lat-long 64x32 "
+          f"{best['latlong']:.1f} ms, cube 16x16 {best['cube']:.1f} ms; mesh hidden {best['empty']:.1f} ms")
+    e = best["empty"]
+    for k in ("latlong", "cube"):
+        print(f"  full / {k}: whole frame {best['full'] / best[k]:.2f}x, LDPRT mesh pass "
+              f"{(best['full'] - e) / max(best[k] - e, 1e-9):.2f}x")
+    print(f"  table fill per light change (CPU, in the page): lat-long {res['fills']['latlong']:.2f} ms, "
+          f"cube {res['fills']['cube']:.2f} ms")
+
+
+if __name__ == "__main__":
+    main()
