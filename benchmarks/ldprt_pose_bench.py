@@ -16,7 +16,9 @@ and the same with the rest pose baked part by part (parts do not shadow each oth
 with only occluders nearer than each --tmax D (world units; D is also printed as a fraction of the mesh's
 bounding-box diagonal). Per vertex, the figures
 count hidden vertices too (the character's ball joints sit inside the limbs, lit in one pose and enclosed in
-another); the picture figures count what the camera of the gallery picture sees.
+another), so they are also given over the visible vertices (those the pose does not enclose: some of the
+re-bake's rays escape) and weighted by each vertex's share of the posed surface; the picture figures count what
+the camera of the gallery picture sees.
 """
 
 from __future__ import annotations
@@ -36,8 +38,20 @@ from prtkit.lighting.probe import load_probe, project_probe
 from prtkit.sh import rotate_sh_batch
 
 
-def rel(a, ref):
-    return float(np.sqrt(((a - ref) ** 2).sum() / (ref ** 2).sum()))
+def rel(a, ref, w=None):
+    """Relative RMS of a against ref; w (n,) weights the samples (default 1)."""
+    w = np.ones(len(ref)) if w is None else np.asarray(w, np.float64)
+    w = w.reshape((-1,) + (1,) * (np.ndim(ref) - 1))
+    return float(np.sqrt((w * (a - ref) ** 2).sum() / (w * ref ** 2).sum()))
+
+
+def vertex_areas(v, f):
+    """(V,) one third of the area of the triangles around each vertex (the vertex's share of the surface)."""
+    a = 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1)
+    out = np.zeros(len(v))
+    for k in range(3):
+        np.add.at(out, f[:, k], a / 3)
+    return out
 
 
 def dot(T, L):
@@ -72,6 +86,14 @@ def main():
     truth_prt = bake_skinned(mesh, args.animation, args.time, **kw)
     truth = dot(truth_prt.transfer.astype(np.float64), L)
     print(f"re-bake of the pose: {time.perf_counter() - t0:.1f} s")
+    # Visible vertices: not enclosed in the pose, i.e. some of the re-bake's shadow rays escape (its shadowed
+    # T_00 = (1 / pi) int V max(n.w, 0) Y_00 dw is 0 only for a vertex no ray leaves: inside a ball joint or a
+    # limb). Area weights: each vertex's share of the posed surface (the ball joints' vertices are small).
+    t00 = truth_prt.transfer[:, :, 0].astype(np.float64).mean(axis=1)
+    visible = t00 > 1e-3 * np.median(t00[t00 > 0])
+    area = vertex_areas(np.asarray(truth_prt.mesh_vertices, np.float64), np.asarray(truth_prt.mesh_faces))
+    print(f"visible vertices (not enclosed in the pose): {int(visible.sum())} of {len(visible)}; their share of the "
+          f"surface {area[visible].sum() / area.sum():.3f}")
     models = {}
     view = None
     diag = float(np.linalg.norm(np.ptp(mesh.vertices, axis=0)))
@@ -93,6 +115,10 @@ def main():
         print(f"{label}: per vertex: total {rel(ld, truth):.4f}, fit error {rel(ld, rigid):.4f}, unmodellable "
               f"{rel(rigid, truth):.4f}; rest-pose fit rel. RMS {model.metadata['fit']['rel_rms_half']:.4f} "
               f"(transfer); {time.perf_counter() - t0:.1f} s")
+        print(f"{label}: visible vertices: total {rel(ld[visible], truth[visible]):.4f}, fit error "
+              f"{rel(ld[visible], rigid[visible]):.4f}, unmodellable {rel(rigid[visible], truth[visible]):.4f}; "
+              f"area-weighted, all vertices: total {rel(ld, truth, area):.4f}, fit error {rel(ld, rigid, area):.4f}, "
+              f"unmodellable {rel(rigid, truth, area):.4f}")
         if view is None:
             view = pose_view(model, args)
         img = {k: view.shade(x.astype(np.float32)) for k, x in (("ld", ld), ("rigid", rigid), ("truth", truth))}

@@ -7,7 +7,10 @@ values). The canvas is small (160 x 120) so that the vertex shader, where the lo
 frame. Baseline in the same page: the same frame with the mesh hidden (what the frame costs without LDPRT).
 
 Run: .venv/bin/python benchmarks/ldprt_viewer_bench.py [--subdivisions 7] [--lobes 3] [--frames 20]
-(needs node, chromium and viewer/node_modules: make browser-deps)
+     .venv/bin/python benchmarks/ldprt_viewer_bench.py --picture docs/gallery/ldprt_viewer_fox.png
+(needs node, chromium and viewer/node_modules: make browser-deps). --picture instead writes the gallery picture:
+the page playing the Fox (tests/data/scenes/Fox.glb; shadowed bake, 256 rays, 3 lobes) at Walk 0.5 s, beside
+`prtkit render`'s frame of the same pose.
 """
 
 from __future__ import annotations
@@ -84,7 +87,10 @@ def main() -> None:
     ap.add_argument("--subdivisions", type=int, default=7)
     ap.add_argument("--lobes", type=int, default=3)
     ap.add_argument("--frames", type=int, default=20)
+    ap.add_argument("--picture", default=None)
     args = ap.parse_args()
+    if args.picture:
+        return picture(Path(args.picture))
     from prtkit.viewer import make_server
     from prtkit.viewer.payload_ldprt import build_ldprt_payload
     from prtkit.viewer.probes import probe_from_file
@@ -122,6 +128,56 @@ def main() -> None:
               f"{(best['full'] - e) / max(best[k] - e, 1e-9):.2f}x")
     print(f"  table fill per light change (CPU, in the page): lat-long {res['fills']['latlong']:.2f} ms, "
           f"cube {res['fills']['cube']:.2f} ms")
+
+
+def picture(out: Path) -> None:
+    """The page (tone mapped, with its panel) and prtkit render's frame of the Fox at Walk 0.5 s, side by side."""
+    from PIL import Image
+
+    from prtkit.ldprt.fit import FitSettings, fit_ldprt
+    from prtkit.ldprt.gltfskin import load_skinned_mesh
+    from prtkit.ldprt.skinning import bake_skinned
+    from prtkit.render.camera import orbit
+    from prtkit.render.ldprt import ldprt_frame
+    from prtkit.render.tonemap import auto_exposure, to_uint8, tonemap
+    from prtkit.viewer import make_server
+    from prtkit.viewer.payload_ldprt import build_ldprt_payload
+    from prtkit.viewer.probes import probe_from_file
+
+    mesh = load_skinned_mesh(DATA / "scenes" / "Fox.glb")
+    model = fit_ldprt(bake_skinned(mesh, order=6, rays=256, mode="shadowed"), FitSettings(lobes=3, regularise=True))
+    model.skin = mesh.skin
+    probe = probe_from_file(DATA / "probes" / "uffizi_latlong_256x128.hdr", 6, "uffizi", "uffizi")
+    payload = build_ldprt_payload(model, name="Fox.ldprt", probes=[probe])
+    v = np.asarray(model.mesh_vertices)
+    cam = orbit(40.0, 12.0, bounds=np.stack([v.min(0), v.max(0)]), fov=35.0, width=400, height=400)
+    srv = make_server(payload)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    with tempfile.TemporaryDirectory() as tmp:
+        shot = Path(tmp) / "page.png"
+        js = f"""const v = window.prtViewer.viewer;
+v.setAnimation('Walk'); v.setTime(0.5); v.setEvaluation('latlong');
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+v.renderOnce(); return 0;"""
+        spec = {"url": f"http://127.0.0.1:{srv.server_address[1]}/?animation=Walk", "width": 960, "height": 400,
+                "steps": [{"eval": js}, {"screenshot": str(shot)}]}
+        sp, op = Path(tmp) / "spec.json", Path(tmp) / "out.json"
+        sp.write_text(json.dumps(spec))
+        r = subprocess.run(["node", str(REPO / "tests" / "viewer" / "drive.mjs"), str(sp), str(op)],
+                           capture_output=True, text=True, timeout=600)
+        srv.shutdown()
+        if r.returncode != 0:
+            raise SystemExit(f"drive.mjs failed: {r.stderr[-2000:]}")
+        page = Image.open(shot).convert("RGB")
+    L = np.asarray(payload.manifest["probes"][0]["sh"])
+    rgb, alpha = ldprt_frame(model, L, cam, "Walk", 0.5, "latlong", spp=4)
+    cpu = Image.fromarray(to_uint8(tonemap(rgb, auto_exposure(rgb, alpha), "filmic")))
+    canvas = Image.new("RGB", (page.width + cpu.width, max(page.height, cpu.height)), (17, 17, 17))
+    canvas.paste(page, (0, 0))
+    canvas.paste(cpu, (page.width, 0))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    canvas.save(out, optimize=True)
+    print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KiB): left the page (lat-long tables), right prtkit render")
 
 
 if __name__ == "__main__":
