@@ -81,7 +81,16 @@ def test_cli_fit_info_and_bad_input(tmp_path, capsys):
     assert main(["info", str(out)]) == 0
     info = capsys.readouterr().out
     assert any(line.split() == ["lobes", "2"] for line in info.splitlines()), info
-    for args, what in ((["--lobes", "5"], "--lobes"), (["--lobes", "0"], "--lobes")):
+    # --ridge sets the lambda (and implies --regularise): a stronger ridge keeps the coefficients smaller
+    strong = tmp_path / "strong.ldprt"
+    assert main(["ldprt", "fit", str(src), "-o", str(strong), "--lobes", "2", "--ridge", "1e-2", "-q"]) == 0
+    assert "lambda 0.01" in capsys.readouterr().out
+    from prtkit.ldprt.model import load_ldprt
+
+    weak, stiff = load_ldprt(out), load_ldprt(strong)
+    assert stiff.metadata["fit"]["lambda"] == 1e-2 and weak.metadata["fit"]["lambda"] == 1e-4
+    assert np.abs(stiff.zh.astype(float)).sum() < np.abs(weak.zh.astype(float)).sum()
+    for args, what in ((["--lobes", "5"], "--lobes"), (["--lobes", "0"], "--lobes"), (["--ridge", "-1"], "--ridge")):
         bad = tmp_path / "bad.ldprt"
         assert main(["ldprt", "fit", str(src), "-o", str(bad)] + args) == 2
         err = capsys.readouterr().err

@@ -74,11 +74,15 @@ def ldprt_group() -> None:
 @click.option("--explicit-linear", is_flag=True, help="Store bands 0 and 1 exactly; lobes fit bands >= 2.")
 @click.option("--regularise", is_flag=True, help="Ridge-regularised fit (lambda 1e-4): no large cancelling "
               "coefficients to blow up in half floats.")
+@click.option("--ridge", default=None, type=float, metavar="LAMBDA",
+              help="The ridge lambda of --regularise (implies it; default 1e-4). 1e-3 lets the lobes cancel less, "
+              "which cuts the light-specialised tables' error about 1.7x for 2% more radiance error "
+              "(docs/ldprt.md).")
 @click.option("--starts", default=3, show_default=True, type=int, help="Starts of the multi-lobe fit.")
 @click.option("--skin", "skin_path", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="glTF (.glb) whose skin and animations drive the mesh (must match the bake's mesh).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
-def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, starts, skin_path, quiet):
+def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, ridge, starts, skin_path, quiet):
     """Fit LDPRT lobes to INPUT (a vertex or texel .prt) and write OUTPUT (.ldprt)."""
     from ..io.prtfile import load_prt
     from ..ldprt.fit import MAX_LOBES, FitSettings, fit_ldprt
@@ -90,6 +94,10 @@ def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, st
         raise click.BadParameter(f"must be between 1 and {MAX_LOBES}, got {lobes}", param_hint="--lobes")
     if not 1 <= starts <= 64:
         raise click.BadParameter(f"must be between 1 and 64, got {starts}", param_hint="--starts")
+    if ridge is not None:
+        if not (ridge >= 0 and ridge < float("inf")):
+            raise click.BadParameter(f"must be a lambda >= 0, got {ridge}", param_hint="--ridge")
+        regularise = ridge
     skin = None
     prt = load_prt(input)
     if skin_path is not None:
@@ -105,7 +113,7 @@ def fit_cmd(input, output, lobes, optimise_axis, explicit_linear, regularise, st
     f = model.metadata["fit"]
     click.echo(f"{input} -> {output}: {model.n_samples} {model.sample_kind}, order {model.order}, "
                f"{model.n_channels} channel(s), {lobes} lobe(s)"
-               + (" + explicit linears" if explicit_linear else "") + (", regularised" if regularise else ""))
+               + (" + explicit linears" if explicit_linear else "") + (f", regularised (lambda {settings.lam():g})" if regularise else ""))
     click.echo(f"  fit error: relative RMS {f['rel_rms']:.5g} (float), {f['rel_rms_half']:.5g} after half-float "
                f"quantisation; {100 * f['converged']:.1f}% converged; {f['time_s']:.1f} s")
 
