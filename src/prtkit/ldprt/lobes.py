@@ -248,7 +248,7 @@ def best_single_axis(t, bands=None, lam: float = 0.0, fallback=None, candidates:
 
 
 def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, max_iter: int = 40,
-              seed: int = 0, fallback=None, restart_tol: float = 1e-3, restart_share: float = 1.0):
+              seed: int = 0, fallback=None, restart_tol: float = 1e-3):
     """Fit `n_lobes` lobes to every transfer vector: greedy start, joint BFGS, several starts, best kept.
 
     Greedy start (the talk: "iteratively approximate a single lobe, compute residual, repeat"): lobe k is the
@@ -271,10 +271,6 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
         Axis where a transfer vector has no linear part (the normal).
     restart_tol : float
         Relative residual (f / |t|^2) under which a sample skips the extra starts; 0 restarts every sample.
-    restart_share : float in (0, 1]
-        Restart only the samples with the largest residuals after the first joint fit that together hold this
-        share of the batch's total residual (1: every sample above restart_tol). The fit error is the total
-        residual, so the many samples that hold little of it gain little from their restarts.
 
     Returns
     -------
@@ -299,10 +295,6 @@ def fit_lobes(t, n_lobes: int, bands=None, lam: float = 0.0, starts: int = 3, ma
         # Restart only samples the greedy start left with a residual above restart_tol of their energy: on the
         # demo bake the 20% below 1e-3 hold 0.6% of what the restarts gain (measured, docs/ldprt.md).
         redo = np.flatnonzero(~(best_f <= restart_tol * (t ** 2).sum(axis=(1, 2))))
-        if restart_share < 1.0 and len(redo):
-            order = redo[np.argsort(-best_f[redo])]
-            held = np.cumsum(best_f[order])
-            redo = np.sort(order[: int(np.searchsorted(held, restart_share * best_f.sum())) + 1])
         for _ in range(starts - 1):
             jitter = A + 0.55 * np.einsum("bij,bkj->bki", D, rng.standard_normal(A.shape[1:])[None].repeat(
                 len(A), axis=0))
