@@ -175,3 +175,14 @@ def _rotated(L, R):
     from prtkit.sh import rotate_sh
 
     return rotate_sh(np.asarray(L, float), np.asarray(R, float))
+
+
+def test_view_cli_rejects_a_broken_ldprt(tmp_path, capsys):
+    """`prtkit view X.ldprt` on a file that is not an .ldprt: one line naming it, exit 2, no server."""
+    from prtkit.cli.main import main
+
+    bad = tmp_path / "broken.ldprt"
+    bad.write_bytes(b"not an npz container")
+    assert main(["view", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "broken.ldprt" in err[0]
