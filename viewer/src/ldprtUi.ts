@@ -1,8 +1,8 @@
 // The page of the LDPRT viewer: its panel (evaluation, lighting, exposure, animation, play/pause, time scrub,
 // light spin), the shift/right-drag that turns the light, and window.prtViewer for tests and benchmarks.
-import * as THREE from 'three';
-import { axisAngle, mat3Mul, type LDPRTEvaluation } from 'three-prt';
+import { type LDPRTEvaluation } from 'three-prt';
 import { LDPRTViewer, type LDPRTManifest } from './ldprtViewer';
+import { bindLightDrag } from './ui';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
@@ -101,27 +101,4 @@ function bind(v: LDPRTViewer, exposure: string | null) {
   window.addEventListener('resize', () => v.resize());
   v.resize();
   sync(v);
-}
-
-/** Shift+drag or right-drag: yaw about world +Y, pitch about the camera's right axis (as the PRT viewer). */
-function bindLightDrag(v: LDPRTViewer) {
-  const canvas = v.stage.renderer.domElement;
-  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
-  let last: [number, number] | null = null;
-  canvas.addEventListener('pointerdown', (e) => {
-    if (!(e.shiftKey || e.button === 2)) return;
-    last = [e.clientX, e.clientY];
-    v.stage.controls.enabled = false;
-    canvas.setPointerCapture(e.pointerId);
-  });
-  canvas.addEventListener('pointermove', (e) => {
-    if (!last) return;
-    const dx = e.clientX - last[0], dy = e.clientY - last[1];
-    last = [e.clientX, e.clientY];
-    const right = new THREE.Vector3().setFromMatrixColumn(v.stage.camera.matrixWorld, 0).normalize();
-    v.setLightRotation(mat3Mul(axisAngle(0, 1, 0, dx * 0.01), mat3Mul(axisAngle(right.x, right.y, right.z, dy * 0.01), v.lightRot)));
-  });
-  const end = () => { last = null; v.stage.controls.enabled = true; };
-  canvas.addEventListener('pointerup', end);
-  canvas.addEventListener('pointercancel', end);
 }

@@ -103,8 +103,8 @@ export function bindUi(v: Viewer, exposure: string | null) {
   v.resize();
 }
 
-/** Shift+drag or right-drag: yaw about world +Y, pitch about the camera's right axis. */
-function bindLightDrag(v: Viewer) {
+/** Shift+drag or right-drag: yaw about world +Y, pitch about the camera's right axis (also the LDPRT page's). */
+export function bindLightDrag(v: Pick<Viewer, 'stage' | 'lightRot' | 'setLightRotation'>) {
   const canvas = v.stage.renderer.domElement;
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   let last: [number, number] | null = null;
