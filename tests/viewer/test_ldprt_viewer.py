@@ -138,6 +138,16 @@ for (const e of ['full', 'latlong', 'cube']) {
   v.setEvaluation('full'); v.lighting.refresh();
 }
 return out;"""})
+    # play, pause and the light spin run on the page's own frame loop (requestAnimationFrame)
+    steps.append({"eval": """
+const v = window.prtViewer.viewer, wait = (ms) => new Promise((r) => setTimeout(r, ms));
+v.setAnimation('Walk'); v.setTime(0.1); v.setLightRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+v.play(true); v.spin(true);
+await wait(1500);
+v.play(false); v.spin(false);
+const t1 = v.time, R = v.lightRot.slice();
+await wait(400);
+return {t1, t2: v.time, R, playLabel: document.getElementById('ldprtPlay').textContent};"""})
     steps.append({"eval": """
 const v = window.prtViewer.viewer;
 const g = v.mesh.geometry, a = Object.keys(g.attributes).sort();
@@ -146,7 +156,11 @@ return {skinned: !!v.mesh.isSkinnedMesh, attributes: a, bones: v.mesh.skeleton ?
     out = drive({"url": fox_url, "width": 480, "height": 360, "steps": steps})
     assert page_errors(out) == []
     res = out["results"]
-    meta, emptied = res[-1], res[-2]
+    meta, played, emptied = res[-1], res[-2], res[-3]
+    # the animation advanced while playing and stopped when paused; the light turned about +Y
+    assert played["t1"] != 0.1 and played["t2"] == played["t1"] and played["playLabel"] == "play", played
+    R = np.asarray(played["R"]).reshape(3, 3)
+    assert np.allclose(R @ R.T, np.eye(3), atol=1e-9) and np.allclose(R[1], [0, 1, 0]) and R[0, 0] < 1 - 1e-6
     print("sum of the frame before / after emptying the tables:", emptied)
     assert emptied["full"][0] > 0 and abs(emptied["full"][1] - emptied["full"][0]) < 1e-6 * emptied["full"][0]
     for e in ("latlong", "cube"):
