@@ -200,3 +200,55 @@ def test_view_cli_rejects_a_broken_ldprt(tmp_path, capsys):
     assert main(["view", str(bad)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "broken.ldprt" in err[0]
+
+
+def test_unskinned_model_in_the_rest_pose(drive, page_errors, decode_linear, cpu_ref, data_dir):
+    """A model without a skin (a plain Mesh, no animations) shades as `prtkit render` draws it, explicit linears,
+    mono, cube table."""
+    import threading
+
+    from prtkit.ldprt.fit import FitSettings, fit_ldprt
+    from prtkit.render.ldprt import ldprt_frame
+    from prtkit.scene.shapes import sphere_mesh
+    from prtkit.sh import clamped_cosine_zh, zh_to_sh
+    from prtkit.viewer import make_server
+    from prtkit.viewer.payload_ldprt import build_ldprt_payload
+    from prtkit.viewer.probes import probe_from_file
+
+    from prtkit.io.prtfile import PRTData
+
+    v, f, _ = sphere_mesh(1.0, 3)
+    n = v / np.linalg.norm(v, axis=1, keepdims=True)
+    # a transfer that darkens towards -x and -y (not a clamped cosine: the lobes must tilt off the normal)
+    t = zh_to_sh(clamped_cosine_zh(4), n)[:, None, :] / np.pi * (0.6 + 0.4 * np.clip(n[:, :1] + n[:, 1:2], -1, 1))[:, :, None]
+    prt = PRTData(transfer=t.astype(np.float32), order=4, sample_kind="vertices", positions=v.astype(np.float32),
+                  normals=n.astype(np.float32), albedo=np.full((len(v), 3), 0.7, np.float32), albedo_applied=True,
+                  mesh_vertices=v.astype(np.float32), mesh_faces=f.astype(np.int32), metadata={"mode": "synthetic"})
+    model = fit_ldprt(prt, FitSettings(lobes=2, explicit_linear=True, regularise=True))
+    probe = probe_from_file(data_dir / "probes" / "uffizi_latlong_256x128.hdr", 4, "uffizi", "uffizi")
+    payload = build_ldprt_payload(model, name="sphere.ldprt", probes=[probe])
+    assert payload.manifest["animations"] == [] and payload.manifest["explicitLinear"]
+    srv = make_server(payload)
+    threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True).start()
+    from prtkit.render.camera import orbit
+
+    cam = orbit(30.0, 20.0, bounds=np.array([[-1.0, -1, -1], [1, 1, 1]]), fov=35.0, width=160, height=120)
+    js = f"""const v = window.prtViewer.viewer;
+v.bgMesh.visible = false; v.setEvaluation('cube');
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+return {{img: v.readLinear(160, 120), skinned: !!v.mesh.isSkinnedMesh}};"""
+    try:
+        out = drive({"url": f"http://127.0.0.1:{srv.server_address[1]}/", "width": 320, "height": 240,
+                     "steps": [{"eval": js}]})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    res = out["results"][0]
+    assert res["skinned"] is False
+    rgb, alpha = decode_linear(res["img"])
+    L = np.asarray(payload.manifest["probes"][0]["sh"])
+    ref, ref_alpha = ldprt_frame(model, L, cam, None, 0.0, "cube", spp=1)
+    err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
+    print(f"unskinned LDPRT page vs CPU (cube, linears): {100 * err:.3f}% over {n_pix} pixels")
+    assert n_pix > 0.1 * 160 * 120 and err < 0.02
