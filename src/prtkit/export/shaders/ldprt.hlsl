@@ -1,6 +1,7 @@
 // LDPRT for HLSL (prtkit, docs/exports.md "LDPRT glTF"): skinning of the tangent frame and exit radiance of the
-// zonal-harmonic lobes, full evaluation (LDPRT_TABLE 0, O(n^2) per lobe) or the light-specialised lat-long band
-// table (LDPRT_TABLE 1, O(n) per lobe; layout as in ldprt.vert.glsl). Mono or RGB models (LDPRT_CHANNELS),
+// zonal-harmonic lobes, full evaluation (LDPRT_TABLE 0, O(n^2) per lobe) or the light-specialised band table
+// (O(n) per lobe): 64x32 lat-long (LDPRT_TABLE 1) or 16x16 cube with borders (LDPRT_TABLE 2); layouts as in
+// ldprt.vert.glsl. Mono or RGB models (LDPRT_CHANNELS),
 // explicit linears or not (LDPRT_LINEAR), RGB light, prtkit SH convention (real orthonormal, Condon-Shortley
 // phase, index l*l+l+m, +Y up). The per-vertex ZH and linears come from the buffer uCoef, NT float4 a vertex in
 // the order of ldprt.vert.glsl (prtkit.export.gltf_ldprt.coefficient_texels), indexed by SV_VertexID.
@@ -92,23 +93,51 @@ float linearTerm(float3 t, float3 b, float3 n, float4 c, int ch) {
     return c.x * uL[0][ch] - w.y * uL[1][ch] + w.z * uL[2][ch] - w.x * uL[3][ch];
 }
 
-float3 bandLookup(float3 d, int l) {
+// The four texels and weights of a bilinear lookup of d in band 0 of the table; band l adds l * rs rows
+// (computed once per lobe, as in ldprt.vert.glsl).
+struct Taps { int c0, c1, r0, rs; float tx, ty; };
+
+#if LDPRT_TABLE == 2
+Taps tableTaps(float3 d) {
+    float3 q = abs(d);
+    int f;
+    float u, v;
+    if (q.x >= q.y && q.x >= q.z) {
+        if (d.x > 0.0) { f = 0; u = -d.z / q.x; v = -d.y / q.x; } else { f = 1; u = d.z / q.x; v = -d.y / q.x; }
+    } else if (q.y >= q.z) {
+        if (d.y > 0.0) { f = 2; u = d.x / q.y; v = d.z / q.y; } else { f = 3; u = d.x / q.y; v = -d.z / q.y; }
+    } else {
+        if (d.z > 0.0) { f = 4; u = d.x / q.z; v = -d.y / q.z; } else { f = 5; u = -d.x / q.z; v = -d.y / q.z; }
+    }
+    float fx = (u + 1.0) * 8.0 + 0.5, fy = (v + 1.0) * 8.0 + 0.5;
+    int i0 = min(int(fx), 16), j0 = min(int(fy), 16);
+    Taps p = { i0, i0 + 1, f * 18 + j0, 6 * 18, fx - i0, fy - j0 };
+    return p;
+}
+#else
+Taps tableTaps(float3 d) {
     float th = acos(clamp(d.y, -1.0, 1.0));
     float ph = atan2(d.z, d.x);
     if (ph < 0.0) ph += 2.0 * PI;
     float fy = th / PI * 31.0, fx = ph / (2.0 * PI) * 64.0;
-    int j0 = min(int(fy), 30), i0 = int(fx) % 64, i1 = (i0 + 1) % 64;
-    float ty = fy - j0, tx = fx - floor(fx);
-    int r = 32 * l + j0;
-    float3 a = lerp(uBands.Load(int3(i0, r, 0)).rgb, uBands.Load(int3(i1, r, 0)).rgb, tx);
-    float3 b = lerp(uBands.Load(int3(i0, r + 1, 0)).rgb, uBands.Load(int3(i1, r + 1, 0)).rgb, tx);
-    return lerp(a, b, ty);
+    int j0 = min(int(fy), 30), i0 = int(fx) % 64;
+    Taps p = { i0, (i0 + 1) % 64, j0, 32, fx - floor(fx), fy - j0 };
+    return p;
+}
+#endif
+
+float3 bandAt(Taps p, int l) {
+    int r = p.r0 + l * p.rs;
+    float3 a = lerp(uBands.Load(int3(p.c0, r, 0)).rgb, uBands.Load(int3(p.c1, r, 0)).rgb, p.tx);
+    float3 b = lerp(uBands.Load(int3(p.c0, r + 1, 0)).rgb, uBands.Load(int3(p.c1, r + 1, 0)).rgb, p.tx);
+    return lerp(a, b, p.ty);
 }
 
 float3 lobe(float3 a, uint base, int k) {
     float3 acc = 0;
 #if LDPRT_TABLE
-    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(base, k, l) * bandLookup(a, l);
+    Taps p = tableTaps(a);
+    for (int l = 0; l < LDPRT_ORDER; ++l) acc += zhAt(base, k, l) * bandAt(p, l);
 #else
     float Y[NC];
     shEval(a, Y);
