@@ -51,6 +51,9 @@ class MeshPart:
         Linear RGB albedo texture, row 0 = top of the image (v = 1).
     notes : list of str
         What the loader noticed (e.g. a texture it could not read).
+    emission : (3,) float64 or None
+        Emitted radiance of the material (OBJ ``Ke``; glTF ``emissiveFactor`` times
+        ``KHR_materials_emissive_strength``), None when it emits nothing.
     """
 
     name: str
@@ -63,6 +66,7 @@ class MeshPart:
     base_color: np.ndarray | None = None
     texture: np.ndarray | None = None
     notes: list = field(default_factory=list)
+    emission: np.ndarray | None = None
 
 
 def srgb_to_linear(c) -> np.ndarray:
@@ -108,6 +112,27 @@ def _material_albedo(mesh, notes: list) -> tuple[np.ndarray | None, np.ndarray |
         notes.append("material has a texture but the mesh has no UVs; texture ignored")
         texture = None
     return base, texture, uvs
+
+
+def _material_emission(mesh) -> np.ndarray | None:
+    """Emitted radiance (3,) of a trimesh mesh's material (OBJ ``Ke``, glTF ``emissiveFactor``, already times
+    its ``KHR_materials_emissive_strength``: see `_gltf_json_for_trimesh`), or None when it emits nothing."""
+    import trimesh
+
+    mat = getattr(mesh.visual, "material", None)
+    if mat is None:
+        return None
+    if isinstance(mat, trimesh.visual.material.PBRMaterial):
+        e = mat.emissiveFactor
+    else:
+        e = getattr(mat, "kwargs", {}).get("ke")
+    try:
+        e = np.asarray([float(x) for x in np.ravel(e)[:3]]) if e is not None else None
+    except (TypeError, ValueError):
+        return None
+    if e is None or e.shape != (3,) or not np.all(np.isfinite(e)) or not np.any(e > 0):
+        return None
+    return np.maximum(e, 0.0)
 
 
 def uv_area(uv: np.ndarray, faces: np.ndarray) -> float:
@@ -161,7 +186,8 @@ def _part_from_trimesh(name: str, mesh, transform: np.ndarray) -> MeshPart:
         if np.linalg.det(m3) < 0:  # a mirroring transform turns the winding inside out: undo it
             f = f[:, ::-1].copy()
     return MeshPart(name=name, vertices=v, faces=f, normals=normals, uvs=uvs, vertex_colors=colors,
-                    lightmap_uvs=lightmap, base_color=base, texture=texture, notes=notes)
+                    lightmap_uvs=lightmap, base_color=base, texture=texture, notes=notes,
+                    emission=_material_emission(mesh))
 
 
 def _normalise_obj(text: str) -> str:
@@ -228,6 +254,12 @@ def _gltf_json_for_trimesh(tree: dict) -> dict:
             attrs = prim.get("attributes", {})
             if "TEXCOORD_1" in attrs and _TEXCOORD_1 not in attrs:
                 attrs[_TEXCOORD_1] = attrs.pop("TEXCOORD_1")
+    for mat in tree.get("materials", []):  # trimesh drops the extension: fold the strength into the factor
+        ext = mat.get("extensions", {}) if isinstance(mat, dict) else {}
+        strength = ext.get("KHR_materials_emissive_strength", {}).get("emissiveStrength") \
+            if isinstance(ext, dict) and isinstance(ext.get("KHR_materials_emissive_strength"), dict) else None
+        if isinstance(strength, (int, float)) and not isinstance(strength, bool) and "emissiveFactor" in mat:
+            mat["emissiveFactor"] = [float(x) * float(strength) for x in mat["emissiveFactor"]]
     for image in tree.get("images", []):
         uri = image.get("uri")
         if isinstance(uri, str) and not uri.startswith("data:"):

@@ -48,6 +48,9 @@ class SceneObject:
         The scene file's translucent material (a name or a table; prtkit.bake.subsurface reads it).
     brdf : prtkit.scene.brdf.BRDF or None
         The scene file's glossy BRDF (None: Lambertian); glossy shading of matrix bakes reads it.
+    emission : (3,) float64 or None
+        Emitted radiance of the front faces (linear RGB; OBJ ``Ke``, glTF ``emissiveFactor``, or the scene
+        file's ``emission``): the object is then also an area light (prtkit.scene.local_lights).
     """
 
     name: str
@@ -64,6 +67,7 @@ class SceneObject:
     subsurface: object = None
     lightmap_uvs: np.ndarray | None = None
     brdf: object = None
+    emission: np.ndarray | None = None
 
     def __post_init__(self):
         v = self.vertices
@@ -113,6 +117,8 @@ class Scene:
     objects: list
     name: str = "scene"
     source: str = ""
+    #: Local lights of the scene file (prtkit.scene.local_lights.LocalLight); emissive objects add their own.
+    lights: list = field(default_factory=list)
 
     def __post_init__(self):
         if not self.objects:

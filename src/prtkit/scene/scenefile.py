@@ -16,6 +16,7 @@ optional albedo overriding the mesh's material, an orientation policy and a tran
     translate = [0, 0, 0]
     subsurface = "marble"        # translucent (docs/subsurface.md): a material name or a table
     brdf = { kind = "phong", exponent = 32, specular = 0.5 }   # glossy (docs/glossy.md); default Lambertian
+    emission = [0, 0, 0]         # emitted radiance of the front faces (default: the material's Ke / emissive)
 
     [[objects]]
     name = "ground"
@@ -23,6 +24,12 @@ optional albedo overriding the mesh's material, an orientation policy and a tran
     size = [1.0, 1.0]
     divisions = 64
     albedo = [0.6, 0.45, 0.35]
+
+    [[lights]]                   # local lights (prtkit.scene.local_lights, docs/scenes.md "Lights")
+    name = "lamp"
+    kind = "point"               # point | spot | quad
+    position = [0, 1, 0]
+    power = 10                   # or intensity (point, spot) / radiance (quad); color = [r, g, b] multiplies
 
 A bare mesh file (or a glTF with several nodes) gives a scene where every mesh part is a receiver.
 """
@@ -38,6 +45,7 @@ import numpy as np
 from ..errors import PrtkitError
 from ..io.meshes import MESH_SUFFIXES, MeshPart, load_mesh_file
 from .brdf import brdf_from_spec
+from .local_lights import lights_from_spec
 from .objects import ROLES, Scene, SceneObject
 from .repair import repair_mesh
 from .shapes import SHAPES
@@ -49,7 +57,8 @@ __all__ = ["load_scene", "object_from_arrays", "DEFAULT_ALBEDO", "SCENE_SUFFIXES
 DEFAULT_ALBEDO = 0.8
 SCENE_SUFFIXES = (".toml", ".json")
 _OBJECT_KEYS = {"name", "mesh", "shape", "role", "albedo", "orient", "scale", "rotate", "translate", "matrix",
-                "size", "divisions", "inward", "radius", "subdivisions", "segments", "subsurface", "brdf"}
+                "size", "divisions", "inward", "radius", "subdivisions", "segments", "subsurface", "brdf",
+                "emission"}
 
 
 def _albedo_value(value, where: str) -> np.ndarray:
@@ -66,6 +75,19 @@ def _albedo_value(value, where: str) -> np.ndarray:
     if a.size != 3 or not np.all(np.isfinite(a)) or a.min() < 0 or a.max() > 1:
         raise PrtkitError(f"{where}: albedo must be one number or three numbers in [0, 1], got {value!r}")
     return a
+
+
+def _emission_value(value, where: str) -> np.ndarray:
+    """An object's `emission`: one number or three, >= 0 (radiance, linear RGB)."""
+    try:
+        e = np.asarray(value, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        e = np.zeros(0)
+    if isinstance(value, bool) or e.size not in (1, 3) or not np.all(np.isfinite(e)):
+        raise PrtkitError(f"{where}: emission must be one number or three (radiance, linear RGB), got {value!r}")
+    if e.min() < 0:
+        raise PrtkitError(f"{where}: negative emission {value!r} (a light emits power >= 0)")
+    return np.repeat(e, 3) if e.size == 1 else e
 
 
 def object_from_arrays(name, vertices, faces, *, normals=None, uvs=None, albedo=None, vertex_colors=None,
@@ -204,6 +226,7 @@ def _objects_from_entry(spec: dict, base: Path, where: str) -> list[SceneObject]
                                       albedo=albedo, vertex_colors=part.vertex_colors, base_color=part.base_color,
                                       texture=part.texture, role=role, orient=orient, source=str(mesh_path),
                                       notes=part.notes, lightmap_uvs=part.lightmap_uvs))
+        out[-1].emission = part.emission
     return out
 
 
@@ -241,6 +264,7 @@ def load_scene(path) -> Scene:
                                            normals=part.normals, uvs=part.uvs, vertex_colors=part.vertex_colors,
                                            base_color=part.base_color, texture=part.texture, source=str(path),
                                            notes=part.notes, lightmap_uvs=part.lightmap_uvs))
+            objs[-1].emission = part.emission
         names = [o.name for o in objs]
         for i, o in enumerate(objs):  # glTF node names may repeat
             if names.count(o.name) > 1:
@@ -252,9 +276,11 @@ def load_scene(path) -> Scene:
     spec = _read_scene_file(path)
     if not isinstance(spec, dict) or not isinstance(spec.get("objects"), list) or not spec["objects"]:
         raise PrtkitError(f"{path}: a scene file needs a non-empty `objects` list ([[objects]] in TOML)")
-    unknown = set(spec) - {"name", "objects"}
+    unknown = set(spec) - {"name", "objects", "lights"}
     if unknown:
-        raise PrtkitError(f"{path}: unknown top-level key(s) {', '.join(sorted(unknown))} (known: name, objects)")
+        raise PrtkitError(f"{path}: unknown top-level key(s) {', '.join(sorted(unknown))} "
+                          f"(known: name, objects, lights)")
+    lights = lights_from_spec(spec["lights"], str(path)) if "lights" in spec else []
     objs = []
     for i, entry in enumerate(spec["objects"]):
         if not isinstance(entry, dict):
@@ -268,11 +294,14 @@ def load_scene(path) -> Scene:
             msg = msg[len(own):] if msg.startswith(own) and isinstance(entry.get("name"), str) else msg
             raise PrtkitError(msg if msg.startswith(where) else f"{where}: {msg}") from None
         brdf = brdf_from_spec(entry["brdf"], where) if "brdf" in entry else None
+        emission = _emission_value(entry["emission"], where) if "emission" in entry else None
         for o in new:  # a translucent material, read by the baker (prtkit.bake.subsurface.materials)
             o.subsurface = entry.get("subsurface")
             o.brdf = brdf
+            if emission is not None:
+                o.emission = emission if np.any(emission > 0) else None
         objs.extend(new)
     try:
-        return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path))
+        return Scene(objects=objs, name=str(spec.get("name", path.stem)), source=str(path), lights=lights)
     except PrtkitError as e:
         raise PrtkitError(f"{path}: {e}") from None
