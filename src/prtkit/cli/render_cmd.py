@@ -80,9 +80,12 @@ def _exposure(text: str):
 
 @click.command("render")
 @click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
-@click.option("--light", "-l", "light_spec", required=True,
+@click.option("--light", "-l", "light_spec", default=None,
               help="Probe file, bundled probe (uffizi, grace), SH .json, sun:dx,dy,dz[:r,g,b] or sky:r,g,b; "
-                   "join terms with '+'.")
+                   "join terms with '+'. Required except for light maps (.prtl, .prtlc).")
+@click.option("--light-intensities", "light_intensities", multiple=True, metavar="NAME=SCALE[,R,G,B]",
+              help="Light maps (.prtl, .prtlc): scale (and tint) a local light; repeatable, or several joined by "
+                   "spaces. Lights not named keep their baked emission.")
 @click.option("--rotate", default=None, help="Turn the lighting: yaw,pitch,roll degrees or 9 numbers (row-major).")
 @click.option("--intensity", default=1.0, show_default=True, type=FINITE, help="Linear light scale.")
 @click.option("--camera", default=None, help="Orbit camera az,el[,dist] in degrees (default 30,20, auto-framed).")
@@ -125,12 +128,29 @@ def _exposure(text: str):
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 @window_option
-def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
-               bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames, evaluation,
-               object_bake, volume, object_path, object_scale, output, window):
+def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camera, look_at, fov, width, height, spp,
+               exposure, curve, bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames,
+               evaluation, object_bake, volume, object_path, object_scale, output, window):
     """Relight a .prt, .prtc, .prtm (glossy, view dependent) or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
-    with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md)."""
+    with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md); light maps of
+    local lights (.prtl, .prtlc) with --light-intensities."""
     from .ldprt_cmd import is_ldprt, render_ldprt
+    from .lights_cmd import render_light_maps
+
+    if transfer.suffix.lower() in (".prtl", ".prtlc"):  # light maps of local lights: no distant light
+        from ..render.source import load_transfer
+
+        if light_spec is not None:
+            raise click.BadParameter("light maps are lit by their own lights (use --light-intensities)",
+                                     param_hint="--light")
+        data = load_transfer(transfer)
+        render_light_maps(data, light_intensities, make_camera(data, camera, look_at, fov, width, height), spp,
+                          _exposure(exposure), curve, output)
+        return
+    if light_intensities:
+        raise click.BadParameter("applies to light maps (.prtl, .prtlc) only", param_hint="--light-intensities")
+    if light_spec is None:
+        raise click.BadParameter("required (a probe, SH coefficients, or sun/sky terms)", param_hint="--light")
 
     if is_ldprt(transfer):
         render_ldprt(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure,

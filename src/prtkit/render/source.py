@@ -37,19 +37,24 @@ def file_format(path) -> str:
             if "header" in z.files and z["header"].dtype == np.uint8 and z["header"].size < 1 << 24:
                 header = json.loads(bytes(z["header"]).decode("utf-8"))
                 fmt = header.get("format", "") if isinstance(header, dict) else ""
-                if fmt in ("prtkit.prt", "prtkit.prtc", "prtkit.prtm", "prtkit.prtmc"):
+                if fmt in ("prtkit.prt", "prtkit.prtc", "prtkit.prtm", "prtkit.prtmc", "prtkit.prtl",
+                           "prtkit.prtlc"):
                     return fmt.split(".")[1]
     except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError, UnicodeDecodeError, RecursionError):
         pass
-    if path.suffix.lower() in (".prt", ".prtc", ".prtm", ".prtmc"):
+    if path.suffix.lower() in (".prt", ".prtc", ".prtm", ".prtmc", ".prtl", ".prtlc"):
         return path.suffix.lower()[1:]  # let the loader name the problem
-    raise PrtkitError(f"{path}: not a prtkit .prt, .prtc, .prtm or .prtmc file")
+    raise PrtkitError(f"{path}: not a prtkit .prt, .prtc, .prtm, .prtmc, .prtl or .prtlc file")
 
 
 def load_transfer(path):
     """Load a .prt (PRTData), .prtc (PRTCData), .prtm (MatrixData), .prtmc or a .prt.zarr store (PRTData, its
     transfer read into memory: rendering and viewing need all of it), dispatching on the file's header."""
     fmt = file_format(path)
+    if fmt in ("prtl", "prtlc"):  # light maps of local lights (prtkit.render.local_lights)
+        from .local_lights import load_light_maps
+
+        return load_light_maps(path)
     if fmt == "zarr":
         from ..io.zarrstore import load_zarr_bake
 
