@@ -40,6 +40,8 @@ export interface Manifest {
   probes: Probe[]; defaultProbe: string;
   server?: { probeApi: string };
   daylight?: Daylight;
+  /** Light maps of local lights (prtkit.viewer.payload_lights): one slider each. */
+  localLights?: { name: string; kind: string; color: number[]; power: number }[];
   metadata: Record<string, unknown>;
 }
 

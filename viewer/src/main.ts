@@ -19,6 +19,7 @@ async function start() {
   try {
     await viewer.load(params.get('data') ?? 'data/manifest.json', { probe: params.get('probe'), set: params.get('set') });
     bindUi(viewer, params.get('exposure'));
+    viewer.localLights?.bindPanel(document.getElementById('panel') as HTMLElement);
     api.ready = true;
   } catch (err) {
     const msg = `could not load the data: ${(err as Error).message}`;

@@ -9,6 +9,7 @@ import { Sun } from './sun';
 import { Stage } from './stage';
 import { benchFrames, emptyStats, infoText, type Stats } from './stats';
 import { buildSet, loadTexelLayout, type ActiveSet } from './transferSets';
+import { LocalLights } from './localLights';
 import type { TexelLayout } from 'three-prt';
 
 /** What the page's controls need to hear from the viewer. */
@@ -43,6 +44,8 @@ export class Viewer {
   /** The day's tables when the manifest has them, and the state the time slider last set (null: a probe). */
   daylight: DaylightTables | null = null;
   daylightState: DaylightState | null = null;
+  /** Light maps of local lights (the manifest's `localLights`): their sliders set the shown set's light. */
+  localLights: LocalLights | null = null;
   private layout: TexelLayout | null = null;
   private dirty = false;
 
@@ -80,6 +83,7 @@ export class Viewer {
     this.stage.setOrbit(30, 20, this.stage.framingDistance());
 
     if (m.daylight) this.daylight = await DaylightTables.load(m.daylight, this.loader, m.order);
+    if (m.localLights) this.localLights = new LocalLights(this, m.localLights);
     this.probes = m.probes.slice();
     this.events.probesChanged(this.probes, m.defaultProbe);
     await this.setProbe(initial.probe ?? m.defaultProbe);
@@ -102,7 +106,8 @@ export class Viewer {
     this.stats.set = id;
     this.stats.gpuBytes = s.gpuBytes;
     this.events.selected('set', id);
-    this.timeLightChange(() => this.lighting.add(this.prtMesh));
+    if (this.localLights) this.localLights.apply();   // lit by its sliders, not by the SH light
+    else this.timeLightChange(() => this.lighting.add(this.prtMesh));
   }
 
   /** The other form of the current set: compressed <-> its uncompressed source (the c key). */

@@ -6,6 +6,7 @@ export {
   type CompressedTransfer, type FullTransfer, type PRTShading, type TexelLayout,
 } from './PRTMaterial.js';
 export { fillClusterConstants, fillLightWeights } from './constants.js';
+export { lightMapOrder, lightMapVector } from './localLights.js';
 export { TEX_WIDTH, makeDataTexture, makeIndexTexture } from './dataTexture.js';
 export { projectHDR, type ProjectedHDR } from './hdr.js';
 export {

@@ -25,6 +25,14 @@ def _load(path: Path):
     return load_bake(path)
 
 
+def _is_light_maps(data) -> bool:
+    """Light maps of local lights (.prtl, .prtlc; docs/lights.md)."""
+    from ..compress.lightmaps import CompressedLightMaps
+    from ..io.lightmapfile import LightMapData
+
+    return isinstance(data, (LightMapData, CompressedLightMaps))
+
+
 def _probes(order: int, extra: tuple[Path, ...], window: str = "auto"):
     from ..viewer import viewer_probes
 
@@ -98,10 +106,15 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
     data = _load(file)
     if port:
         _check_port(port)  # before the compression, which can take a while
-    day = _daylight(daylight, data.order)
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
-    payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window), clusters=clusters,
-                            vectors=vectors, server_api=PROBE_API, daylight=day)
+    if _is_light_maps(data):  # local lights: a slider per light (prtkit.viewer.payload_lights)
+        from ..viewer.payload_lights import build_light_payload
+
+        payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
+    else:
+        day = _daylight(daylight, data.order)
+        payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window),
+                                clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
     click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "
@@ -160,8 +173,13 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     if web_dir:
         from ..viewer import build_payload, write_web_bundle
 
-        payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window), clusters=clusters,
-                                vectors=vectors, daylight=_daylight(daylight, data.order))
+        if _is_light_maps(data):
+            from ..viewer.payload_lights import build_light_payload
+
+            payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
+        else:
+            payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window),
+                                    clusters=clusters, vectors=vectors, daylight=_daylight(daylight, data.order))
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
                    f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")
