@@ -106,13 +106,14 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
     data = _load(file)
     if port:
         _check_port(port)  # before the compression, which can take a while
+    lights = _is_light_maps(data)   # local lights: a slider per light (prtkit.viewer.payload_lights)
+    day = None if lights else _daylight(daylight, data.order)
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
-    if _is_light_maps(data):  # local lights: a slider per light (prtkit.viewer.payload_lights)
+    if lights:
         from ..viewer.payload_lights import build_light_payload
 
         payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
     else:
-        day = _daylight(daylight, data.order)
         payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window),
                                 clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day)
     srv = make_server(payload, port=port, quiet=not verbose)
