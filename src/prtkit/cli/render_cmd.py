@@ -204,7 +204,8 @@ def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camer
         from ..render.lights import Light
         from ..render.sunsplit import split_image, split_light, split_radiance
 
-        sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order, when=times[0] if times else None)
+        sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order, when=times[0] if times else None,
+                                                     window=window)
         light = Light(sky_c, split_env, light_spec + " (sun split)")
     else:
         light = parse_light(light_spec, data.order, window, when=times[0] if times else None)   # bad terms fail here

@@ -75,14 +75,18 @@ def split_radiance(prt, sky_coeffs, sun_direction, sun_irradiance) -> np.ndarray
             + sun_direct(prt, sun_direction, sun_irradiance))
 
 
-def split_light(spec: str, order: int, when=None):
+def split_light(spec: str, order: int, when=None, window: str | None = None):
     """(sky_coeffs (order**2, 3), sun_direction (3,), sun_irradiance (3,), environment) of a light spec that
     is one probe (its sun's disk found and cut out, prtkit.lighting.sundisk) or one daylight term (the
-    Preetham sky has no disk; the sun is the attenuated direct beam)."""
+    Preetham sky has no disk; the sun is the attenuated direct beam).
+
+    A probe's cut sky is projected as every relit probe is, windowed by `window` (default: the relighting
+    default, prtkit.lighting.relighting.RELIGHT_WINDOW, "auto"; "none" for the plain projection)."""
     from pathlib import Path
 
     from ..lighting import bundled_probe
-    from ..lighting.probe import load_probe, project_probe
+    from ..lighting.probe import load_probe
+    from ..lighting.relighting import RELIGHT_WINDOW, relighting_coeffs
     from ..lighting.sundisk import remove_sun
     from .background import probe_environment
     from .lights import BUNDLED, daylight, parse_daylight
@@ -106,7 +110,8 @@ def split_light(spec: str, order: int, when=None):
     if not path.exists():
         raise PrtkitError(f"--sun-split: no such probe {spec!r}")
     cut, sun = remove_sun(load_probe(path))
-    return project_probe(cut, order), sun.direction, sun.irradiance, probe_environment(cut)
+    coeffs = relighting_coeffs(cut, order, window=RELIGHT_WINDOW if window is None else window)
+    return coeffs, sun.direction, sun.irradiance, probe_environment(cut)
 
 
 def sun_direct_image(prt, camera, direction, irradiance, spp: int = 4, seed: int = 0) -> np.ndarray:
