@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import PrtkitError
-from ..io.lightmapfile import LightMapData
+from ..io.lightmapfile import LightMapData, check_light_list
 from ..io.npzfile import read_npz, write_npz
 from ..io.samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
 from .cpca import iterative_cpca, static_cpca
@@ -86,9 +86,7 @@ class CompressedLightMaps(SampleGeometry):
         check_real_array(ids, "cluster_ids", bad, integer=True)
         if n and (ids.min() < 0 or ids.max() >= m.shape[0]):
             bad("cluster_ids outside the clusters")
-        if not isinstance(self.lights, list) or len(self.lights) != m.shape[1] or not all(
-                isinstance(x, dict) and isinstance(x.get("name"), str) for x in self.lights):
-            bad(f"lights must list {m.shape[1]} maps, each a table with a `name`")
+        check_light_list(self.lights, m.shape[1], bad)
         self.validate_geometry(n, bad)
         return self
 

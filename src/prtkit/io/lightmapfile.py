@@ -22,7 +22,7 @@ from ..errors import PrtkitError
 from .npzfile import read_npz, write_npz
 from .samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
 
-__all__ = ["FORMAT_VERSION", "LightMapData", "save_prtl", "load_prtl"]
+__all__ = ["FORMAT_VERSION", "LightMapData", "save_prtl", "load_prtl", "check_light_list"]
 
 FORMAT_VERSION = 1
 
@@ -79,13 +79,19 @@ class LightMapData(SampleGeometry):
             if not isinstance(self.bounces, np.ndarray) or self.bounces.ndim != 4 or self.bounces.shape[1:] != m.shape:
                 bad(f"bounces must have shape (b,) + {m.shape}, got {getattr(self.bounces, 'shape', None)}")
             check_real_array(self.bounces, "bounces", bad)
-        if not isinstance(self.lights, list) or len(self.lights) != m.shape[1] or not all(
-                isinstance(x, dict) and isinstance(x.get("name"), str) for x in self.lights):
-            bad(f"lights must list {m.shape[1]} maps, each a table with a `name`")
-        if len(set(self.names)) != len(self.names):
-            bad(f"light names must be unique, got {self.names}")
+        check_light_list(self.lights, m.shape[1], bad)
         self.validate_geometry(m.shape[0], bad)
         return self
+
+
+def check_light_list(lights, n_maps: int, bad) -> None:
+    """`lights` must list `n_maps` tables with unique string names; else `bad(message)` (which raises)."""
+    if not isinstance(lights, list) or len(lights) != n_maps or not all(
+            isinstance(x, dict) and isinstance(x.get("name"), str) for x in lights):
+        bad(f"lights must list {n_maps} maps, each a table with a `name`")
+    names = [x["name"] for x in lights]
+    if len(set(names)) != len(names):
+        bad(f"light names must be unique, got {names}")
 
 
 _ARRAYS = ("maps", "bounces") + tuple(GEOMETRY_ARRAYS)
