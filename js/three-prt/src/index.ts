@@ -10,6 +10,7 @@ export {
   type GlossyLobe, type GlossyTransfer,
 } from './GlossyPRTMaterial.js';
 export { fillClusterConstants, fillLightWeights } from './constants.js';
+export { lightMapOrder, lightMapVector } from './localLights.js';
 export { TEX_WIDTH, makeDataTexture, makeIndexTexture } from './dataTexture.js';
 export { projectHDR, type ProjectedHDR } from './hdr.js';
 export {
