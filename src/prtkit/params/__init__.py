@@ -1,0 +1,10 @@
+"""Parameterised models (the talk's "Parameterized Models"): transfer vectors made at render time from a few
+intuitive per-sample parameters, fitted to simulations. docs/params.md has the derivations.
+
+Layer: above ldprt, below render (imports sh, io, scene, bake, ldprt).
+
+Modules: `slab` (Monte Carlo slab transport and the analytic single-scattering slab), `thickness` (inward ray
+distance per sample), `translucency` (ad-hoc and fitted one-parameter translucency), `wrinkles` (the canonical
+furrow, its simulation with the baker and the (phase, amplitude) lobe texture), `nlcg` (non-linear conjugate
+gradients with divergence detection), `paramfile` (the .prtp file).
+"""
