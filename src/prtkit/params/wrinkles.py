@@ -56,7 +56,7 @@ import scipy.sparse as sp
 
 from .._util import progress
 from ..errors import PrtkitError
-from ..sh.jit import legendre_tables, sh_grad_row
+from ..sh.jit import legendre_tables, sh_grad_row, sh_row
 from .nlcg import minimize_cg
 
 __all__ = ["furrow_height", "furrow_slope", "WrinkleSettings", "wrinkle_patch", "simulate_wrinkles",
@@ -121,7 +121,7 @@ class WrinkleSettings:
     periods: int = 5
     length: float = 10.0
     lam: float = 1e-5
-    max_iter: int = 3000
+    max_iter: int = 2000
     vertex_cache: bool = True
 
     def check(self) -> "WrinkleSettings":
@@ -250,50 +250,62 @@ def lobe_axes(params: np.ndarray) -> np.ndarray:
 
 @nb.njit(cache=True, parallel=True, boundscheck=False)
 def _lobe_kernel(P, R, order, pmm, sq, a, ab, want_grad, f, G):
-    """Per sample s: f[s] = ||sum_k lobe_k - R[s]||^2 and G[s] = df/dP[s]; P (n, N, 2 + order), R (n, order^2)."""
+    """Per sample s: f[s] = ||sum_k lobe_k - R[s]||^2 and G[s] = df/dP[s]; P (n, N, 2 + order), R (n, order^2).
+
+    Samples run in chunks (one set of scratch arrays per chunk, not per sample)."""
     n, N = P.shape[0], P.shape[1]
     nc = order * order
-    for s in nb.prange(n):
+    scale = np.empty(order)
+    for l in range(order):
+        scale[l] = np.sqrt(4.0 * np.pi / (2 * l + 1))
+    chunk = 512
+    for ci in nb.prange((n + chunk - 1) // chunk):
         d = np.empty((N, 3))
         Y = np.empty((N, nc))
         dY = np.empty((N, nc, 3))
         e = np.empty(nc)
-        for i in range(nc):
-            e[i] = -R[s, i]
-        for k in range(N):
-            th, ph = P[s, k, 0], P[s, k, 1]
-            d[k, 0] = np.sin(th) * np.cos(ph)
-            d[k, 1] = np.sin(th) * np.sin(ph)
-            d[k, 2] = np.cos(th)
-            sh_grad_row(d, k, order, pmm, sq, a, ab, Y, dY)
-            for l in range(order):
-                zs = P[s, k, 2 + l] * np.sqrt(4.0 * np.pi / (2 * l + 1))
-                for i in range(l * l, (l + 1) * (l + 1)):
-                    e[i] += zs * Y[k, i]
-        acc = 0.0
-        for i in range(nc):
-            acc += e[i] * e[i]
-        f[s] = acc
-        if not want_grad:
-            continue
-        for k in range(N):
-            th, ph = P[s, k, 0], P[s, k, 1]
-            ga0 = 0.0
-            ga1 = 0.0
-            ga2 = 0.0
-            for l in range(order):
-                sl = np.sqrt(4.0 * np.pi / (2 * l + 1))
-                gz = 0.0
-                zs = P[s, k, 2 + l] * sl
-                for i in range(l * l, (l + 1) * (l + 1)):
-                    gz += e[i] * Y[k, i]
-                    ga0 += e[i] * zs * dY[k, i, 0]
-                    ga1 += e[i] * zs * dY[k, i, 1]
-                    ga2 += e[i] * zs * dY[k, i, 2]
-                G[s, k, 2 + l] = 2.0 * sl * gz
-            # da/dtheta = (cos th cos ph, cos th sin ph, -sin th); da/dphi = (-sin th sin ph, sin th cos ph, 0)
-            G[s, k, 0] = 2.0 * (ga0 * np.cos(th) * np.cos(ph) + ga1 * np.cos(th) * np.sin(ph) - ga2 * np.sin(th))
-            G[s, k, 1] = 2.0 * (-ga0 * np.sin(th) * np.sin(ph) + ga1 * np.sin(th) * np.cos(ph))
+        for s in range(ci * chunk, min(n, (ci + 1) * chunk)):
+            for i in range(nc):
+                e[i] = -R[s, i]
+            for k in range(N):
+                th, ph = P[s, k, 0], P[s, k, 1]
+                st, ct, sp_, cp = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
+                d[k, 0] = st * cp
+                d[k, 1] = st * sp_
+                d[k, 2] = ct
+                if want_grad:
+                    sh_grad_row(d, k, order, pmm, sq, a, ab, Y, dY)
+                else:
+                    sh_row(d, k, order, pmm, sq, a, ab, Y)
+                for l in range(order):
+                    zs = P[s, k, 2 + l] * scale[l]
+                    for i in range(l * l, (l + 1) * (l + 1)):
+                        e[i] += zs * Y[k, i]
+            acc = 0.0
+            for i in range(nc):
+                acc += e[i] * e[i]
+            f[s] = acc
+            if not want_grad:
+                continue
+            for k in range(N):
+                th, ph = P[s, k, 0], P[s, k, 1]
+                st, ct, sp_, cp = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
+                ga0 = 0.0
+                ga1 = 0.0
+                ga2 = 0.0
+                for l in range(order):
+                    gz = 0.0
+                    zs = P[s, k, 2 + l] * scale[l]
+                    for i in range(l * l, (l + 1) * (l + 1)):
+                        gz += e[i] * Y[k, i]
+                        ez = e[i] * zs
+                        ga0 += ez * dY[k, i, 0]
+                        ga1 += ez * dY[k, i, 1]
+                        ga2 += ez * dY[k, i, 2]
+                    G[s, k, 2 + l] = 2.0 * scale[l] * gz
+                # da/dtheta = (cos th cos ph, cos th sin ph, -sin th); da/dphi = (-sin th sin ph, sin th cos ph, 0)
+                G[s, k, 0] = 2.0 * (ga0 * ct * cp + ga1 * ct * sp_ - ga2 * st)
+                G[s, k, 1] = 2.0 * (-ga0 * st * sp_ + ga1 * st * cp)
 
 
 def lobe_objective(x: np.ndarray, W: sp.csr_matrix, R: np.ndarray, n_lobes: int, order: int, lam: float,
