@@ -4,7 +4,7 @@ minutes, its error over the simulated grid and at held-out (phase, amplitude) pa
 the gradient check; and the translucency models against a fresh slab simulation.
 
     .venv/bin/python benchmarks/params_bench.py [--rays 512] [--amplitudes 64] [--phases 255] [--texture 32]
-        [--cache sims.npz] [--skip-translucency]
+        [--cache sims.npz] [--save wrinkles.prtp] [--skip-translucency]
 
 Errors are relative RMS of the transfer vectors (and of the exit radiance under the Uffizi probe turned into the
 wrinkle frame); times are wall-clock on this machine, printed with the load average.
@@ -44,6 +44,7 @@ def main():
     ap.add_argument("--max-iter", type=int, default=2000)
     ap.add_argument("--cache", type=Path, default=None, help="npz to keep the simulations in between runs")
     ap.add_argument("--skip-translucency", action="store_true")
+    ap.add_argument("--save", type=Path, default=None, help="write the fitted texture (.prtp)")
     args = ap.parse_args()
     s = WrinkleSettings(amplitudes=args.amplitudes, phases=args.phases, texture=(args.texture, args.texture),
                         rays=args.rays, max_iter=args.max_iter)
@@ -68,6 +69,10 @@ def main():
     tex = fit_wrinkle_texture(T, ph, am, s, show_progress=True)
     t_fit = time.perf_counter() - t0
     m = tex.metadata
+    if args.save is not None:
+        from prtkit.params.paramfile import save_params
+
+        save_params(args.save, tex)
     print(f"fit: {m['unknowns']} unknowns, {m['nlcg']['iterations']} NLCG iterations "
           f"({m['nlcg']['evaluations']} evaluations), {t_fit:.1f} s wall "
           f"(start {m['start_seconds']:.1f} s); the talk: 5-10 min (300-600 s) -> {300 / t_fit:.1f}x-"

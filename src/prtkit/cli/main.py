@@ -23,7 +23,7 @@ from ..errors import PrtkitError
 
 #: Modules whose COMMANDS are added to the top-level group, in help order.
 COMMAND_MODULES = ("demo_cmd", "sh_cmd", "bake_cmd", "render_cmd", "compress_cmd", "ldprt_cmd", "volume_cmd",
-                   "view_cmd")
+                   "params_cmd", "view_cmd")
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})

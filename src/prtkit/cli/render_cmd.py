@@ -262,13 +262,18 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc, .ldprt or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .ldprt, .prtp or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
 
     if is_ldprt(transfer):
         click.echo(describe_ldprt(transfer))
+        return
+    if transfer.suffix.lower() == ".prtp":  # parameterised models (prtkit.params)
+        from ..params.paramfile import describe_params
+
+        click.echo(describe_params(transfer))
         return
     if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
         from .volume_cmd import describe_volume
