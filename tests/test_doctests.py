@@ -18,7 +18,7 @@ import prtkit
 MODULES = sorted(m.name for m in pkgutil.walk_packages(prtkit.__path__, "prtkit."))
 
 #: Packages whose modules hold examples today: each must keep at least one that runs.
-WITH_EXAMPLES = ("sh", "lighting", "scene", "bake", "compress", "render", "export")
+WITH_EXAMPLES = ("sh", "lighting", "scene", "bake", "compress", "params", "render", "export")
 
 
 def run_examples(name: str) -> doctest.TestResults:

@@ -79,6 +79,8 @@ def test_gradient_matches_finite_differences():
         return lobe_objective(x, W, target, 3, 4, 1e-3, 1.0)
 
     assert gradient_check(fg, x, directions=12, h=1e-5) < 1e-6
+    smooth = lambda x: lobe_objective(x, W, target, 3, 4, 1e-3, 1.0, smooth=0.1, shape=R)
+    assert gradient_check(smooth, x, directions=8, h=1e-5) < 1e-6
     # and the check would see a wrong gradient
     assert gradient_check(lambda x: (fg(x)[0], 1.001 * fg(x)[1]), x, 4) > 5e-4
 

@@ -81,18 +81,21 @@ def translucency_cmd(output, material, order, thickness_range, thicknesses, phot
               show_default=True)
 @click.option("--max-iter", type=click.IntRange(1, 10 ** 6), default=2000, show_default=True,
               help="NLCG iterations.")
+@click.option("--smooth", type=FiniteFloat(0.0, unit="weight"), default=1e-2, show_default=True,
+              help="Weight of the smoothness term between neighbouring texels (docs/params.md, eq. 3).")
 @click.option("--held-out", type=click.IntRange(0, 256), default=4, show_default=True,
               help="Also simulate this many amplitudes between the simulated ones (at phases between them) and "
                    "print the fit's error there.")
 @click.option("--seed", type=int, default=0, show_default=True)
-def wrinkles_cmd(output, amplitudes, phases, texture, amplitude_max, rays, mode, max_iter, held_out, seed):
+def wrinkles_cmd(output, amplitudes, phases, texture, amplitude_max, rays, mode, max_iter, smooth, held_out, seed):
     """Simulate the canonical furrow with the baker and fit the (phase, amplitude) lobe texture by NLCG."""
     from ..params.paramfile import save_params
     from ..params.wrinkles import (WrinkleSettings, fit_wrinkle_texture, grid_amplitudes, grid_phases,
                                    relative_rms, simulate_wrinkles)
 
     s = WrinkleSettings(amplitudes=amplitudes, phases=phases, texture=(texture, texture),
-                        amplitude_max=amplitude_max, rays=rays, mode=mode, max_iter=max_iter, seed=seed).check()
+                        amplitude_max=amplitude_max, rays=rays, mode=mode, max_iter=max_iter, smooth=smooth,
+                        seed=seed).check()
     ph, am = grid_phases(phases), grid_amplitudes(amplitudes, amplitude_max)
     T = simulate_wrinkles(ph, am, s, show_progress=True)
     tex = fit_wrinkle_texture(T, ph, am, s, show_progress=True)

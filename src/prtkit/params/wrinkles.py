@@ -37,6 +37,14 @@ R_a x R_p texels (32 x 32): phase texel centres at (k + 1/2) / R_p, wrapping; am
   by non-linear conjugate gradients (`prtkit.params.nlcg`) with the analytic gradient of a compiled kernel:
   dE/dz_kl = 2 s_l sum_m e_lm Y_lm(a_k), dE/da_k = 2 sum_lm e_lm s_l z_kl grad Y_lm(a_k) chained with
   da/dtheta and da/dphi_a, then scattered to the texels by W^T (e = model - r, s_l = sqrt(4 pi / (2l+1))).
+  A smoothness term over neighbouring texels (phase neighbours wrapping),
+
+      + mu sum_(i, j neighbours) ||P_i - P_j||^2 / n_texels                                               (3)
+
+  keeps the texture from using what the samples cannot see: with two simulated amplitudes per texel row, a
+  lobe's angles can wind between rows (theta, phi_a are interpolated linearly) and still pass through the
+  samples, which made the error at held-out amplitudes 15x the grid's without it (docs/params.md); it also
+  conditions the problem, so NLCG gets further in the same iterations.
   The start is a per-texel fit (`prtkit.ldprt.lobes.fit_lobes`) of the nearest simulated sample, its lobes
   permuted and flipped (a -> -a, z_l -> (-1)^l z_l) to match the previous texel's, so neighbours interpolate
   like lobes.
@@ -102,6 +110,8 @@ class WrinkleSettings:
         Patch length along the wrinkle, in wavelengths.
     lam : float
         Ridge weight lambda of eq. (2).
+    smooth : float
+        Weight mu of the smoothness term, eq. (3).
     max_iter : int
         NLCG iterations.
     vertex_cache : bool
@@ -121,6 +131,7 @@ class WrinkleSettings:
     periods: int = 5
     length: float = 10.0
     lam: float = 1e-5
+    smooth: float = 1e-2
     max_iter: int = 2000
     vertex_cache: bool = True
 
@@ -309,8 +320,10 @@ def _lobe_kernel(P, R, order, pmm, sq, a, ab, want_grad, f, G):
 
 
 def lobe_objective(x: np.ndarray, W: sp.csr_matrix, R: np.ndarray, n_lobes: int, order: int, lam: float,
-                   norm: float, grad: bool = True):
+                   norm: float, grad: bool = True, smooth: float = 0.0, shape=None):
     """E of eq. (2) and its gradient for texel parameters x (flat, n_texels * n_lobes * (2 + order)).
+
+    `smooth` > 0 adds the smoothness term of eq. (3) over the texture of `shape` (R_a, R_p).
 
     Examples
     --------
@@ -329,11 +342,21 @@ def lobe_objective(x: np.ndarray, W: sp.csr_matrix, R: np.ndarray, n_lobes: int,
     _lobe_kernel(P, np.ascontiguousarray(R, np.float64), order, *legendre_tables(order), grad, f, G)
     z = X.reshape(-1, n_lobes, 2 + order)[:, :, 2:]
     val = f.sum() / norm + lam * float((z ** 2).sum()) / len(X)
+    if smooth:
+        T3 = X.reshape(shape[0], shape[1], k)
+        dp = np.roll(T3, -1, axis=1) - T3                   # phase neighbours (wrapping)
+        da = T3[1:] - T3[:-1]                               # amplitude neighbours
+        val += smooth * (float((dp ** 2).sum()) + float((da ** 2).sum())) / len(X)
     if not grad:
         return val, None
     g = np.asarray(W.T @ G.reshape(len(P), k)) / norm
     g = g.reshape(-1, n_lobes, 2 + order)
     g[:, :, 2:] += 2.0 * lam * z / len(X)
+    if smooth:
+        gs = -2.0 * dp + 2.0 * np.roll(dp, 1, axis=1)
+        gs[1:] += 2.0 * da
+        gs[:-1] -= 2.0 * da
+        g += (smooth / len(X)) * gs.reshape(g.shape)
     return val, g.ravel()
 
 
@@ -489,7 +512,7 @@ def fit_wrinkle_texture(T, phases, amplitudes, settings: WrinkleSettings = Wrink
     t_init = time.perf_counter() - t0
 
     def fg(x):
-        return lobe_objective(x, W, Rres, 3, s.order, s.lam, norm)
+        return lobe_objective(x, W, Rres, 3, s.order, s.lam, norm, smooth=s.smooth, shape=res)
 
     x, f, info = minimize_cg(fg, X0.ravel(), max_iter=s.max_iter, gtol=1e-10, show_progress=show_progress,
                              what="wrinkle fit")
@@ -504,7 +527,7 @@ def fit_wrinkle_texture(T, phases, amplitudes, settings: WrinkleSettings = Wrink
         "grid": {"amplitudes": int(len(amps)), "phases": int(len(ph)), "amplitude_max": float(s.amplitude_max)},
         "bake": {"order": int(s.order), "rays": int(s.rays), "mode": s.mode, "bounces": int(s.bounces),
                  "albedo": float(s.albedo), "periods": int(s.periods), "length": float(s.length)},
-        "unknowns": int(x.size), "lam": float(s.lam),
+        "unknowns": int(x.size), "lam": float(s.lam), "smooth": float(s.smooth),
         "nlcg": {**info, "f": f}, "fit_seconds": round(fit_s, 2), "start_seconds": round(t_init, 2),
         "error_linear_only": relative_rms(flat, lin_only), "error_start": None,
         "error_grid": relative_rms(flat, model),
