@@ -41,7 +41,7 @@ def main():
     ap.add_argument("--amplitudes", type=int, default=64)
     ap.add_argument("--phases", type=int, default=255)
     ap.add_argument("--texture", type=int, default=32)
-    ap.add_argument("--max-iter", type=int, default=2000)
+    ap.add_argument("--max-iter", type=int, default=600)
     ap.add_argument("--cache", type=Path, default=None, help="npz to keep the simulations in between runs")
     ap.add_argument("--skip-translucency", action="store_true")
     ap.add_argument("--save", type=Path, default=None, help="write the fitted texture (.prtp)")

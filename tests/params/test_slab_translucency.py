@@ -106,5 +106,6 @@ def test_inward_thickness_of_a_box_is_its_width():
     inner = top & (np.abs(v[:, 0]) < 0.9) & (np.abs(v[:, 2]) < 0.9)
     n = np.tile([0.0, 1.0, 0.0], (inner.sum(), 1))
     assert np.allclose(inward_thickness(v, f, v[inner], n), 0.2, atol=1e-5)
+    assert np.allclose(inward_thickness(v, f, v[inner], n, rays=9), 0.2, atol=1e-5)   # depth along -N
     open_sheet = inward_thickness(v, f[:2], v[inner][:1], n[:1], max_distance=7.0)
     assert open_sheet.tolist() == [7.0]

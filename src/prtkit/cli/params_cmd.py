@@ -79,7 +79,7 @@ def translucency_cmd(output, material, order, thickness_range, thicknesses, phot
 @click.option("--rays", type=click.IntRange(16, 65536), default=256, show_default=True, help="Bake rays.")
 @click.option("--mode", type=click.Choice(["shadowed", "interreflected"]), default="interreflected",
               show_default=True)
-@click.option("--max-iter", type=click.IntRange(1, 10 ** 6), default=2000, show_default=True,
+@click.option("--max-iter", type=click.IntRange(1, 10 ** 6), default=600, show_default=True,
               help="NLCG iterations.")
 @click.option("--smooth", type=FiniteFloat(0.0, unit="weight"), default=1e-2, show_default=True,
               help="Weight of the smoothness term between neighbouring texels (docs/params.md, eq. 3).")
@@ -222,7 +222,7 @@ def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_fil
             raise click.BadParameter(f"{thickness_file}: thickness must be finite and >= 0 mm",
                                      param_hint="--thickness")
     else:
-        d = inward_thickness(v, f, v, n) * scale
+        d = inward_thickness(v, f, v, n, rays=9) * scale
     d = d * thickness_scale
     bounds = np.stack([v.min(0), v.max(0)])
     cam = orbit(az, el, bounds=bounds, width=w, height=h)

@@ -15,7 +15,7 @@ __all__ = ["inward_thickness"]
 
 
 def inward_thickness(vertices, faces, points=None, normals=None, max_distance: float | None = None,
-                     eps: float | None = None) -> np.ndarray:
+                     eps: float | None = None, rays: int = 1, cone_deg: float = 25.0) -> np.ndarray:
     """(n,) float64 distance from each point along its inward normal to the next surface, in scene units.
 
     Parameters
@@ -28,6 +28,10 @@ def inward_thickness(vertices, faces, points=None, normals=None, max_distance: f
         Value for rays that hit nothing (default: the bounding-box diagonal).
     eps : float, optional
         Self-intersection offset (default 1e-5 of the diagonal).
+    rays : int
+        Rays per point: 1 casts along -N only; more spread over a cone of half-angle `cone_deg` about -N (a
+        fixed spiral, the same for every point) and return the median depth along -N (t cos theta), which keeps a crease or a
+        small fold behind one vertex from making it look thin while its neighbours are thick.
 
     Examples
     --------
@@ -37,6 +41,7 @@ def inward_thickness(vertices, faces, points=None, normals=None, max_distance: f
     >>> bool(abs(np.median(d) - 2.0) < 0.01)        # through the centre to the far side
     True
     """
+    from ..ldprt.frames import orthonormal_tangent
     from ..scene.raycast import RayCaster, parallel_chunks
 
     v = np.asarray(vertices, np.float64)
@@ -63,15 +68,26 @@ def inward_thickness(vertices, faces, points=None, normals=None, max_distance: f
     far = diag if max_distance is None else float(max_distance)
     tmin = 1e-5 * diag if eps is None else float(eps)
     caster = RayCaster(v, f)
+    k = max(int(rays), 1)
+    # directions in the frame of -N: a Fibonacci spiral over the cone's solid angle (the first along -N)
+    i = np.arange(k)
+    cos_t = 1.0 - (1.0 - np.cos(np.radians(cone_deg))) * i / max(k - 1, 1)
+    sin_t = np.sqrt(np.maximum(1.0 - cos_t ** 2, 0.0))
+    phi = np.pi * (3.0 - np.sqrt(5.0)) * i
+    tx = orthonormal_tangent(-n)
+    ty = np.cross(-n, tx)
 
     def cast(a, b):
-        hits = caster.intersect(p[a:b], -n[a:b], tmin=tmin)
-        return hits.t.astype(np.float64), hits.tri
+        out = np.empty((b - a, k))
+        for j in range(k):
+            d = (cos_t[j] * -n[a:b] + sin_t[j] * (np.cos(phi[j]) * tx[a:b] + np.sin(phi[j]) * ty[a:b]))
+            hits = caster.intersect(p[a:b], d, tmin=tmin)
+            # depth along -N of the hit (t cos theta): a slab's thickness whatever the ray's tilt
+            out[:, j] = np.where(hits.tri >= 0, np.minimum(hits.t * cos_t[j], far), far)
+        return out
 
-    parts = parallel_chunks(cast, len(p), 65536)
-    t = np.concatenate([x[0] for x in parts])
-    tri = np.concatenate([x[1] for x in parts])
-    out = np.where(tri >= 0, np.minimum(t, far), far)
+    parts = parallel_chunks(cast, len(p), 16384)
+    out = np.median(np.concatenate(parts), axis=1)
     if unused is not None:
         out[unused] = far
     return out

@@ -132,7 +132,7 @@ class WrinkleSettings:
     length: float = 10.0
     lam: float = 1e-5
     smooth: float = 1e-2
-    max_iter: int = 2000
+    max_iter: int = 600
     vertex_cache: bool = True
 
     def check(self) -> "WrinkleSettings":
