@@ -53,7 +53,8 @@ cat <<'DOC'
 
 This page is generated from the commands' own help (`make cli-docs`).
 DOC
-for c in "" "demo" "sh" "sh project" "sh preview" "sh light" "bake" "render" "info" "compress" "view" "export"; do
+for c in "" "demo" "sh" "sh project" "sh preview" "sh light" "bake" "render" "info" "compress" "view" "export" \
+    "params translucency" "params wrinkles" "params render"; do
   echo; echo "## \`prtkit${c:+ $c}\`"; echo; echo '```text'
   # shellcheck disable=SC2086
   COLUMNS=110 $prtkit $c --help
