@@ -4,7 +4,7 @@ against fitted translucency, and a thickness scale), and a strip of the wrinkle 
     .venv/bin/python docs/gallery/make_params_gallery.py TRANSLUCENCY.prtp WRINKLES.prtp [--out docs/gallery]
 
 The animated wrinkles come from the command line:
-    prtkit params render WRINKLES.prtp --frames 24 -o docs/gallery/params_wrinkles.gif --width 256 --height 256
+    prtkit params render WRINKLES.prtp --frames 16 -o docs/gallery/params_wrinkles.gif --width 200 --height 200 --spp 2 --fps 8
 """
 
 from __future__ import annotations

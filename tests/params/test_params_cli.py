@@ -48,6 +48,21 @@ def test_translucent_render(translucent, tmp_path):
     assert png.stat().st_size > 0
 
 
+def test_painted_thickness(translucent, tmp_path, capsys):
+    from prtkit.render.params import leaf_mesh
+
+    n = len(leaf_mesh()[0])
+    good, bad = tmp_path / "good.npy", tmp_path / "bad.npy"
+    np.save(good, np.full(n, 2.0))
+    np.save(bad, np.full(n + 1, 2.0))
+    png = tmp_path / "p.png"
+    args = ["params", "render", str(translucent), "--mesh", "leaf", "--width", "16", "--height", "16", "--spp", "1"]
+    assert main(args + ["-o", str(png), "--thickness", str(good)]) == 0
+    assert main(args + ["-o", str(tmp_path / "q.png"), "--thickness", str(bad)]) == 2
+    assert f"{n + 1} values for {n} vertices" in capsys.readouterr().err
+    assert not (tmp_path / "q.png").exists()
+
+
 def test_bad_input_is_one_line_and_exit_2(wrinkled, translucent, tmp_path, capsys):
     out = tmp_path / "x.png"
     assert main(["params", "render", str(wrinkled), "-o", str(out), "--amplitude", "0.9"]) == 2
