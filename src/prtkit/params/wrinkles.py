@@ -9,7 +9,7 @@ A furrow, periodic in the phase phi in [0, 1) with wavelength 1 (scene units), d
     h(phi) = -A sin^4(pi phi)                                                                              (1)
 
 flat crests (h = h' = h'' = 0 at phi = 0) and a valley 0.36 wide at half depth; the steepest slope is
-(3 sqrt(3) / 4) pi A / 2 ... = 2.04 A (at phi = 1/3), 31 degrees at the default largest amplitude A = 0.3.
+|h'(1/3)| = 4 pi A (sqrt(3)/2)^3 / 2 = 4.08 A, 51 degrees at the default largest amplitude A = 0.3.
 
 Simulation
 ----------
