@@ -4,11 +4,15 @@
 //   stage.ts (renderer, camera, output pass)   data.ts (payload loading)   transferSets.ts (sets -> materials)
 //   viewer.ts (mesh, probes, light rotation)   sun.ts (sun + shadow map)  output.ts (background, tone map)
 //   ui.ts (panel, light drag, drop)            probeUpload.ts (.hdr upload)  stats.ts (info line, timings)
+//   volumeMode.ts (a moving object lit by a probe volume)
 // window.prtViewer = {ready, errors, viewer} is the page's scripting API (benchmarks and tests drive it).
 import { bindUi, panelEvents, showMessage } from './ui';
 import { Viewer } from './viewer';
+import { attachVolume, type VolumeMode } from './volumeMode';
 
-declare global { interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer } } }
+declare global {
+  interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer; volume?: VolumeMode | null } }
+}
 
 async function start() {
   const params = new URLSearchParams(location.search);
@@ -19,6 +23,7 @@ async function start() {
   try {
     await viewer.load(params.get('data') ?? 'data/manifest.json', { probe: params.get('probe'), set: params.get('set') });
     bindUi(viewer, params.get('exposure'));
+    api.volume = await attachVolume(viewer);       // volume mode: prtkit view --volume --object (volumeMode.ts)
     api.ready = true;
   } catch (err) {
     const msg = `could not load the data: ${(err as Error).message}`;

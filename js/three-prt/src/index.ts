@@ -15,3 +15,7 @@ export {
 
 /** The package version; it follows prtkit's. */
 export const VERSION = '0.1.0';
+export { ProbeGrid, type ProbeGridData, type ProbeSource } from './ProbeVolume.js';
+export {
+  evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
+} from './ProbeVolumeShading.js';

@@ -87,10 +87,19 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--verbose", is_flag=True, help="Log every request.")
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
-def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight):
+@click.option("--volume", "volume_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="The scene's probe volume (.vol, `prtkit volume bake`, grid layout) that lights --object.")
+@click.option("--object", "object_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="A moving object's own vertex bake (.prt or .prtc), dragged through the scene (needs --volume).")
+@click.option("--object-at", default=None, metavar="X,Y,Z", help="Where --object starts [default: low in the volume].")
+@click.option("--object-scale", default=1.0, show_default=True, type=float, help="--object's scale.")
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight, volume_file,
+             object_file, object_at, object_scale):
     """Serve FILE (.prt or .prtc) in the interactive viewer on 127.0.0.1 until Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
+    With --volume and --object: drag the object (or use the arrow keys, PageUp/PageDown) through the scene,
+    lit by the volume (docs/volume.md).
     """
     from ..viewer import build_payload, make_server
     from ..viewer.server import PROBE_API
@@ -99,9 +108,14 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
     if port:
         _check_port(port)  # before the compression, which can take a while
     day = _daylight(daylight, data.order)
+    moving = None  # read (and checked) before the scene's compression, which can take a while
+    if volume_file is not None or object_file is not None:
+        moving = _moving_object(data, volume_file, object_file, object_at, object_scale)
     click.echo(f"prtkit view: preparing {file.name} ...", err=True)
     payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window), clusters=clusters,
                             vectors=vectors, server_api=PROBE_API, daylight=day)
+    if moving is not None:
+        moving(payload)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
     click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "
@@ -117,6 +131,32 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
         click.echo("prtkit view: stopped", err=True)
     finally:
         srv.server_close()
+
+
+def _moving_object(data, volume_file, object_file, object_at, object_scale):
+    """`prtkit view --volume --object`: read both files; returns payload -> payload with them added."""
+    from ..viewer.payload_volume import add_volume, load_object_bake
+    from ..volume.store import load_volume
+
+    if volume_file is None or object_file is None:
+        raise click.BadParameter("--volume and --object go together", param_hint="--volume/--object")
+    vol = load_volume(volume_file)
+    if vol.samples.order_in > data.order:
+        click.echo(f"note: the page lights {volume_file.name} with the scene's {data.order} bands of light; "
+                   f"its higher bands (order_in {vol.samples.order_in}) see none", err=True)
+    start = None
+    if object_at is not None:
+        from .volume_cmd import path_points
+
+        start = path_points(object_at, "--object-at")
+        if len(start) != 1:
+            raise click.BadParameter(f"expected one point X,Y,Z, got {object_at!r}", param_hint="--object-at")
+        start = start[0]
+    if not np.isfinite(object_scale) or object_scale <= 0:
+        raise click.BadParameter(f"must be > 0, got {object_scale}", param_hint="--object-scale")
+    obj = load_object_bake(object_file)
+    return lambda payload: add_volume(payload, vol, obj, name=object_file.name, start=start, scale=object_scale,
+                                      volume_name=volume_file.name)
 
 
 @click.command("export")

@@ -1,0 +1,195 @@
+// The viewer's volume mode (`prtkit view SCENE.prt --volume SCENE.vol --object OBJECT.prt`; docs/volume.md):
+// the baked scene as usual, plus a rigid PRT object lit by the scene's probe volume, which the user drags
+// through the scene (left-drag on the object moves it on the horizontal plane through its centre; arrow keys
+// move it along x and z, PageUp/PageDown along y; shift+arrows in small steps), and an option that shows the
+// probes. The shading (the GLSL volume query, the rotation into the object's frame, the object's transfer) is
+// three-prt's ProbeVolume / ProbeVolumeShading; this module only loads the payload, builds the meshes and binds
+// the controls. Both materials are lit by the viewer's PRTLighting, so the volume is relit with the scene.
+import * as THREE from 'three';
+import {
+  PRTMaterial, ProbeGrid, movingObjectShading, probeDisplayShading, type MovingObjectShading,
+} from 'three-prt';
+import type { ArrayRef } from './data';
+import type { Viewer } from './viewer';
+
+/** The manifest's `volume` entry (prtkit.viewer.payload_volume). */
+export interface VolumeEntry {
+  layout: 'grid'; origin: number[]; spacing: number[]; shape: number[]; orderIn: number; orderOut: number;
+  channels: number; nProbes: number; nInvalid: number; transfer: ArrayRef; positions: ArrayRef; valid: ArrayRef;
+  gradients: ArrayRef | null; gradientDirs: number[]; depth: ArrayRef | null; depthResolution: number;
+  bounds: number[][]; name: string;
+}
+
+/** The manifest's `object` entry: the moving object's own vertex bake. */
+export interface ObjectEntry {
+  name: string; order: number; channels: number; albedoApplied: boolean; nVertices: number; nFaces: number;
+  centre: number[]; scale: number; start: number[]; texelsPerVertex: number;
+  bounds: { min: number[]; max: number[]; center: number[]; radius: number };
+  positions: ArrayRef; normals: ArrayRef; albedo: ArrayRef; indices: ArrayRef; transfer: ArrayRef;
+}
+
+export class VolumeMode {
+  readonly object: THREE.Mesh;
+  readonly probes: THREE.InstancedMesh;
+  readonly shading: MovingObjectShading;
+  /** Object -> world rotation (row-major). */
+  rotation: number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  private dragging: { plane: THREE.Plane; offset: THREE.Vector3 } | null = null;
+
+  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid, readonly entry: ObjectEntry,
+              geometry: THREE.BufferGeometry, transfer: Float32Array) {
+    this.shading = movingObjectShading({ order: entry.order, channels: entry.channels,
+                                         texelsPerVertex: entry.texelsPerVertex, samples: entry.nVertices, transfer }, grid);
+    this.object = new THREE.Mesh(geometry, new PRTMaterial(this.shading, entry.albedoApplied));
+    this.object.scale.setScalar(entry.scale);
+    this.object.frustumCulled = false;
+    this.object.castShadow = true;
+
+    // the probes: small spheres, one instance each, radius a tenth of the spacing
+    const sphere = new THREE.SphereGeometry(0.1 * grid.spacing, 16, 12);
+    sphere.setAttribute('color', new THREE.BufferAttribute(new Float32Array(sphere.attributes.position.count * 3).fill(1), 3));
+    const n = grid.n;
+    const index = new Float32Array(n);
+    for (let i = 0; i < n; i++) index[i] = i;
+    sphere.setAttribute('pvIndex', new THREE.InstancedBufferAttribute(index, 1));
+    this.probes = new THREE.InstancedMesh(sphere, new PRTMaterial(probeDisplayShading(grid), true), n);
+    const m = new THREE.Matrix4(), pos = grid.data.positions;
+    for (let i = 0; i < n; i++) this.probes.setMatrixAt(i, m.makeTranslation(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+    this.probes.instanceMatrix.needsUpdate = true;
+    this.probes.frustumCulled = false;
+    this.probes.visible = false;
+
+    viewer.stage.scene.add(this.object, this.probes);
+    viewer.lighting.add(this.object);
+    viewer.lighting.add(this.probes);
+    this.setPosition(entry.start);
+  }
+
+  /** The object's centre (world). */
+  get position(): number[] { return this.object.position.toArray(); }
+
+  /** Move the object's centre to `p` (world); the shading samples the volume there on the next frame. */
+  setPosition(p: ArrayLike<number>) {
+    this.object.position.set(p[0], p[1], p[2]);
+    this.shading.setPose(p, this.rotation);
+    this.viewer.requestRender();
+  }
+
+  /** Turn the object: row-major 3x3 object -> world rotation. */
+  setRotation(R: number[]) {
+    this.rotation = R.slice();
+    const m = new THREE.Matrix4().set(R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, 0, 0, 0, 1);
+    this.object.quaternion.setFromRotationMatrix(m);
+    this.setPosition(this.position);
+  }
+
+  setProbesVisible(on: boolean) { this.probes.visible = on; this.viewer.requestRender(); }
+
+  /** Light across the object with the volume's gradients, or from its centre only. */
+  setGradients(on: boolean) { this.shading.gradients = on; this.viewer.requestRender(); }
+
+  /** Chebyshev visibility weights in the volume query (when the volume has depth moments). */
+  setVisibility(on: boolean) { this.grid.visibility = on; this.viewer.requestRender(); }
+
+  /** Pointer drag on the object (horizontal plane through its centre) and the arrow keys. */
+  bindControls() {
+    const v = this.viewer, canvas = v.stage.renderer.domElement, ray = new THREE.Raycaster();
+    const pointer = (e: PointerEvent) => {
+      const r = canvas.getBoundingClientRect();
+      ray.setFromCamera(new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1),
+                        v.stage.camera);
+      return ray;
+    };
+    // capture phase on the parent: runs before OrbitControls' own pointerdown on the canvas
+    canvas.parentElement!.addEventListener('pointerdown', (e) => {
+      if (e.target !== canvas || e.button !== 0 || e.shiftKey) return;
+      const hit = pointer(e).intersectObject(this.object, false)[0];
+      if (!hit) return;
+      const plane = new THREE.Plane(new THREE.Vector3(0, 1, 0), -this.object.position.y);
+      const at = ray.ray.intersectPlane(plane, new THREE.Vector3());
+      if (!at) return;
+      this.dragging = { plane, offset: this.object.position.clone().sub(at) };
+      v.stage.controls.enabled = false;
+      canvas.setPointerCapture(e.pointerId);
+    }, { capture: true });
+    canvas.addEventListener('pointermove', (e) => {
+      if (!this.dragging) return;
+      const at = pointer(e).ray.intersectPlane(this.dragging.plane, new THREE.Vector3());
+      if (at) this.setPosition(at.add(this.dragging.offset).toArray());
+    });
+    const end = () => {
+      if (!this.dragging) return;
+      this.dragging = null;
+      v.stage.controls.enabled = true;
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+    window.addEventListener('keydown', (e) => {
+      const step = (e.shiftKey ? 0.05 : 0.25) * this.grid.spacing;
+      const d: Record<string, number[]> = {
+        ArrowLeft: [-step, 0, 0], ArrowRight: [step, 0, 0], ArrowUp: [0, 0, -step], ArrowDown: [0, 0, step],
+        PageUp: [0, step, 0], PageDown: [0, -step, 0],
+      };
+      const m = d[e.key];
+      if (!m) return;
+      e.preventDefault();
+      const p = this.position;
+      this.setPosition([p[0] + m[0], p[1] + m[1], p[2] + m[2]]);
+    });
+  }
+
+  /** The mode's rows in the page's panel: show probes, gradients, visibility. */
+  addPanel() {
+    const panel = document.getElementById('panel');
+    if (!panel) return;
+    const row = (label: string, checked: boolean, change: (on: boolean) => void, id: string) => {
+      const l = document.createElement('label');
+      l.textContent = label;
+      const box = document.createElement('input');
+      box.type = 'checkbox'; box.checked = checked; box.id = id;
+      box.onchange = () => change(box.checked);
+      l.appendChild(box);
+      panel.insertBefore(l, panel.querySelector('.hint'));
+    };
+    row('show probes', false, (on) => this.setProbesVisible(on), 'volumeProbes');
+    if (this.grid.gradientCount) row('object: SH gradients', true, (on) => this.setGradients(on), 'volumeGradients');
+    if (this.grid.data.depth) row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
+    const hint = document.createElement('div');
+    hint.className = 'hint';
+    hint.textContent = `${this.entry.name} lit by the volume (${this.grid.data.shape.join(' x ')} probes): drag it, `
+      + 'or arrow keys / PageUp / PageDown (shift: small steps)';
+    panel.appendChild(hint);
+  }
+}
+
+/** Build the volume mode from the manifest's `volume` and `object` entries (after `viewer.load`). */
+export async function attachVolume(viewer: Viewer): Promise<VolumeMode | null> {
+  const m = viewer.manifest as unknown as { volume?: VolumeEntry; object?: ObjectEntry };
+  const ve = m.volume, oe = m.object;
+  if (!ve || !oe) return null;
+  const L = viewer.loader;
+  const [transfer, positions, valid, gradients, depth] = await Promise.all([
+    L.array(ve.transfer), L.array(ve.positions), L.array(ve.valid),
+    ve.gradients ? L.array(ve.gradients) : Promise.resolve(null), ve.depth ? L.array(ve.depth) : Promise.resolve(null),
+  ]);
+  const grid = new ProbeGrid({
+    orderIn: ve.orderIn, orderOut: ve.orderOut, channels: ve.channels, origin: ve.origin, spacing: ve.spacing,
+    shape: ve.shape, transfer: transfer as Float32Array, gradients: gradients as Float32Array | null,
+    gradientDirs: ve.gradientDirs, positions: positions as Float32Array, valid: valid as Uint8Array,
+    depth: depth as Float32Array | null, depthResolution: ve.depthResolution,
+  });
+  const [pos, nrm, alb, idx, T] = await Promise.all([oe.positions, oe.normals, oe.albedo, oe.indices, oe.transfer].map((r) => L.array(r)));
+  // the object's frame with its bounding-box centre at the origin (prtkit.render.dynamic.place_object)
+  const p = Float32Array.from(pos as Float32Array);
+  for (let i = 0; i < p.length; i++) p[i] -= oe.centre[i % 3];
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(p, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(nrm as Float32Array, 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(alb as Float32Array, 3));
+  geometry.setIndex(new THREE.BufferAttribute(idx as Uint32Array, 1));
+  geometry.computeBoundingSphere();
+  const mode = new VolumeMode(viewer, grid, oe, geometry, T as Float32Array);
+  mode.bindControls();
+  mode.addPanel();
+  return mode;
+}
