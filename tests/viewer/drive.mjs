@@ -1,7 +1,7 @@
 // Drive headless Chromium (Debian's /usr/bin/chromium) through playwright-core for the viewer tests.
 // usage: node drive.mjs spec.json out.json
 // spec: {url, width, height, timeoutMs, ready, steps: [{eval: "<async JS body, may return JSON>"} | {screenshot: path}
-//        | {drop: {path, name}} | {shiftDrag: [x0, y0, x1, y1]}]}
+//        | {drop: {path, name}} | {shiftDrag: [x0, y0, x1, y1]} | {drag: [x0, y0, x1, y1]} (left button)]}
 // out:  {results: [...], console: [{type, text}], pageErrors: [...], failedRequests: [...]}
 import { createRequire } from 'node:module';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
@@ -71,6 +71,13 @@ try {
       await page.mouse.up();
       await page.keyboard.up('Shift');
       out.results.push(await page.evaluate(() => window.prtViewer.viewer.lightRot));
+    } else if (step.drag) {
+      const [x0, y0, x1, y1] = step.drag;
+      await page.mouse.move(x0, y0);
+      await page.mouse.down();
+      await page.mouse.move(x1, y1, { steps: 5 });
+      await page.mouse.up();
+      out.results.push(null);
     }
   }
 } finally {

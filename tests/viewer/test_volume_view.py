@@ -133,3 +133,88 @@ def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(dri
     lit, shade, _ = means
     print(f"object mean radiance: courtyard {lit:.4f}, inside the house {shade:.4f} ({lit / shade:.1f}x)")
     assert shade < 0.25 * lit, (lit, shade)
+
+
+def test_drag_and_keys_move_the_object_and_probes_show(drive, volume_url, room, page_errors, tmp_path):
+    """A left-drag that starts on the object moves it along the horizontal plane (the camera does not orbit);
+    the arrow keys and PageUp move it by a quarter of the spacing; the probe display draws every probe."""
+    _, vol, _, _ = room
+    c = np.array(LIT)
+    eye = c + np.array([0.0, 3.0, 4.0])
+    setup = f"""
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+document.getElementById('panel').style.display = 'none';
+m.setPosition({c.tolist()});
+v.setCamera({eye.tolist()}, {c.tolist()}, [0, 1, 0], 35);
+v.renderOnce();
+return {{pos: m.position, eye: v.stage.camera.position.toArray()}};"""
+    after = "const v = window.prtViewer.viewer; return {pos: window.prtViewer.volume.position, " \
+            "eye: v.stage.camera.position.toArray()};"
+    keys = """
+const m = window.prtViewer.volume, p0 = m.position;
+for (const key of ['ArrowRight', 'ArrowRight', 'PageUp']) window.dispatchEvent(new KeyboardEvent('keydown', {key}));
+return {p0, p1: m.position};"""
+    shots = tmp_path / "probes.png"
+    show = """
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+v.setCamera([9, 9, 20], [0, 1, 5], [0, 1, 0], 50);
+document.getElementById('volumeProbes').click();
+v.renderOnce();
+return {visible: m.probes.visible, count: m.probes.count};"""
+    out = drive({"url": volume_url[0], "width": 480, "height": 360, "steps": [
+        {"eval": setup}, {"drag": [240, 180, 330, 180]}, {"eval": after}, {"eval": keys}, {"eval": show},
+        {"screenshot": str(shots)}]})
+    assert page_errors(out) == []
+    res = out["results"]
+    start, moved, k, probes = res[0], res[2], res[3], res[4]
+    d = np.subtract(moved["pos"], start["pos"])
+    print(f"drag moved the object by {np.round(d, 3).tolist()}")
+    assert d[0] > 0.3 and abs(d[1]) < 1e-6 and abs(d[2]) < 0.3 * d[0], d       # to the right, on the plane
+    assert np.allclose(moved["eye"], start["eye"], atol=1e-6)                   # the drag did not orbit
+    step = 0.25 * vol.layout.spacing[0]
+    assert np.allclose(np.subtract(k["p1"], k["p0"]), [2 * step, step, 0], atol=1e-6)
+    assert probes == {"visible": True, "count": vol.samples.n}
+
+
+def test_glsl_query_matches_the_python_volume(drive, volume_url, room, page_errors):
+    """three-prt's GLSL `incidentSH` (read back from a float target) against prtkit.volume.Volume at random
+    points, some outside the box (clamped) and some next to probes inside walls: the Hermite-like blend with
+    visibility weights, and the blended gradients; then the same with the visibility test off."""
+    from prtkit.volume import radiance_probes
+
+    url, payload = volume_url
+    _, vol, _, _ = room
+    rng = np.random.default_rng(7)
+    b = vol.bounds
+    pts = rng.uniform(b[0] - 0.5, b[1] + 0.5, (300, 3))
+    bad = vol.samples.positions[~vol.samples.valid]
+    pts[:40] = bad[rng.choice(len(bad), 40)] + rng.normal(0, 0.3, (40, 3))
+    n2, g = vol.samples.order_out ** 2, vol.samples.gradients.shape[1]
+    js = f"""
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+await v.setProbe('uffizi');
+const out = {{light: Array.from(v.light)}};
+for (const vis of [true, false]) {{
+  m.setVisibility(vis);
+  const pass = m.queryPass({pts.reshape(-1).tolist()});
+  const k = [];
+  for (let i = 0; i < {n2 * (1 + g)}; i++) k.push(Array.from(pass.read(i)));
+  out[vis ? 'vis' : 'plain'] = k;
+  pass.dispose();
+}}
+m.setVisibility(true);
+return out;"""
+    out = drive({"url": url, "width": 320, "height": 240, "steps": [{"eval": js}]})
+    assert page_errors(out) == []
+    res = out["results"][0]
+    light = np.asarray(res["light"]).reshape(-1, 3)[:vol.samples.order_in ** 2]
+    for key, vis in (("vis", True), ("plain", False)):
+        page = np.asarray(res[key]).reshape(1 + g, n2, len(pts), 3).transpose(2, 0, 1, 3)   # (q, 1 + g, n2, 3)
+        L = vol.radiance_at(pts, light, visibility=vis)
+        dL = np.stack([radiance_probes(vol.gradient_at(pts, visibility=vis)[:, a], light) for a in range(g)], 1)
+        ref = np.concatenate([L[:, None], dL], axis=1)
+        err = np.abs(page - ref).max() / np.abs(ref).max()
+        print(f"GLSL query vs prtkit.volume ({key}): max abs error {err:.2e} of the largest value")
+        assert err < 2e-4, (key, err)
+    # the visibility test changes the answer near the walls, so the comparison above sees it
+    assert np.abs(np.asarray(res["vis"]) - np.asarray(res["plain"])).max() > 0.01 * np.abs(ref).max()

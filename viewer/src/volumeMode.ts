@@ -7,7 +7,7 @@
 // the controls. Both materials are lit by the viewer's PRTLighting, so the volume is relit with the scene.
 import * as THREE from 'three';
 import {
-  PRTMaterial, ProbeGrid, movingObjectShading, probeDisplayShading, type MovingObjectShading,
+  PRTMaterial, ProbeGrid, ProbeQueryPass, movingObjectShading, probeDisplayShading, type MovingObjectShading,
 } from 'three-prt';
 import type { ArrayRef } from './data';
 import type { Viewer } from './viewer';
@@ -90,6 +90,44 @@ export class VolumeMode {
 
   /** Chebyshev visibility weights in the volume query (when the volume has depth moments). */
   setVisibility(on: boolean) { this.grid.visibility = on; this.viewer.requestRender(); }
+
+  /** GLSL queries of the grid at `points` (n * 3 numbers): `read(k)` gives coefficient k of each (tests). */
+  queryPass(points: ArrayLike<number>, grid: ProbeGrid = this.grid): ProbeQueryPass {
+    return new ProbeQueryPass(this.viewer.stage.renderer, grid, Float32Array.from(points));
+  }
+
+  /**
+   * Cost of one GLSL query (benchmarks/volume_glsl_bench.py): `n` points spread over the grid's box, one pass
+   * timed `reps` times for plain trilinear, with the visibility test, and with visibility and gradients;
+   * the pass without queries is subtracted. Microseconds per query, and the pass times in ms.
+   */
+  benchQuery(n: number, reps: number) {
+    const b = this.grid.data, lo = b.origin, pts = new Float32Array(3 * n);
+    let seed = 12345;
+    const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
+    for (let i = 0; i < n; i++) for (let a = 0; a < 3; a++) pts[3 * i + a] = lo[a] + rnd() * (b.shape[a] - 1) * b.spacing[a];
+    const plain = new ProbeGrid({ ...b, gradients: null });
+    plain.relight(this.viewer.light);
+    const out: Record<string, number> = { queries: n };
+    const run = (name: string, grid: ProbeGrid, vis: boolean) => {
+      grid.visibility = vis;
+      const pass = this.queryPass(pts, grid);
+      const empty = pass.time(reps, true), t = pass.time(reps);
+      out[`${name}PassMs`] = t;
+      out[`${name}Us`] = ((t - empty) * 1000) / n;
+      out.emptyPassMs = empty;
+      pass.dispose();
+    };
+    run('trilinear', plain, false);
+    if (b.depth) run('visibility', plain, true);
+    if (this.grid.gradientCount) {
+      const vis = this.grid.visibility;
+      run('gradients', this.grid, !!b.depth);
+      this.grid.visibility = vis;
+    }
+    plain.dispose();
+    return out;
+  }
 
   /** Pointer drag on the object (horizontal plane through its centre) and the arrow keys. */
   bindControls() {

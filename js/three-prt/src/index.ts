@@ -19,3 +19,4 @@ export { ProbeGrid, type ProbeGridData, type ProbeSource } from './ProbeVolume.j
 export {
   evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
 } from './ProbeVolumeShading.js';
+export { ProbeQueryPass } from './ProbeQuery.js';
