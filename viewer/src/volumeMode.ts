@@ -97,35 +97,41 @@ export class VolumeMode {
   }
 
   /**
-   * Cost of one GLSL query (benchmarks/volume_glsl_bench.py): `n` points spread over the grid's box, one pass
-   * timed `reps` times for plain trilinear, with the visibility test, and with visibility and gradients;
-   * the pass without queries is subtracted. Microseconds per query, and the pass times in ms.
+   * Cost of one GLSL query (benchmarks/volume_glsl_bench.py): `n` points spread over the grid's box; passes of
+   * plain trilinear, with the visibility test, with visibility and gradients, and without queries, interleaved
+   * over `rounds` rounds of `reps` timed passes each (the machine is noisy), the best round of each kept.
+   * Microseconds per query (the pass without queries subtracted) and the pass times in ms.
    */
-  benchQuery(n: number, reps: number) {
+  benchQuery(n: number, reps: number, rounds = 3) {
     const b = this.grid.data, lo = b.origin, pts = new Float32Array(3 * n);
     let seed = 12345;
     const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
     for (let i = 0; i < n; i++) for (let a = 0; a < 3; a++) pts[3 * i + a] = lo[a] + rnd() * (b.shape[a] - 1) * b.spacing[a];
     const plain = new ProbeGrid({ ...b, gradients: null });
+    const plainVis = new ProbeGrid({ ...b, gradients: null });
     plain.relight(this.viewer.light);
-    const out: Record<string, number> = { queries: n };
-    const run = (name: string, grid: ProbeGrid, vis: boolean) => {
-      grid.visibility = vis;
-      const pass = this.queryPass(pts, grid);
-      const empty = pass.time(reps, true), t = pass.time(reps);
-      out[`${name}PassMs`] = t;
-      out[`${name}Us`] = ((t - empty) * 1000) / n;
-      out.emptyPassMs = empty;
-      pass.dispose();
-    };
-    run('trilinear', plain, false);
-    if (b.depth) run('visibility', plain, true);
-    if (this.grid.gradientCount) {
-      const vis = this.grid.visibility;
-      run('gradients', this.grid, !!b.depth);
-      this.grid.visibility = vis;
+    plainVis.relight(this.viewer.light);
+    plain.visibility = false;
+    const vis = this.grid.visibility;
+    this.grid.visibility = true;
+    const variants: [string, ProbeGrid][] = [['trilinear', plain]];
+    if (b.depth) variants.push(['visibility', plainVis]);
+    if (this.grid.gradientCount) variants.push(['gradients', this.grid]);
+    const passes = variants.map(([name, grid]) => [name, this.queryPass(pts, grid)] as const);
+    const best: Record<string, number> = {};
+    for (let r = 0; r < rounds; r++) {
+      for (const [name, pass] of passes) best[name] = Math.min(best[name] ?? Infinity, pass.time(reps));
+      best.empty = Math.min(best.empty ?? Infinity, passes[0][1].time(reps, true));
     }
+    const out: Record<string, number> = { queries: n, emptyPassMs: best.empty };
+    for (const [name] of passes) {
+      out[`${name}PassMs`] = best[name];
+      out[`${name}Us`] = ((best[name] - best.empty) * 1000) / n;
+    }
+    for (const [, pass] of passes) pass.dispose();
+    this.grid.visibility = vis;
     plain.dispose();
+    plainVis.dispose();
     return out;
   }
 
