@@ -12,6 +12,9 @@ Cases:
 - quantisation: irradiance error of L1 / L2 probes under each storage scheme (prtkit.volume.quantize).
 - plot:   interpolated irradiance against samples at the query points, error against probe spacing (disk scene),
           written to docs/gallery/volume_error_vs_spacing.png.
+- hermite (--hermite): the same error table for trilinear and the Hermite-like blend, with the central-difference
+          step at spacing / 8 (the default), / 4 and / 2, plain and guarded (falling back towards trilinear where
+          the gradients disagree; prtkit.volume.interpolate); every row from the same volumes in one run.
 """
 
 from __future__ import annotations
@@ -158,6 +161,52 @@ def plot():
     print(f"plot: wrote {out}")
 
 
+def hermite_table():
+    from volume.conftest import DISK_ALBEDO, DISK_RADIUS, sky_coeffs
+
+    from prtkit.bake.exitance import exit_transfer
+    from prtkit.scene import Scene, object_from_arrays
+    from prtkit.scene.shapes import disk_mesh
+    from prtkit.volume import bake_volume, volume_samples
+    from prtkit.volume.volume import irradiance_from_incident
+
+    v, f, _ = disk_mesh(DISK_RADIUS, 128, facing=1.0)
+    ex = exit_transfer(Scene([object_from_arrays("disk", v, f, albedo=DISK_ALBEDO)]), mode="shadowed", order=3,
+                       rays=256, progress=False)
+    light = sky_coeffs(3)
+    b = ((-0.8, 0.15, -0.8), (0.8, 1.35, 0.8))                 # the plot's set-up: same points, rays, spacings
+    rng = np.random.default_rng(4)
+    q = rng.uniform(b[0], b[1], (300, 3))
+    nrm = rng.normal(size=(300, 3))
+    R = 2048
+    truth = irradiance_from_incident(volume_samples(ex, q, 3, 3, R, progress=False).radiance(light), nrm)
+
+    def err(vol, **kw):
+        e = vol.irradiance_at(q, nrm, light, visibility=False, **kw)
+        return float(np.sqrt(np.mean((e - truth) ** 2) / np.mean(truth ** 2)))
+
+    hs = [0.8, 0.6, 0.4, 0.3, 0.2]
+    steps = (8, 4, 2)
+    cols = ["trilinear"] + [f"{kind} h/{k}" for k in steps for kind in ("Hermite", "guarded")]
+    rows = []
+    for h in hs:
+        row = {}
+        for k in steps:
+            vol = bake_volume(None, exitance=ex, bounds=b, spacing=h, rays=R, gradients=3, gradient_step=h / k,
+                              progress=False)
+            row.setdefault("trilinear", err(vol, gradients=False))
+            row[f"Hermite h/{k}"] = err(vol)
+            row[f"guarded h/{k}"] = err(vol, guard=True)
+        rows.append(row)
+        print(f"hermite: spacing {h}: " + ", ".join(f"{c} {100 * row[c]:.3f}%" for c in cols), flush=True)
+    print("\n| spacing | " + " | ".join(cols) + " |")
+    print("|---|" + "---|" * len(cols))
+    for h, row in zip(hs, rows):
+        tri = row["trilinear"]
+        print(f"| {h} | {100 * tri:.2f}% | " + " | ".join(
+            f"{100 * row[c]:.2f}% ({tri / row[c]:.1f}x)" for c in cols[1:]) + " |")
+
+
 def zdm2(spacing: float, rays: int):
     from prtkit.scene import load_scene
     from prtkit.volume import bake_volume
@@ -180,8 +229,12 @@ def main():
     ap.add_argument("--spacing", type=float, default=1.0)
     ap.add_argument("--rays", type=int, default=256)
     ap.add_argument("--skip-plot", action="store_true")
+    ap.add_argument("--hermite", action="store_true", help="only the Hermite table (trilinear, steps, guarded)")
     a = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f}, {os.cpu_count()} cores")
+    if a.hermite:
+        hermite_table()
+        return
     if a.zdm2:
         zdm2(a.spacing, a.rays)
         return

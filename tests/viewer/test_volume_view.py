@@ -218,3 +218,29 @@ return out;"""
         assert err < 2e-4, (key, err)
     # the visibility test changes the answer near the walls, so the comparison above sees it
     assert np.abs(np.asarray(res["vis"]) - np.asarray(res["plain"])).max() > 0.01 * np.abs(ref).max()
+
+
+def test_cli_volume_mode_bad_input_exits_2_with_one_line(room, tmp_path, capsys):
+    """`prtkit view --volume --object` mistakes: one line naming the option or file, exit 2, before any work."""
+    from prtkit.cli.main import main
+    from prtkit.volume.store import save_volume
+    from prtkit.volume.tetra import TetLayout
+    from prtkit.volume.volume import Volume
+
+    prt, vol, obj, d = room
+    # an adaptive (tetrahedral) volume: the page draws grids only
+    tets = Volume(vol.samples, TetLayout(vol.samples.positions, np.array([[0, 1, 2, 3]]), vol.bounds))
+    save_volume(tmp_path / "tets.vol", tets)
+    broken = tmp_path / "broken.prt"
+    broken.write_bytes(b"PK\x03\x04 garbage")
+    scene, v, o = str(d / "room.prt"), str(d / "room.vol"), str(d / "bunny.prt")
+    for args, expect in [(["view", scene, "--volume", v], "--volume and --object go together"),
+                         (["view", scene, "--object", o], "--volume and --object go together"),
+                         (["view", scene, "--volume", str(tmp_path / "none.vol"), "--object", o], "none.vol"),
+                         (["view", scene, "--volume", v, "--object", str(broken)], "broken.prt"),
+                         (["view", scene, "--volume", v, "--object", o, "--object-at", "1,2"], "--object-at"),
+                         (["view", scene, "--volume", v, "--object", o, "--object-scale", "0"], "--object-scale"),
+                         (["view", scene, "--volume", str(tmp_path / "tets.vol"), "--object", o], "regular grid")]:
+        assert main(args) == 2, args
+        err = capsys.readouterr().err
+        assert err.startswith("prtkit: error: ") and expect in err and err.count("\n") == 1, (args, err)

@@ -135,12 +135,13 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
 
 def _moving_object(data, volume_file, object_file, object_at, object_scale):
     """`prtkit view --volume --object`: read both files; returns payload -> payload with them added."""
-    from ..viewer.payload_volume import add_volume, load_object_bake
+    from ..viewer.payload_volume import add_volume, check_volume, load_object_bake
     from ..volume.store import load_volume
 
     if volume_file is None or object_file is None:
         raise click.BadParameter("--volume and --object go together", param_hint="--volume/--object")
     vol = load_volume(volume_file)
+    check_volume(vol, volume_file.name)
     if vol.samples.order_in > data.order:
         click.echo(f"note: the page lights {volume_file.name} with the scene's {data.order} bands of light; "
                    f"its higher bands (order_in {vol.samples.order_in}) see none", err=True)

@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import PrtkitError
 from .payload import Payload, _bounds, pack_full, texels_per_vertex
 
-__all__ = ["add_volume", "load_object_bake", "MAX_VOLUME_ORDER"]
+__all__ = ["add_volume", "check_volume", "load_object_bake", "MAX_VOLUME_ORDER"]
 
 #: Bands the page's volume query handles (the GLSL keeps n_out^2 RGB coefficients per vertex in registers).
 MAX_VOLUME_ORDER = 4
@@ -43,6 +43,18 @@ def load_object_bake(path):
     return data
 
 
+def check_volume(volume, volume_name: str = "volume"):
+    """PrtkitError naming `volume_name` if the page cannot draw this volume (not a grid, too many bands)."""
+    from ..volume.grid import ProbeGrid
+
+    if not isinstance(volume.layout, ProbeGrid):
+        raise PrtkitError(f"{volume_name}: the viewer draws volumes on a regular grid; this one is adaptive "
+                          "(tetrahedra); bake it without --adaptive")
+    if volume.samples.order_out > MAX_VOLUME_ORDER:
+        raise PrtkitError(f"{volume_name}: order_out {volume.samples.order_out} is above the viewer's limit of "
+                          f"{MAX_VOLUME_ORDER}")
+
+
 def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, scale: float = 1.0,
                volume_name: str = "volume") -> Payload:
     """Add the volume and the moving object to a scene payload (module docstring); returns `payload`.
@@ -63,15 +75,9 @@ def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, 
     >>> p.manifest["volume"]["shape"]                                                            # doctest: +SKIP
     [11, 6, 15]
     """
-    from ..volume.grid import ProbeGrid
-
+    check_volume(volume, volume_name)
     s = volume.samples
     lay = volume.layout
-    if not isinstance(lay, ProbeGrid):
-        raise PrtkitError(f"{volume_name}: the viewer draws volumes on a regular grid; this one is adaptive "
-                          "(tetrahedra); bake it without --adaptive")
-    if s.order_out > MAX_VOLUME_ORDER:
-        raise PrtkitError(f"{volume_name}: order_out {s.order_out} is above the viewer's limit of {MAX_VOLUME_ORDER}")
     if not np.isfinite(scale) or scale <= 0:
         raise PrtkitError(f"--object-scale must be > 0, got {scale}")
     b = volume.bounds

@@ -73,15 +73,17 @@ class Volume:
             extra *= visibility_weights(p, idx, s.positions, s.depth)
         return p, idx, normalise_weights(w, extra)
 
-    def transfer_at(self, points, visibility: bool = True, gradients: bool = True) -> np.ndarray:
+    def transfer_at(self, points, visibility: bool = True, gradients: bool = True, guard: bool = False) -> np.ndarray:
         """(q, c, n_out**2, n_in**2) float64 transfer interpolated at `points` (clamped onto the volume).
 
         gradients: use the stored SH gradients (Hermite-like blend) when there are any.
+        guard: fall back towards trilinear where the gradients disagree (prtkit.volume.interpolate).
         """
         p, idx, w = self.weights(points, visibility)
         s = self.samples
         if gradients and s.gradients is not None:
-            return blend_with_gradients(s.transfer, s.gradients, s.gradient_dirs, s.positions, p, idx, w)
+            return blend_with_gradients(s.transfer, s.gradients, s.gradient_dirs, s.positions, p, idx, w,
+                                        guard=guard)
         return blend(s.transfer, idx, w)
 
     def gradient_at(self, points, visibility: bool = True) -> np.ndarray | None:
