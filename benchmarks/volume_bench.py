@@ -181,9 +181,10 @@ def hermite_table():
     R = 2048
     truth = irradiance_from_incident(volume_samples(ex, q, 3, 3, R, progress=False).radiance(light), nrm)
 
-    def err(vol, **kw):
+    def err(vol, inside=False, **kw):
         e = vol.irradiance_at(q, nrm, light, visibility=False, **kw)
-        return float(np.sqrt(np.mean((e - truth) ** 2) / np.mean(truth ** 2)))
+        m = np.all((q >= vol.bounds[0]) & (q <= vol.bounds[1]), axis=1) if inside else np.ones(len(q), bool)
+        return float(np.sqrt(np.mean((e[m] - truth[m]) ** 2) / np.mean(truth[m] ** 2)))
 
     hs = [0.8, 0.6, 0.4, 0.3, 0.2]
     steps = (8, 4, 2)
@@ -197,6 +198,11 @@ def hermite_table():
             row.setdefault("trilinear", err(vol, gradients=False))
             row[f"Hermite h/{k}"] = err(vol)
             row[f"guarded h/{k}"] = err(vol, guard=True)
+            if k == 8:   # the points inside the probes' box only: the others are clamped onto it, not interpolated
+                row["in box: trilinear"] = err(vol, True, gradients=False)
+                row["in box: Hermite h/8"] = err(vol, True)
+                row["in box: guarded h/8"] = err(vol, True, guard=True)
+                row["in box"] = float(np.all((q >= vol.bounds[0]) & (q <= vol.bounds[1]), axis=1).mean())
         rows.append(row)
         print(f"hermite: spacing {h}: " + ", ".join(f"{c} {100 * row[c]:.3f}%" for c in cols), flush=True)
     print("\n| spacing | " + " | ".join(cols) + " |")
@@ -205,6 +211,12 @@ def hermite_table():
         tri = row["trilinear"]
         print(f"| {h} | {100 * tri:.2f}% | " + " | ".join(
             f"{100 * row[c]:.2f}% ({tri / row[c]:.1f}x)" for c in cols[1:]) + " |")
+    print("\nthe query points inside the probes' box (the rest are clamped onto it):\n")
+    print("| spacing | points in the box | trilinear | Hermite h/8 | guarded h/8 |\n|---|---|---|---|---|")
+    for h, row in zip(hs, rows):
+        tri = row["in box: trilinear"]
+        print(f"| {h} | {100 * row['in box']:.0f}% | {100 * tri:.2f}% | " + " | ".join(
+            f"{100 * row[c]:.2f}% ({tri / row[c]:.1f}x)" for c in ("in box: Hermite h/8", "in box: guarded h/8")) + " |")
 
 
 def zdm2(spacing: float, rays: int):

@@ -116,10 +116,11 @@ def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(dri
     cases = [(LIT, None), (SHADE, None), (LIT, R)]
     out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(c, r) for c, r in cases] + [
         {"eval": "const m = window.prtViewer.volume; return {n: m.grid.n, relights: m.grid.relights, "
-                 "mode: !!m, pos: m.position};"}]})
+                 "mode: !!m, pos: m.position};"},
+        _read(LIT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);")]})
     assert page_errors(out) == []
     res = out["results"]
-    assert res[-1]["mode"] and res[-1]["n"] == vol.samples.n
+    assert res[len(cases)]["mode"] and res[len(cases)]["n"] == vol.samples.n
     means = []
     for (centre, rot), r in zip(cases, res):
         rgb, alpha = decode_linear(r)
@@ -131,6 +132,12 @@ def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(dri
         assert err < 0.02, f"{centre}: {100 * err:.2f}% mean abs. difference"
         means.append(float(rgb[alpha > 0.5].mean()))
     lit, shade, _ = means
+    # without the gradient term across the object the page no longer matches (so the comparison can fail)
+    rgb, alpha = decode_linear(res[len(cases) + 1])
+    ref, ref_alpha = _reference(obj, vol, light, LIT)
+    e_centre, _ = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
+    print(f"volume mode, page lit from the centre only vs CPU with gradients: {100 * e_centre:.2f}%")
+    assert e_centre > 0.02, e_centre
     print(f"object mean radiance: courtyard {lit:.4f}, inside the house {shade:.4f} ({lit / shade:.1f}x)")
     assert shade < 0.25 * lit, (lit, shade)             # measured 4.3x darker
 
