@@ -5,12 +5,16 @@
 //   viewer.ts (mesh, probes, light rotation)   sun.ts (sun + shadow map)  output.ts (background, tone map)
 //   ui.ts (panel, light drag, drop)            probeUpload.ts (.hdr upload)  stats.ts (info line, timings)
 //   ldprtUi.ts, ldprtViewer.ts (an LDPRT payload: the skinned glTF, its animations, full/table evaluation)
+//   volumeMode.ts (a moving object lit by a probe volume)
 // window.prtViewer = {ready, errors, viewer} is the page's scripting API (benchmarks and tests drive it).
 import { bindUi, panelEvents, showMessage } from './ui';
 import { isLDPRTManifest, startLDPRT } from './ldprtUi';
 import { Viewer } from './viewer';
+import { attachVolume, type VolumeMode } from './volumeMode';
 
-declare global { interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer } } }
+declare global {
+  interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer; volume?: VolumeMode | null } }
+}
 
 async function start() {
   const params = new URLSearchParams(location.search);
@@ -24,6 +28,7 @@ async function start() {
     await viewer.load(manifestUrl, { probe: params.get('probe'), set: params.get('set') });
     bindUi(viewer, params.get('exposure'));
     viewer.localLights?.bindPanel(document.getElementById('panel') as HTMLElement);
+    api.volume = await attachVolume(viewer);       // volume mode: prtkit view --volume --object (volumeMode.ts)
     api.ready = true;
   } catch (err) {
     const msg = `could not load the data: ${(err as Error).message}`;

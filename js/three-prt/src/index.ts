@@ -26,3 +26,8 @@ export {
 } from './LDPRTMaterial.js';
 export { LDPRTExtension, packLDPRTAttributes, type LDPRTAssetInfo, type LDPRTExtensionOptions } from './LDPRTExtension.js';
 export { LDPRT_GLSL } from './ldprtChunks.js';
+export { ProbeGrid, type ProbeGridData, type ProbeSource } from './ProbeVolume.js';
+export {
+  evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
+} from './ProbeVolumeShading.js';
+export { ProbeQueryPass } from './ProbeQuery.js';
