@@ -6,7 +6,8 @@ demo scenes of /work/shared/data/scenes (see scenes/SOURCES.md). Gallery picture
 --gallery.
 
     .venv/bin/python benchmarks/scenes_bench.py [--scenes living_room,occlusion_room,zdm2,truck_town]
-                                                 [--rays 128] [--order 3] [--out DIR] [--gallery]
+                                                 [--rays 128] [--order 3] [--bounces 1] [--bounce-rays N]
+                                                 [--out DIR] [--gallery]
 
 The machine is shared and noisy: read the times as orders of magnitude, and the load average printed with them.
 """
@@ -47,8 +48,8 @@ scene = load_scene(sys.argv[1])
 for o in scene.objects:
     if o.name in json.loads(sys.argv[3]):
         o.role = "blocker"
-s = BakeSettings(order=int(sys.argv[4]), rays=int(sys.argv[5]), bounces=1, texel_density=float(sys.argv[6]),
-                  stitch_seams=True)
+s = BakeSettings(order=int(sys.argv[4]), rays=int(sys.argv[5]), bounces=int(sys.argv[7]),
+                  bounce_rays=json.loads(sys.argv[8]), texel_density=float(sys.argv[6]), stitch_seams=True)
 prt = bake(scene, s, progress=False)
 save_prt(sys.argv[2], prt)
 m = prt.metadata
@@ -81,7 +82,8 @@ def bench(name: str, spec: dict, args, out: Path) -> dict:
     prt, prtc = out / f"{name}.prt", out / f"{name}.prtc"
     row = {"scene": name}
     t, mem, txt = _stage([PY, "-c", BAKE_SCRIPT, str(src), str(prt), json.dumps(spec["blockers"]),
-                          str(args.order), str(args.rays), str(spec["density"])])
+                          str(args.order), str(args.rays), str(spec["density"]), str(args.bounces),
+                          json.dumps(args.bounce_rays)])
     info = json.loads(txt.strip().splitlines()[-1])
     row.update(bake_s=t, bake_mb=mem, **info)
     t, mem, _ = _stage([PRTKIT, "compress", str(prt), "-o", str(prtc), "--clusters", "64", "--vectors", "8"])
@@ -110,13 +112,16 @@ def main(argv=None):
     ap.add_argument("--scenes", default=",".join(SCENES))
     ap.add_argument("--rays", type=int, default=128)
     ap.add_argument("--order", type=int, default=3)
+    ap.add_argument("--bounces", type=int, default=1)
+    ap.add_argument("--bounce-rays", type=int, default=None, help="rays per texel of the bounce passes (default rays / 4)")
     ap.add_argument("--out", type=Path, default=Path("/tmp/prtkit-scenes-bench"))
     ap.add_argument("--gallery", action="store_true", help="copy the renders into docs/gallery/")
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     if not SCENES_DIR.is_dir():
         raise SystemExit(f"{SCENES_DIR}: the scenes folder is missing (set PRTKIT_SCENES)")
-    print(f"order {args.order}, {args.rays} rays, 1 bounce, seams stitched; load average {os.getloadavg()[0]:.2f}")
+    print(f"order {args.order}, {args.rays} rays, {args.bounces} bounce(s) at {args.bounce_rays or args.rays // 4} rays, "
+          f"seams stitched; load average {os.getloadavg()[0]:.2f}")
     print(f"{'scene':15s} {'faces':>7s} {'layout':>10s} {'texels':>8s} {'bake s':>7s} {'MB':>6s} {'compr s':>7s} "
           f"{'MB':>6s} {'render s':>8s} {'MB':>6s} {'view s':>6s} {'MB':>6s} {'export s':>8s} {'MB':>6s}")
     rows = []

@@ -223,7 +223,7 @@ const irr = {json.dumps(normals.tolist())}.map((n) => probe.sh.getIrradianceAt(n
 return {{ type: probe.type, irradiance: irr, coefficients: Array.from(new {P}.PRTLighting(probe).coefficients) }};"""},
              {"eval": f"""
 const lighting = new {P}.PRTLighting();
-const img = await lighting.loadHDR('/data/uffizi.hdr', 3);
+const img = await lighting.loadHDR('/data/uffizi.hdr', 3, 'none');
 let bad = null;
 try {{ {P}.projectHDR(new TextEncoder().encode('not an image').buffer, 3, 'notes.txt'); }} catch (e) {{ bad = e.message; }}
 return {{ coefficients: Array.from(lighting.coefficients), width: img.width, height: img.height, bad }};"""}]
@@ -249,7 +249,7 @@ return {{ coefficients: Array.from(lighting.coefficients), width: img.width, hei
     E = eval_sh(normals, 3) @ (A[:, None] * light)
     np.testing.assert_allclose(np.array(lp["irradiance"]), E, rtol=1e-4, atol=1e-4 * np.abs(E).max())
     np.testing.assert_allclose(np.array(lp["coefficients"]).reshape(9, 3), light, rtol=1e-6, atol=1e-7)
-    # PRTLighting.loadHDR: three.js's HDRLoader + the in-page projection (midpoint solid angles) vs prtkit's
+    # PRTLighting.loadHDR(..., 'none'): three.js's HDRLoader + the in-page projection (midpoint solid angles) vs prtkit's
     # exact pixel solid angles; a file that is not an .hdr gets an error naming it
     assert (hdr["width"], hdr["height"]) == (256, 128)
     assert np.abs(np.array(hdr["coefficients"]).reshape(9, 3) - light).max() < 2e-3 * np.abs(light[0]).max()

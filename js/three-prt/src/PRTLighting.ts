@@ -5,6 +5,7 @@ import * as THREE from 'three';
 import { projectHDR, type ProjectedHDR } from './hdr.js';
 import { PRTMaterial } from './PRTMaterial.js';
 import { fromThreeSH3, quaternionToMat3, rotateSH } from './sh.js';
+import type { SHWindow } from './window.js';
 
 /** SH coefficients as a flat array (order^2 * 3, SH index major, RGB minor) or as order^2 rows of [r, g, b]. */
 export type SHCoefficients = ArrayLike<number> | ArrayLike<ArrayLike<number>>;
@@ -64,11 +65,12 @@ export class PRTLighting {
     return this.refresh();
   }
 
-  /** Fetch an equirect .hdr, project it onto `order` bands in the page and light with it; returns the image. */
-  async loadHDR(url: string, order = 3): Promise<ProjectedHDR> {
+  /** Fetch an equirect .hdr, project it onto `order` bands in the page, window it (default 'auto': the gentlest
+   * window without negative light; 'none' to keep the raw projection) and light with it; returns the image. */
+  async loadHDR(url: string, order = 3, window: SHWindow = 'auto'): Promise<ProjectedHDR> {
     const r = await fetch(url);
     if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
-    const img = projectHDR(await r.arrayBuffer(), order, url);
+    const img = projectHDR(await r.arrayBuffer(), order, url, window);
     this.setCoefficients(img.sh);
     return img;
   }

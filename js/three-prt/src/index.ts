@@ -13,5 +13,10 @@ export {
   shRotationBlocks, type Mat3,
 } from './sh.js';
 
+export {
+  applyWindow, autoWindow, hanningWindow, lanczosWindow, reconstructionMinimum, windowSH, type SHWindow,
+  type WindowInfo,
+} from './window.js';
+
 /** The package version; it follows prtkit's. */
 export const VERSION = '0.1.0';
