@@ -139,8 +139,9 @@ return {seen, info, flipped, noSun, withSun};"""},
 
 
 def test_static_export_page_projects_a_dropped_hdr(drive, static_site, data_dir, page_errors):
-    """The `export --web` site works without the server: the page projects a dropped .hdr itself."""
-    from prtkit.lighting import project_probe
+    """The `export --web` site works without the server: the page projects a dropped .hdr itself, windowed like
+    every probe that becomes lighting (three-prt's automatic window, as prtkit's relighting_coeffs)."""
+    from prtkit.lighting.relighting import relighting_coeffs
 
     url, _ = static_site
     hdr = data_dir / "probes" / "uffizi_latlong_256x128.hdr"
@@ -152,8 +153,8 @@ def test_static_export_page_projects_a_dropped_hdr(drive, static_site, data_dir,
     res = out["results"]
     assert res[0] == {"ready": True, "server": False}
     assert res[1]["probes"] == 1, res[1]
-    # in-page projection (midpoint solid angles) vs prtkit's exact pixel solid angles
-    light = project_probe(hdr, 3)
+    # in-page projection (midpoint solid angles) and window vs prtkit's exact pixel solid angles and window
+    light = relighting_coeffs(hdr, 3)
     assert np.abs(np.array(res[2]) - light).max() < 2e-3 * np.abs(light[0]).max()
 
 
