@@ -17,7 +17,7 @@ from .._util import n_threads, progress as progress_bar
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..scene.objects import Scene
-from ..scene.offset import OFFSET_FRACTION, inward_nudges, offset_directions
+from ..scene.offset import OFFSET_FRACTION, inward_nudges, offset_directions, surface_point_offsets
 from ..scene.raycast import RayCaster, parallel_chunks
 from ..scene.repair import face_normals
 from ..scene.texture import sample_texture
@@ -173,6 +173,10 @@ def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, in
     nrm[bad] = world.face_normals[tri[bad]]
     nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
     albedo = np.einsum("nk,nkj->nj", bary, world.albedo[corners])
+    # ray origins: off the surface and into the texel's triangle, so that gutter texels (on a chart's edge) and
+    # texels near an edge resting on another surface do not start their rays on that surface (scene.offset)
+    offsets = surface_point_offsets(pos, nrm, np.einsum("nk,nkj->nj", bary, world.offset_dirs[corners]),
+                                    world.positions[corners].mean(axis=1))
     for i, o in enumerate(world.receivers):
         if o.texture is not None:  # the albedo texture is read through the texture UVs, not the layout's
             sel = (tri >= world.face_offsets[i]) & (tri < world.face_offsets[i + 1])
@@ -180,7 +184,7 @@ def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, in
             albedo[sel] = np.clip(sample_texture(o.texture, uv), 0.0, 1.0)
     notes.append(f"{n_inner} inner texels, {len(coords) - n_inner} gutter texels (baked at the nearest "
                  f"surface point)")
-    return SampleSet(pos, nrm, albedo, np.ones(len(pos), bool), STREAM_SAMPLES), coords, n_inner, notes
+    return SampleSet(pos, nrm, albedo, np.ones(len(pos), bool), STREAM_SAMPLES, offsets), coords, n_inner, notes
 
 
 def _is_grey(albedo: np.ndarray, active: np.ndarray) -> bool:

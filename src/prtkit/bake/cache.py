@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import PrtkitError
+from ..scene.offset import surface_point_offsets
 
 __all__ = ["SurfaceCache", "build_surface_cache", "grid_index", "DEFAULT_SPACING_FRACTION", "MIN_SPACING_FRACTION",
            "MAX_LEVEL", "MAX_CELL_LEVEL", "MAX_CACHE_POINTS"]
@@ -144,11 +145,8 @@ class _Points:
         f_n = np.repeat(face_normals, q, axis=0)
         n_out = _unit(interp(nrm), f_n) if self.shared else f_n
         pos = interp(verts)
-        o = _unit(interp(off), f_n)
-        o = np.where((np.einsum("ij,ij->i", o, n_out) < 0.2)[:, None], n_out, o)
         # and into the triangle, so that a point on an edge resting on another surface leaves it (scene.offset)
-        t = _unit(np.repeat(verts[tri].mean(axis=1), q, axis=0) - pos, np.zeros_like(pos))
-        o = o + t - np.einsum("ij,ij->i", t, n_out)[:, None] * n_out
+        o = surface_point_offsets(pos, n_out, interp(off), np.repeat(verts[tri].mean(axis=1), q, axis=0))
         self.parts.append((pos, n_out, interp(alb), o))
         ids = self.next_id + np.arange(m * q).reshape(m, q)
         self.next_id += m * q

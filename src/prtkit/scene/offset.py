@@ -3,14 +3,16 @@
 A ray from a surface point p starts at p + eps o, with eps = OFFSET_FRACTION times the scene's bounding-box
 diagonal and o the offset direction: the normal for a general point, and for a vertex the mean normal of every
 vertex at the same position (`offset_directions`), plus a nudge of the same length into the vertex's triangles
-(`inward_nudges`) that lifts open edges off surfaces they rest on. See docs/baking.md, "Ray origins".
+(`inward_nudges`) that lifts open edges off surfaces they rest on; a point inside a triangle (a texel, a
+surface-cache point) takes its corners' directions, interpolated, plus a nudge towards the triangle's centroid
+(`surface_point_offsets`). See docs/baking.md, "Ray origins".
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["OFFSET_FRACTION", "offset_directions", "inward_nudges"]
+__all__ = ["OFFSET_FRACTION", "offset_directions", "inward_nudges", "surface_point_offsets"]
 
 #: Origin offset, as a fraction of the scene's bounding-box diagonal.
 OFFSET_FRACTION = 1e-4
@@ -95,3 +97,41 @@ def inward_nudges(positions: np.ndarray, faces: np.ndarray, normals: np.ndarray)
         np.add.at(count, f[:, k], 1.0)
     acc -= np.einsum("ij,ij->i", acc, normals)[:, None] * normals
     return acc / np.maximum(count, 1.0)[:, None]
+
+
+def _unit(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.where(length > 1e-12, v / np.where(length > 0, length, 1.0), fallback)
+
+
+def surface_point_offsets(positions: np.ndarray, normals: np.ndarray, corner_offsets: np.ndarray,
+                          centroids: np.ndarray) -> np.ndarray:
+    """(n, 3) float64 offset directions of points inside triangles: the triangle corners' offset directions
+    interpolated at the point (`corner_offsets`, unit length or not; the normal where that leans more than
+    ~78 degrees from it), plus the unit tangent direction towards the triangle's centroid.
+
+    The tangent part lifts a point on (or a fraction of the offset from) an edge that rests on another surface
+    off that surface: a texel on the top edge of a wall whose ceiling ends flush with it would start its rays
+    on the ceiling's plane, and half of them would hit its back (dark specks along the edge). Inside a
+    triangle it moves the origin by about the offset along the surface, which changes nothing there.
+
+    Parameters
+    ----------
+    positions, normals : (n, 3) float64
+        The points and their unit shading normals.
+    corner_offsets : (n, 3) float64
+        Offset directions of the triangle's corners interpolated at the points (`offset_directions` +
+        `inward_nudges` of the vertices).
+    centroids : (n, 3) float64
+        Centroid of each point's triangle.
+
+    Examples
+    --------
+    >>> p, n = np.array([[0.5, 0.0, 0.0]]), np.array([[0.0, 0.0, 1.0]])   # on the triangle's edge y = 0
+    >>> surface_point_offsets(p, n, n, np.array([[1 / 3, 1 / 3, 0.0]])).round(3)
+    array([[-0.447,  0.894,  1.   ]])
+    """
+    o = _unit(np.asarray(corner_offsets, np.float64), normals)
+    o = np.where((np.einsum("ij,ij->i", o, normals) < 0.2)[:, None], normals, o)
+    t = _unit(np.asarray(centroids, np.float64) - positions, np.zeros_like(positions))
+    return o + t - np.einsum("ij,ij->i", t, normals)[:, None] * normals
