@@ -2,15 +2,15 @@
 
 Gutter texels are baked at the nearest surface point, which is on a chart's edge, and texel centres can lie
 within the ray offset of one. Where a wall ends flush with a ceiling, such a sample moved along its normal
-only stays on the ceiling's plane, and its rays start on it: about half of those going up slip through (sky
-leaks in) or hit the ceiling's back (black); here all of them slipped through (2x). Texel origins now also move into their own triangle
+only stays on the ceiling's plane, and its rays start on it: those going up slip through (sky leaks in) or
+hit the ceiling's back (black). Texel origins now also move into their own triangle
 (prtkit.scene.offset.surface_point_offsets), like vertices and surface-cache points.
 
 Check, analytic: a 1 x 1 wall (z = 0, facing +z) under a 200 x 200 ceiling at its top edge (y = 1, facing down),
-nothing else, uniform sky L. A point at the wall's top edge sees the lower half of its hemisphere (the plane
-y = 1 splits the cosine-weighted hemisphere in half exactly; the ceiling's far edge hides all but ~1e-4 of the
-upper half), so its exit radiance is rho L / 2; a point y below it sees the lower half plus the upper sliver
-under the ceiling, rho L (1/2 + O(y)), within 1% for the texels whose centres lie in the top 1/16 of the wall.
+nothing else, uniform sky L. Every point of the wall sees the lower half of its hemisphere (the plane y = 1
+splits the cosine-weighted hemisphere in half exactly) and the ceiling hides the upper half (its far edges are
+100-200 away), so the exit radiance is rho L / 2 on the whole wall, top edge included, within the noise of
+1024 stratified rays. Before the fix the top edge's gutter texels read 2x that.
 """
 
 from __future__ import annotations
@@ -49,5 +49,5 @@ def test_texels_on_an_edge_under_a_flush_ceiling_see_half_the_sky():
     # before the fix the edge texels read 2x: their rays started on the ceiling's plane and all passed it
     np.testing.assert_allclose(e[edge], half, rtol=0.02)        # 1024 stratified rays: ~1% noise
     assert np.all(np.abs(e[top] / half - 1) < 0.03)
-    # far from the ceiling the wall sees more sky (the check can tell the ceiling is there at all)
-    assert e[y < 0.2].mean() > 1.3 * half
+    # the ceiling hides the upper half of every point's hemisphere (without it the wall would read 2x)
+    assert np.all(np.abs(e / half - 1) < 0.03)
