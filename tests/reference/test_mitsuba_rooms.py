@@ -6,7 +6,9 @@ stratified cosine rays per point (conftest.exit_radiance), path max_depth 1 (dir
 roulette (all bounces). prtkit bakes the same points at its default settings (surface-cache spacing, smooth
 shading normals); only the ray and bounce counts are set, as a budget. Every check is relative RMS over all
 points and channels. The bunny on a 2-triangle floor must be within 1% for all bounces; the rooms, where the
-references are noisy, are checked beyond noise (TOL_ROOM).
+references are noisy, are checked beyond noise: the box room within 1% against a stored reference of many paths
+(tests/data/reference/box_room_mitsuba.npz, made by make_box_room_reference.py), the living room within
+TOL_ROOM against references computed here.
 
 The living room (tests/data/scenes/godot_living_room.glb) is used as it is: sky reaches its inside through the
 openings of its front (+z) wall; the points are on its inner surfaces (|x| < 3.9, 1 < y < 3.5, -2 < z < 2.1).
@@ -25,13 +27,16 @@ from prtkit.scene.shapes import plane_mesh
 from prtkit.sh import project_function
 
 from .conftest import positive_sky as sky
+from .conftest import rel_rms
 from .test_mitsuba_bake import BUNNY_ALBEDO, GROUND_ALBEDO, ORDER
 
 TOL_ALL = 0.01
 TOL_DIRECT = 0.01
-#: Rooms: per-point Mitsuba noise at 1024 paths is 3-6% here (small openings), so they are checked by the error
-#: beyond both estimates' noise (`compare`), whose own uncertainty is about 1% at these point counts. Measured:
-#: box room 1.7% (direct 0.7%), living room 0.0% (direct 0.3%); 1% is the target, 2.5% what is asserted.
+#: The living room: per-point Mitsuba noise at 1024 paths is 3-6% (small openings), so it is checked by the error
+#: beyond both estimates' noise (`compare`, two runs each), whose own uncertainty is about 1% at these point
+#: counts (two runs of the box room's unbiased direct light at 512 rays gave 0.0-1.9% "beyond noise" over 8
+#: pairs). Measured: living room 0.0% (direct 0.3%); 2.5% is asserted. The box room uses a stored reference and
+#: TOL_ALL (test_box_room_of_large_triangles).
 TOL_ROOM = 0.025
 
 
@@ -78,6 +83,16 @@ def box_room():
     room = object_from_arrays("room", room_v, room_f, albedo=(0.6, 0.55, 0.5), orient="keep")
     block = object_from_arrays("block", blk_v, blk_f, albedo=(0.3, 0.5, 0.7), orient="keep")
     return [room, block]
+
+
+#: The box room's test points (`box_room_points`), for which tests/data/reference/box_room_mitsuba.npz holds the
+#: reference.
+BOX_ROOM_POINTS = 100
+
+
+def box_room_points(objects):
+    """The box room test's points, normals and albedos: BOX_ROOM_POINTS by area, seed 2."""
+    return surface_points(objects, BOX_ROOM_POINTS, np.random.default_rng(2))
 
 
 def surface_points(objects, n, rng, keep=None):
@@ -178,18 +193,67 @@ def test_bunny_on_a_two_triangle_floor(data_dir, mitsuba_ref, tmp_path):
     assert err["direct_vs_all"] > 5 * TOL_ALL  # the bounces matter here
 
 
-def test_box_room_of_large_triangles(mitsuba_ref, tmp_path):
+def beyond_noise(ours, refs, norm) -> float:
+    """Relative RMS error left after both estimates' noise: sqrt(max(0, E|a - b|^2 - var_a - var_b)) / rms(norm),
+    with a, b the means of the runs in `ours` and `refs` (k, n, 3) and var the variance of such a mean (the
+    sample variance over the k runs, per point and channel, / k): what is left is bias."""
+    ours, refs = np.asarray(ours, np.float64), np.asarray(refs, np.float64)
+    a, b = ours.mean(axis=0), refs.mean(axis=0)
+    var = sum(np.mean(x.var(axis=0, ddof=1)) / len(x) for x in (ours, refs))
+    return float(np.sqrt(max(0.0, np.mean((a - b) ** 2) - var) / np.mean(np.asarray(norm) ** 2)))
+
+
+def _box_room_errors(objects, pts, nrm, alb, ref, direct, **bake_kw):
+    """Errors beyond noise of prtkit's direct light, bounce light (all bounces minus direct, relative to the
+    RMS of all the light), one bounce, and all bounces, against the stored Mitsuba runs `ref`."""
+    light = project_function(sky, ORDER)
+    runs = [bake_points(Scene(list(objects)), pts, nrm, albedo=alb, order=ORDER, seed=s, progress=False,
+                        **bake_kw) for s in (3, 4)]
+    bounce = [exit_radiance(p, light) - exit_radiance(p, light, bounce=0) for p in runs]
+    first = [exit_radiance(p, light, bounce=1) for p in runs]
+    r_all, r_one, r_dir = ref["depth64"], ref["depth2"], ref["depth1"]
+    norm = r_all.mean(axis=0)
+    err = {"direct": beyond_noise(direct, r_dir, r_dir.mean(axis=0)),
+           "bounce_light": beyond_noise(bounce, r_all - r_dir, norm),
+           "one_bounce": beyond_noise([d + f for d, f in zip(direct, first)], r_one, r_one.mean(axis=0)),
+           "all": beyond_noise([d + b for d, b in zip(direct, bounce)], r_all, norm),
+           "raw_all": rel_rms(np.mean(direct, axis=0) + np.mean(bounce, axis=0), norm),
+           "ref_noise_all": rel_rms(r_all[0], r_all[1]),
+           "direct_vs_all": rel_rms(np.mean(direct, axis=0), norm)}
+    return err, runs[0]
+
+
+def test_box_room_of_large_triangles(data_dir):
+    """The box room against a stored Mitsuba reference (tests/data/reference/box_room_mitsuba.npz, made by
+    tests/reference/make_box_room_reference.py: 4 runs of 128^2 paths per point at max_depth 1, 2 and 64).
+
+    Through the small ceiling hole a path tracer at 1024 paths has 3-6% noise per point, and prtkit's direct
+    light at 512 rays about 5%: with two runs of each, the error beyond noise scatters between 0 and 2% around
+    a bias of about 0.3% (the variance estimates of two runs are themselves that noisy), which is what the
+    earlier "1.7%" was. So the direct light, which needs no bounce sources, is baked at the points alone with
+    8192 rays (cheap), and the bounce light at the default settings (512 rays, 128 bounce rays, cache spacing
+    diag/32, 10 bounces); each is checked beyond noise against the reference, and so is their sum."""
+    ref = np.load(data_dir / "reference" / "box_room_mitsuba.npz")
     objects = box_room()
-    pts, nrm, alb = surface_points(objects, 100, np.random.default_rng(2))
-    err, prt = compare(mitsuba_ref, objects, pts, nrm, alb, tmp_path, seeds=(3, 4), rays=512, bounces=10)
+    pts, nrm, alb = box_room_points(objects)
+    # the reference is of this scene and these points (regenerate it when either changes)
+    np.testing.assert_allclose(ref["room_vertices"], np.concatenate([o.vertices for o in objects]))
+    np.testing.assert_allclose(ref["points"], pts)
+    np.testing.assert_allclose(ref["normals"], nrm)
+    np.testing.assert_allclose(ref["albedo"], alb)
+    light = project_function(sky, ORDER)
+    direct = [exit_radiance(bake_points(Scene(list(objects)), pts, nrm, albedo=alb, order=ORDER, mode="shadowed",
+                                        rays=8192, seed=s, progress=False), light) for s in (3, 4)]
+    err, prt = _box_room_errors(objects, pts, nrm, alb, ref, direct, rays=512, bounces=10)
     print("box room", {k: f"{100 * v:.2f}%" for k, v in err.items()}, prt.metadata["surface_cache"])
-    assert err["direct_beyond_noise"] < TOL_ROOM and err["all_beyond_noise"] < TOL_ROOM, err
+    assert err["direct"] < TOL_DIRECT and err["bounce_light"] < TOL_ALL and err["all"] < TOL_ALL, err
+    assert err["one_bounce"] < TOL_ALL, err
     assert err["direct_vs_all"] > 0.3  # most of the light is bounce light
     # The check can fail: without the cache (bounce light from the 28 triangles' corners only) it does.
-    bad, _ = compare(mitsuba_ref, objects, pts, nrm, alb, tmp_path, seeds=(3, 4), rays=512, bounces=10,
-                     cache_spacing=float("inf"))
+    bad, _ = _box_room_errors(objects, pts, nrm, alb, ref, direct, rays=512, bounces=10,
+                              cache_spacing=float("inf"))
     print("box room without the surface cache", {k: f"{100 * v:.2f}%" for k, v in bad.items()})
-    assert bad["all_beyond_noise"] > 2 * TOL_ROOM, bad
+    assert bad["bounce_light"] > 5 * TOL_ALL, bad
 
 
 def test_godot_living_room(data_dir, mitsuba_ref, tmp_path):
