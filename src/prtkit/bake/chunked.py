@@ -151,7 +151,7 @@ class BakePlan:
         s, w = self.settings, self.world
         smp = self.samples
         sub = SampleSet(smp.positions[a:b], smp.normals[a:b], smp.albedo[a:b], smp.active[a:b], smp.stream,
-                        first_id=a)
+                        smp.offset_dirs[a:b], first_id=a)
         tracer = Tracer(caster=w.caster, faces=w.faces, face_normals=w.face_normals,
                         offset=OFFSET_FRACTION * w.diag, tmin=0.0 if s.tmin is None else float(s.tmin),
                         tmax=s.tmax, threads=threads or s.threads or n_threads(), seed=s.seed, cache=w.cache)
