@@ -119,7 +119,8 @@ def _exposure(text: str):
 @click.option("--object", "object_bake", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="A moving object's own vertex bake (.prt), lit by --volume along --object-path.")
 @click.option("--volume", default=None, type=click.Path(dir_okay=False, path_type=Path),
-              help="The scene's volume samples (.vol, `prtkit volume bake`) that light --object.")
+              help="The scene's volume samples (.vol, `prtkit volume bake`) or PRV (.prv, `prtkit volume "
+              "fit`) that light --object.")
 @click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
 @click.option("--object-scale", default=1.0, show_default=True, type=FiniteFloat(0.0, min_open=True))
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
@@ -262,13 +263,18 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc, .ldprt or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .ldprt, .vol or .prv file: order, samples, channels, bounces, sizes, metadata, energy."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
 
     if is_ldprt(transfer):
         click.echo(describe_ldprt(transfer))
+        return
+    if transfer.suffix.lower() == ".prv":  # a parameterised radiance volume (prtkit.volume.prv)
+        from .prv_cmd import describe_prv
+
+        click.echo("\n".join(describe_prv(transfer)))
         return
     if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
         from .volume_cmd import describe_volume

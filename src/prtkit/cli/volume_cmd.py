@@ -114,9 +114,11 @@ def describe_volume(path: Path) -> list[str]:
 def query_cmd(volume, point, light_spec, normal):
     """Print the incident radiance SH and the irradiance at a point."""
     from ..render.lights import parse_light
-    from ..volume.store import load_volume
+    from .prv_cmd import load_any_volume
 
-    vol = load_volume(volume)
+    vol = load_any_volume(volume)  # .vol or .prv
+    orders = (vol.order_in, vol.order_out) if hasattr(vol, "order_in") else (vol.samples.order_in,
+                                                                              vol.samples.order_out)
     x = np.array(_numbers(point, 3, "--at"))
     n = np.array(_numbers(normal, 3, "--normal"))
     if np.linalg.norm(n) == 0:
@@ -124,11 +126,11 @@ def query_cmd(volume, point, light_spec, normal):
     b = vol.bounds
     if np.any(x < b[0]) or np.any(x > b[1]):
         click.echo(f"note: {x.tolist()} is outside the volume {np.round(b, 4).tolist()}; clamped onto it", err=True)
-    light = parse_light(light_spec, vol.samples.order_in)
+    light = parse_light(light_spec, orders[0])
     sh = vol.radiance_at([x], light.coeffs)[0]
     e = vol.irradiance_at([x], [n / np.linalg.norm(n)], light.coeffs)[0]
     click.echo(f"irradiance {e.round(6).tolist()}")
-    click.echo(f"radiance SH (order {vol.samples.order_out}, RGB): {sh.round(6).tolist()}")
+    click.echo(f"radiance SH (order {orders[1]}, RGB): {sh.round(6).tolist()}")
 
 
 @volume_group.command("export")
@@ -137,11 +139,21 @@ def query_cmd(volume, point, light_spec, normal):
 @click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), required=True,
               help="JSON probe grid: per probe EXT_lights_image_based-style irradianceCoefficients (9 x 3).")
 def export_cmd(volume, light_spec, json_out):
-    """Export the probes lit by a sky, for engines (docs/volume.md, "Export")."""
+    """Export the probes (.vol) or B-spline control points (.prv) lit by a sky, for engines (docs/volume.md,
+    docs/prv.md)."""
     from ..render.lights import parse_light
     from ..volume.export import volume_to_json
     from ..volume.store import load_volume
 
+    if volume.suffix.lower() == ".prv":  # a parameterised radiance volume (cli/prv_cmd.py, docs/prv.md)
+        from ..volume.prv.export import export_prv_json
+        from ..volume.prv.store import load_prv
+
+        prv = load_prv(volume)
+        light = parse_light(light_spec, prv.order_in)
+        path = export_prv_json(prv, light.coeffs, json_out)
+        click.echo(f"wrote {path} ({len(prv.levels)} B-spline level(s), lit)")
+        return
     vol = load_volume(volume)
     light = parse_light(light_spec, vol.samples.order_in)
     path = volume_to_json(vol, light.coeffs, json_out)
@@ -201,7 +213,7 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     from ..render.output import save_render
     from ..render.tonemap import auto_exposure, tonemap, to_uint8
     from ..render.turntable import save_animation
-    from ..volume.store import load_volume
+    from .prv_cmd import load_any_volume
 
     output = Path(output)
     suffix = output.suffix.lower()
@@ -211,7 +223,8 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
         raise click.BadParameter("must be >= 1", param_hint="--frames")
     scene = load_prt(scene_bake)
     obj = load_prt(object_bake)
-    vol = load_volume(volume)
+    vol = load_any_volume(volume)  # .vol or .prv
+    order_in = vol.order_in if hasattr(vol, "order_in") else vol.samples.order_in
     b = vol.bounds
     if np.any(pts < b[0]) or np.any(pts > b[1]):
         click.echo(f"note: the path leaves the volume {np.round(b, 3).tolist()}; the light there is clamped "
@@ -221,7 +234,7 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     centres = np.stack([np.interp(s, cum, pts[:, a]) for a in range(3)], axis=1) if len(pts) > 1 \
         else np.repeat(pts[:1], frames, axis=0)
-    lv = parse_light(light_spec, vol.samples.order_in)
+    lv = parse_light(light_spec, order_in)
     ls = parse_light(light_spec, scene.order)
     imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
                                   use_gradients=use_gradients, background=ls.environment)
@@ -231,3 +244,8 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     else:
         save_render(output, np.concatenate(imgs, axis=1), exposure=stops)
     click.echo(f"wrote {output} ({frames} frame(s), exposure {stops:+.2f} stops)")
+
+
+from .prv_cmd import fit_cmd  # noqa: E402  `prtkit volume fit` (parameterised radiance volumes, docs/prv.md)
+
+volume_group.add_command(fit_cmd)

@@ -35,7 +35,8 @@ def object_light(volume, light, centre, world_vertices=None, use_gradients: bool
     if g is not None:
         from ..volume import radiance_probes
 
-        dirs = volume.samples.gradient_dirs
+        # a PRV's gradient is analytic along x, y, z; a .vol's along its stored directions
+        dirs = volume.gradient_dirs if hasattr(volume, "gradient_dirs") else volume.samples.gradient_dirs
         dL = radiance_probes(g[0], light)                    # (g, n_out2, 3)
         out += np.einsum("va,aoc->voc", (v - c) @ dirs.T, dL)
     return out
