@@ -92,7 +92,7 @@ def test_render_with_a_prv(vol, tmp_path):
     png = tmp_path / "frames.png"
     rc = main(["render", str(tmp_path / "floor.prt"), "--light", "sun:0,1,0:1,1,1", "--object",
                str(tmp_path / "ball.prt"), "--volume", str(prv_path), "--object-path", "-0.5,0.6,0:0.5,0.6,0",
-               "--frames", "2", "--width", "64", "--height", "48", "-o", str(png)])
+               "--frames", "2", "--width", "64", "--height", "48", "--object-shadow", "-o", str(png)])
     assert rc == 0 and png.exists()
 
 

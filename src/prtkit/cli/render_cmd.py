@@ -123,12 +123,14 @@ def _exposure(text: str):
               "fit`) that light --object.")
 @click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
 @click.option("--object-scale", default=1.0, show_default=True, type=FiniteFloat(0.0, min_open=True))
+@click.option("--object-shadow", is_flag=True, help="--object shadows the scene (its precomputed occlusion field, "
+              "docs/prv.md).")
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 @window_option
 def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, width, height, spp, exposure, curve,
                bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames, evaluation,
-               object_bake, volume, object_path, object_scale, output, window):
+               object_bake, volume, object_path, object_scale, object_shadow, output, window):
     """Relight a .prt, .prtc, .prtm (glossy, view dependent) or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
     with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md)."""
     from .ldprt_cmd import is_ldprt, render_ldprt
@@ -147,7 +149,8 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
             raise click.BadParameter("--object needs --volume and --object-path", param_hint="--object")
         cam = make_camera(load_transfer(transfer), camera, look_at, fov, width, height)
         render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"),
-                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
+                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output,
+                             shadow=object_shadow)
         return
     if frames:
         raise click.BadParameter("frames need an .ldprt --animation or an --object path", param_hint="--frames")

@@ -179,11 +179,12 @@ COMMANDS = [volume_group]
 @click.option("--size", default="480x320", show_default=True, metavar="WxH")
 @click.option("--spp", type=int, default=4, show_default=True)
 @click.option("--no-gradients", is_flag=True, help="Light the object from its centre only.")
+@click.option("--object-shadow", is_flag=True, help="The object shadows the scene (its precomputed occlusion field).")
 @click.option("--exposure", type=float, default=None, help="Stops [default: auto from the first frame].")
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (one frame, or frames side by side) or .gif (an animation).")
 def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_spec, eye, target, fov, size, spp,
-               no_gradients, exposure, output):
+               no_gradients, object_shadow, exposure, output):
     """Render a PRT object moving through a baked scene, lit by the scene's volume (CPU renderer)."""
     from ..render.camera import look_at
 
@@ -195,7 +196,7 @@ def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_
     tgt = pts.mean(axis=0) if target is None else np.array(_numbers(target, 3, "--target"))
     cam = look_at(_numbers(eye, 3, "--eye"), tgt, fov=fov, width=w, height=h)
     render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp,
-                         not no_gradients, exposure, output)
+                         not no_gradients, exposure, output, shadow=object_shadow)
 
 
 def path_points(path_spec: str, option: str = "--path") -> np.ndarray:
@@ -204,7 +205,7 @@ def path_points(path_spec: str, option: str = "--path") -> np.ndarray:
 
 
 def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp, use_gradients,
-                         exposure, output):
+                         exposure, output, shadow: bool = False):
     """Frames of the object moving along the polyline `pts`, written to .png (side by side) or .gif
     (shared by `prtkit volume render` and `prtkit render --object`)."""
     from ..io.prtfile import load_prt
@@ -237,7 +238,7 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     lv = parse_light(light_spec, order_in)
     ls = parse_light(light_spec, scene.order)
     imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
-                                  use_gradients=use_gradients, background=ls.environment)
+                                  use_gradients=use_gradients, background=ls.environment, shadow=shadow)
     stops = auto_exposure(imgs[0], alphas[0]) if exposure is None else exposure
     if suffix == ".gif":
         save_animation(output, [to_uint8(tonemap(im, stops)) for im in imgs], 8.0)

@@ -10,9 +10,9 @@ L{i}_coeffs        (m, D) float32 or float16            control points' flattene
 L{i}_slope         (m, D) float32 or float16            a slice's derivative out of the slice (absent with PCA)
 L{i}_active        (m,) int32                           sparse level: control-point indices, sorted
 L{i}_labels        (m,) uint16                          PCA: cluster of each control point
-L{i}_weights       (m, N) float32                       PCA: weights
-L{i}_means         (K, D') float32                      PCA: cluster means (D' = 2 D with a slope)
-L{i}_basis         (K, N, D') float32                   PCA: orthonormal vectors
+L{i}_weights       (m, N) float32 or float16            PCA: weights
+L{i}_means         (K, D') float32 or float16           PCA: cluster means (D' = 2 D with a slope)
+L{i}_basis         (K, N, D') float32 or float16        PCA: orthonormal vectors
 =================  ===================================  =====================================================
 
 D = c n_out^2 n_in^2 (row-major over channel, output SH, input SH), or n_out^2 n_in^2 for a luminance level.

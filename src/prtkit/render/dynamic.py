@@ -99,12 +99,13 @@ def place_object(prt, centre, scale: float = 1.0, rotation=None):
 
 
 def dynamic_frames(scene_prt, volume, obj_prt, light_scene, light_volume, centres, camera, scale: float = 1.0,
-                   rotations=None, spp: int = 4, use_gradients: bool = True, background=None):
+                   rotations=None, spp: int = 4, use_gradients: bool = True, background=None,
+                   shadow: bool = False):
     """Linear frames (H, W, 3) of the object moving through the scene along `centres` (k, 3).
 
     The scene's own surfaces are relit from their bake (`light_scene`, the scene bake's order); the object from
-    the volume (`light_volume`, order n_in). The object does not shadow the scene (that is issue #16's
-    "how an object affects the scene").
+    the volume (`light_volume`, order n_in). With `shadow`, the object's precomputed occlusion field
+    (prtkit.volume.shadowfield, Zhou et al. 2005) darkens the scene's receivers near it each frame.
     """
     from ..render.relight import exit_radiance
     from ..render.renderer import View
@@ -112,14 +113,35 @@ def dynamic_frames(scene_prt, volume, obj_prt, light_scene, light_volume, centre
     if obj_prt.mesh_faces is None:
         raise PrtkitError("the object bake carries no mesh")
     scene_rad = exit_radiance(scene_prt, light_scene)
+    field = None
+    if shadow:
+        from ..render.relight import prepare_light
+        from ..volume.shadowfield import shadow_field
+
+        if scene_prt.sample_kind != "vertices":
+            raise PrtkitError("object shadows need a vertex bake of the scene")
+        field = shadow_field(obj_prt.positions, obj_prt.mesh_faces, order=scene_prt.order)
+        L_scene = prepare_light(light_scene, scene_prt.order, None, 1.0)
     frames, alphas = [], []
     for i, c in enumerate(np.asarray(centres, np.float64)):
         R = None if rotations is None else rotations[i]
         world, R = place_object(obj_prt, c, scale, R)
         rad = object_exit_radiance(obj_prt, volume, light_volume, c, R, world if use_gradients else None,
                                    use_gradients)
+        srad = scene_rad
+        if field is not None:
+            from ..volume.shadowfield import shadowed_exit_radiance
+
+            # the field lives in the object's own frame: world = (v - c0) s R^T + c, so its origin is c - s R c0
+            v0 = np.asarray(obj_prt.positions, np.float64)
+            c0 = 0.5 * (v0.min(axis=0) + v0.max(axis=0))
+            origin = np.asarray(c, np.float64) - scale * (R @ c0)
+            srad = shadowed_exit_radiance(scene_prt.transfer, scene_prt.positions, L_scene, field, origin, R, scale)
+            if not scene_prt.albedo_applied:
+                srad = srad * scene_prt.albedo
+            srad = srad.astype(np.float32)
         combo = _Combined(scene_prt, world, obj_prt.mesh_faces)
         view = View(combo, camera, spp=spp)
-        frames.append(view.shade(np.concatenate([scene_rad, rad]), background))
+        frames.append(view.shade(np.concatenate([srad, rad]), background))
         alphas.append(view.alpha)
     return frames, alphas

@@ -7,8 +7,8 @@
 
    D2 takes second differences of the control points along each axis (its null space holds every linear
    function, so the regulariser leaves linear light untouched); lambda = `smoothness` times the mean diagonal
-   of A^T A, so it does not depend on the sample count. The normal equations are factorised once (SuperLU,
-   scipy.sparse.linalg.splu) and solved for all c n_out^2 n_in^2 right-hand sides.
+   of A^T A, so it does not depend on the sample count. The normal equations are solved for all
+   c n_out^2 n_in^2 right-hand sides at once (dense Cholesky, or block conjugate gradients when large).
 3. The residual at every sample, thresholded: a sample whose residual norm is above `threshold` times the RMS
    norm of the samples asks for the next level.
 4. Each finer level (cells halved) fits the residual on the control points whose support holds such a sample
@@ -27,7 +27,6 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import scipy.sparse
-import scipy.sparse.linalg
 
 from ..._util import progress as progress_bar
 from ...errors import PrtkitError
@@ -139,21 +138,53 @@ def _second_differences(grid: BSplineGrid) -> scipy.sparse.csr_matrix:
     return (D.T @ D).tocsr()
 
 
-def _solve(A, Y, R, smoothness: float, ridge: float):
+#: Up to this many unknowns the normal equations are solved by dense Cholesky (LAPACK, every core; SuperLU's
+#: triangular solves for the c n_out^2 n_in^2 right-hand sides were 10x slower); above it by block
+#: conjugate gradients with a Jacobi preconditioner (the B-spline normal matrix is well conditioned).
+DENSE_LIMIT = 5000
+
+
+def _solve(A, Y, R, smoothness: float, ridge: float, tol: float = 1e-6, max_iter: int = 2000):
     """Least squares with the regulariser: (A^T A + lambda R + mu I) c = A^T Y, for all columns of Y."""
+    import scipy.linalg
+
     AtA = (A.T @ A).tocsc()
     scale = float(AtA.diagonal().mean()) if AtA.nnz else 1.0
     N = AtA + (smoothness * scale) * R + (ridge * scale) * scipy.sparse.identity(A.shape[1], format="csc")
     rhs = np.asarray(A.T @ Y)
-    try:
-        lu = scipy.sparse.linalg.splu(N.tocsc())
-    except RuntimeError:
-        raise PrtkitError("the B-spline least-squares system is singular: too few samples for this level "
-                          "(use fewer --levels, or a larger coarse cell)") from None
-    return lu.solve(rhs)
+    if N.shape[0] <= DENSE_LIMIT:
+        try:
+            return scipy.linalg.cho_solve(scipy.linalg.cho_factor(N.toarray(), check_finite=False), rhs,
+                                          check_finite=False)
+        except np.linalg.LinAlgError:
+            raise PrtkitError("the B-spline least-squares system is singular: too few samples for this level "
+                              "(use fewer --levels, or a larger coarse cell)") from None
+    N = N.tocsr()
+    d = N.diagonal()
+    if np.any(d <= 0):
+        raise PrtkitError("the B-spline least-squares system is singular: too few samples for this level")
+    inv = 1.0 / d[:, None]
+    x = rhs * inv
+    r = rhs - N @ x
+    z = r * inv
+    q = z.copy()
+    rz = np.einsum("ij,ij->j", r, z)
+    stop = tol * np.maximum(np.linalg.norm(rhs, axis=0), 1e-300)
+    for _ in range(max_iter):
+        if np.all(np.linalg.norm(r, axis=0) <= stop):
+            break
+        Nq = N @ q
+        alpha = rz / np.maximum(np.einsum("ij,ij->j", q, Nq), 1e-300)
+        x += q * alpha
+        r -= Nq * alpha
+        z = r * inv
+        rz_new = np.einsum("ij,ij->j", r, z)
+        q = z + q * (rz_new / np.maximum(rz, 1e-300))
+        rz = rz_new
+    return x
 
 
-def _pca(x: np.ndarray, k: int, n: int, seed: int) -> PCACode:
+def _pca(x: np.ndarray, k: int, n: int, seed: int, dtype=np.float32) -> PCACode:
     from ...compress.cpca import static_cpca
 
     x32 = np.ascontiguousarray(x, np.float32)
@@ -163,7 +194,7 @@ def _pca(x: np.ndarray, k: int, n: int, seed: int) -> PCACode:
     basis = model.basis[:, :n].astype(np.float32)
     means = model.means.astype(np.float32)
     w = np.einsum("md,mnd->mn", x32 - means[lab], basis[lab]).astype(np.float32)
-    return PCACode(lab.astype(np.uint16), w, means, basis)
+    return PCACode(lab.astype(np.uint16), w.astype(dtype), means.astype(dtype), basis.astype(dtype))
 
 
 def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, progress: bool = True,
@@ -282,7 +313,7 @@ def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, prog
                 x = lv.coeffs if lv.slope is None else np.concatenate([lv.coeffs, lv.slope], axis=1)
                 if lv.rows < k:
                     continue
-                lv.pca = _pca(np.asarray(x, np.float32), k, n, s.seed)
+                lv.pca = _pca(np.asarray(x, np.float32), k, n, s.seed, dtype)
                 dec = lv.pca.decode()
                 D = lv.coeffs.shape[1]
                 lv.coeffs = dec[:, :D]                   # what load_prv decodes (the code is float32)

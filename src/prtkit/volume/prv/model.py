@@ -39,9 +39,9 @@ class PCACode:
     Attributes
     ----------
     labels : (m,) uint16, cluster of each control point
-    weights : (m, N) float32
-    means : (K, D) float32
-    basis : (K, N, D) float32, orthonormal rows
+    weights : (m, N) float32 or float16
+    means : (K, D) float32 or float16
+    basis : (K, N, D) float32 or float16, orthonormal rows
     """
 
     labels: np.ndarray
@@ -52,7 +52,8 @@ class PCACode:
     def decode(self) -> np.ndarray:
         """(m, D) float32 vectors m_k + w b_k."""
         lab = self.labels.astype(np.int64)
-        return (self.means[lab] + np.einsum("mn,mnd->md", self.weights, self.basis[lab])).astype(np.float32)
+        m, w, b = (np.asarray(a, np.float32) for a in (self.means, self.weights, self.basis))
+        return (m[lab] + np.einsum("mn,mnd->md", w, b[lab])).astype(np.float32)
 
     @property
     def nbytes(self) -> int:
@@ -227,10 +228,11 @@ class PRV:
                 half = D // (2 if lv.slope is not None else 1)
                 parts = []
                 for sl in (slice(0, half), slice(half, D)) if lv.slope is not None else (slice(0, D),):
-                    pm, pb = lit(code.means[:, sl]), lit(code.basis[:, :, sl].reshape(-1, half))
+                    pm = lit(code.means[:, sl])
+                    pb = lit(np.asarray(code.basis[:, :, sl], np.float32).reshape(-1, half))
                     pb = pb.reshape(code.basis.shape[0], code.basis.shape[1], -1)
                     lab = code.labels.astype(np.int64)
-                    parts.append(pm[lab] + np.einsum("mn,mnd->md", code.weights, pb[lab]))
+                    parts.append(pm[lab] + np.einsum("mn,mnd->md", np.asarray(code.weights, np.float32), pb[lab]))
                 coeffs = parts[0].astype(np.float32)
                 slope = parts[1].astype(np.float32) if len(parts) > 1 else None
             else:

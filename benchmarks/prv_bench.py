@@ -1,0 +1,364 @@
+"""PRV benchmarks (docs/prv.md): fit time, query cost, bytes and error per compression option, KNN / RBF
+interpolation of the same samples, real scenes. Prints figures and same-run ratios.
+
+    .venv/bin/python benchmarks/prv_bench.py                  # rd (error against bytes, plot), query, knn
+    .venv/bin/python benchmarks/prv_bench.py --case real      # godot_occlusion_room.glb and godot_zdm2.glb
+
+Cases:
+- rd:    the coloured two-rooms scene (tests/volume/conftest.py, the lit room's floor red). Reference: volume
+         samples evaluated directly at 1,500 random points (the same estimator and rays), random normals, a sky
+         brighter overhead. Dense probe grids of transfer matrices (order 3 -> 3, float32, trilinear with the
+         Chebyshev visibility of docs/volume.md) at several spacings, against PRVs fitted to the finest grid's
+         samples with every option. Relative RMS irradiance error and bytes; docs/gallery/prv_error_vs_bytes.png.
+- query: cost per query (numba, 200,000 points): the probe grid's trilinear blend, the PRV's transfer, its
+         transfer with the analytic gradient, and the relit PRV (one sky folded in: radiance only).
+- knn:   K-nearest-neighbour (inverse distance, k = 8, scipy cKDTree) and radial-basis (scipy RBFInterpolator,
+         thin-plate spline on 32 neighbours) interpolation of the same samples: cost, held-out error, and
+         continuity along a line (largest step over the median step of the value, and of its slope).
+- real:  volumes of godot_occlusion_room.glb and godot_zdm2.glb (/work/shared/data/scenes), fitted: fit time,
+         bytes, held-out error (10% of the probes left out of the fit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+os.environ.setdefault("PRTKIT_PROGRESS", "0")
+
+#: The scenes of the rd case: a builder of the surfaces' exit transfer and the volume's box.
+SCENES = {}
+
+
+def sky():
+    from prtkit.sh import eval_sh
+
+    l = np.zeros((9, 3))
+    l[0] = [3.0, 3.0, 3.2]
+    up = eval_sh(np.array([[0.0, 1.0, 0.0]]), 3)[0]
+    l += 1.5 * np.outer(up, [1.0, 0.95, 0.85]) * 4 * np.pi / 9
+    return l
+
+
+def rooms_exitance(rays=128):
+    from volume.conftest import two_rooms_scene
+
+    from prtkit.bake.exitance import exit_transfer
+
+    scene = two_rooms_scene()
+    for o in scene.objects:
+        if o.name == "floor_lit":
+            o.albedo[:] = (0.8, 0.25, 0.15)        # colour bleeding: three channels, for the luminance option
+    return exit_transfer(scene, mode="interreflected", bounces=1, order=3, rays=rays, progress=False)
+
+
+def ball_exitance(rays=128):
+    """An open scene: a red floor (2 x 2) with a white ball (radius 0.3) on it, under the sky (no walls)."""
+    from prtkit.bake.exitance import exit_transfer
+    from prtkit.scene import Scene, object_from_arrays
+    from prtkit.scene.shapes import plane_mesh, sphere_mesh
+
+    floor = object_from_arrays("floor", *plane_mesh(2.4, 24)[:2], albedo=(0.8, 0.3, 0.2))
+    v, f, _ = sphere_mesh(0.3, 3)
+    ball = object_from_arrays("ball", v + [0, 0.3, 0], f, albedo=0.8)
+    return exit_transfer(Scene([floor, ball]), mode="interreflected", bounces=1, order=3, rays=rays, progress=False)
+
+
+SCENES["rooms"] = (rooms_exitance, ((-1.9, 0.1, -0.9), (1.9, 1.9, 0.9)))
+SCENES["ball"] = (ball_exitance, ((-1.0, 0.05, -1.0), (1.0, 1.25, 1.0)))
+
+
+def reference(ex, bounds, n=1500, rays=512, seed=0):
+    from prtkit.volume import volume_samples
+
+    rng = np.random.default_rng(seed)
+    p = rng.uniform(bounds[0], bounds[1], (n, 3))
+    ref = volume_samples(ex, p, 3, 3, rays, progress=False)
+    keep = ref.backface < 0.25
+    nrm = rng.normal(size=(n, 3))
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    return p[keep], ref.transfer[keep], nrm[keep]
+
+
+def rd(args, scene):
+    from prtkit.volume import bake_volume
+    from prtkit.volume.prv import fit_prv, irradiance_error
+
+    build, BOUNDS = SCENES[scene]
+    t = time.perf_counter()
+    ex = build()
+    print(f"rd, scene {scene}: surfaces {time.perf_counter() - t:.1f} s")
+    rays = args.rays
+    p, T, n = reference(ex, BOUNDS, rays=rays)
+    light = sky()
+    rows = []
+    vols = {}
+    for h in (0.4, 0.3, 0.2, 0.15, 0.1) if scene == "rooms" else (0.8, 0.6, 0.4, 0.3, 0.2, 0.15, 0.1, 0.075):
+        t = time.perf_counter()
+        vol = bake_volume(None, exitance=ex, spacing=h, bounds=BOUNDS, rays=rays, progress=False)
+        dt = time.perf_counter() - t
+        vols[h] = vol
+        e = irradiance_error(vol, p, T, light, n)
+        b = vol.samples.transfer.nbytes
+        rows.append(("grid", f"dense grid h={h}", b, e, dt))
+        rows.append(("grid16", f"dense grid h={h}, float16", b // 2, e, dt))
+        print(f"  dense h={h}: {vol.samples.n} probes, {b / 1e3:.0f} kB, irradiance error {100 * e:.2f}% "
+              f"(bake {dt:.1f} s)", flush=True)
+    finest = min(vols)
+    src = vols[finest].samples
+    opts = [
+        ("prv", "L=1 c=8", dict(levels=1, coarse=8)),
+        ("half", "L=1 c=8 f16", dict(levels=1, coarse=8, precision="float16")),
+        ("half", "L=1 c=4 f16", dict(levels=1, coarse=4, precision="float16")),
+        ("pca", "L=1 c=4 pca 16,8", dict(levels=1, coarse=4, pca=(16, 8))),
+        ("pca", "L=1 c=8 pca 8,8", dict(levels=1, coarse=8, pca=(8, 8))),
+        ("prv", "L=1 c=2", dict(levels=1, coarse=2)),
+        ("prv", "L=1 c=4", dict(levels=1, coarse=4)),
+        ("prv", "L=2 c=4 T=0.02", dict(levels=2, coarse=4, threshold=0.02)),
+        ("prv", "L=3 c=4 T=0.02", dict(levels=3, coarse=4, threshold=0.02)),
+        ("prv", "L=3 c=4 T=0.05", dict(levels=3, coarse=4, threshold=0.05)),
+        ("prv", "L=3 c=8 T=0.02", dict(levels=3, coarse=8, threshold=0.02)),
+        ("prv", "L=3 c=8 T=0.05", dict(levels=3, coarse=8, threshold=0.05)),
+        ("luma", "L=3 c=8 T=0.02 luma", dict(levels=3, coarse=8, threshold=0.02, luma_fine=True)),
+        ("luma", "L=3 c=4 T=0.02 luma", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True)),
+        ("half", "L=3 c=8 T=0.02 luma f16", dict(levels=3, coarse=8, threshold=0.02, luma_fine=True,
+                                                 precision="float16")),
+        ("half", "L=3 c=4 T=0.02 luma f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                 precision="float16")),
+        ("pca", "L=3 c=4 T=0.02 luma pca 16,8", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                      pca=(16, 8))),
+        ("pca", "L=2 c=2 pca 32,8", dict(levels=2, coarse=2, threshold=0.02, pca=(32, 8))),
+        ("pca", "L=3 c=4 T=0.02 pca 32,12", dict(levels=3, coarse=4, threshold=0.02, pca=(32, 12))),
+        ("order", "L=3 c=4 T=0.02 luma f16 order 2", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                          precision="float16", order_out=2)),
+    ]
+    prvs = {}
+    for kind, name, kw in opts:
+        t = time.perf_counter()
+        prv = fit_prv(src, progress=False, **kw)
+        dt = time.perf_counter() - t
+        e = irradiance_error(prv, p, T, light, n)    # against the full order-3 irradiance, whatever it keeps
+        rows.append((kind, name, prv.nbytes, e, dt))
+        prvs[name] = prv
+        print(f"  PRV {name}: {prv.metadata['control_points']} control points, {prv.nbytes / 1e3:.1f} kB, "
+              f"irradiance error {100 * e:.2f}% (fit {dt:.1f} s)", flush=True)
+    # the slice: chest height y = 1.0, measured within the slab it was fitted on
+    H = 0.6 if scene == "ball" else 1.0
+    for name, kw in (("slice y=1 L=2 c=4", dict(levels=2, coarse=4, threshold=0.02)),
+                     ("slice y=1 L=3 c=4 luma f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                         precision="float16"))):
+        t = time.perf_counter()
+        prv = fit_prv(src, progress=False, slice_y=H, slab=2.0, **kw)
+        dt = time.perf_counter() - t
+        m = np.abs(p[:, 1] - H) <= prv.slab
+        e = irradiance_error(prv, p[m], T[m], light, n[m])
+        e_grid = irradiance_error(vols[finest], p[m], T[m], light, n[m])
+        rows.append(("slice", name, prv.nbytes, e, dt))
+        print(f"  PRV {name}: {prv.nbytes / 1e3:.1f} kB, irradiance error {100 * e:.2f}% within +-{prv.slab:.2f} "
+              f"of the slice (the h={finest} grid there: {100 * e_grid:.2f}%; fit {dt:.1f} s)", flush=True)
+
+    print("\n| representation | bytes | irradiance error | fit / bake s |\n|---|---|---|---|")
+    for kind, name, b, e, dt in rows:
+        print(f"| {name} | {b:,} | {100 * e:.2f}% | {dt:.1f} |")
+    g = sorted([(b, e) for k, _, b, e, _ in rows if k == "grid"])
+    for goal in (0.02, 0.01, 0.005):
+        dense_at = None   # bytes the dense grid needs for this error: log-log interpolation between spacings
+        for (b0, e0), (b1, e1) in zip(g, g[1:]):
+            if e0 > goal >= e1 and dense_at is None:
+                f = (np.log(goal) - np.log(e0)) / (np.log(e1) - np.log(e0))
+                dense_at = float(np.exp(np.log(b0) + f * (np.log(b1) - np.log(b0))))
+        if dense_at is None and g and g[0][1] <= goal:
+            print(f"\nat {100 * goal:g}%: even the coarsest dense grid ({g[0][0] / 1e3:.0f} kB) is within it")
+            continue
+        best = min([(b, name, e) for k, name, b, e, _ in rows if k not in ("grid", "grid16", "slice") and e <= goal],
+                   default=None)
+        if dense_at and best:
+            print(f"\nat {100 * goal:g}% irradiance error: dense float32 grid {dense_at / 1e3:.0f} kB (interpolated); "
+                  f"best PRV '{best[1]}' {best[0] / 1e3:.1f} kB ({100 * best[2]:.2f}%): {dense_at / best[0]:.1f}x "
+                  f"smaller (than a float16 grid: {dense_at / 2 / best[0]:.1f}x)")
+        else:
+            print(f"\nat {100 * goal:g}%: dense grid {'%.0f kB' % (dense_at / 1e3) if dense_at else 'not reached'}, "
+                  f"no PRV option reached it")
+    if args.plot:
+        plot(rows, ROOT / "docs" / "gallery" / f"prv_error_vs_bytes_{scene}.png", scene)
+    return ex, vols, prvs, (p, T, n)
+
+
+def plot(rows, out, scene):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.2), dpi=100)
+    style = {"grid": ("k", "o-", "dense grid, float32"), "grid16": ("0.5", "o--", "dense grid, float16"),
+             "prv": ("C0", "s", "PRV"), "luma": ("C1", "^", "PRV, luminance finer levels"),
+             "half": ("C2", "v", "PRV, luminance + float16"), "pca": ("C3", "D", "PRV + CPCA"),
+             "order": ("C4", "P", "PRV, output order 2"), "slice": ("C5", "*", "PRV slice (within its slab)")}
+    for kind, (c, m, label) in style.items():
+        pts = sorted((b, e) for k, _, b, e, _ in rows if k == kind)
+        if pts:
+            b, e = zip(*pts)
+            ax.plot(np.array(b) / 1e3, 100 * np.array(e), m, color=c, label=label, ms=6)
+    ax.axhline(2.0, color="r", lw=0.8, ls=":")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    from matplotlib.ticker import FormatStrFormatter
+
+    ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
+    ax.set_xlabel("bytes (kB)")
+    ax.set_ylabel("irradiance error (relative RMS, %)")
+    ax.set_title(f"PRV and dense probe grids: error against bytes ({scene})")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out)
+    print(f"wrote {out}")
+
+
+def query(vol, prv, light):
+    rng = np.random.default_rng(1)
+    b = vol.bounds
+    q = rng.uniform(b[0], b[1], (200_000, 3))
+    lit = prv.relight(light)
+    fns = [("grid trilinear (transfer)", lambda x: vol.transfer_at(x, visibility=False)),
+           ("grid trilinear + visibility", lambda x: vol.transfer_at(x)),
+           ("PRV transfer", prv.transfer_at),
+           ("PRV transfer + analytic gradient", prv.transfer_and_gradient_at),
+           ("relit PRV radiance (one sky)", lit.transfer_at),
+           ("relit PRV radiance + gradient", lit.transfer_and_gradient_at)]
+    for _, f in fns:
+        f(q[:100])                                           # compile
+    best = {name: np.inf for name, _ in fns}
+    for _ in range(3):                                       # interleaved rounds, the fastest of each (noisy host)
+        for name, f in fns:
+            t = time.perf_counter()
+            f(q)
+            best[name] = min(best[name], time.perf_counter() - t)
+    base = best[fns[0][0]]
+    for name, _ in fns:
+        print(f"query: {name}: {1e9 * best[name] / len(q):,.0f} ns per query ({best[name] / base:.2f}x the grid's)")
+    t = time.perf_counter()
+    prv.relight(light)
+    print(f"query: relighting the PRV for a new sky: {1e3 * (time.perf_counter() - t):.1f} ms "
+          f"({sum(lv.rows for lv in prv.levels):,} control points)")
+
+
+def knn_rbf(vol, prv, ref, light):
+    from scipy.interpolate import RBFInterpolator
+    from scipy.spatial import cKDTree
+
+    from prtkit.volume.volume import irradiance_from_incident
+
+    p, T, n = ref
+    s = vol.samples
+    ok = s.valid
+    X = s.positions[ok]
+    Lp = s.radiance(light)[ok].reshape(int(ok.sum()), -1)     # lit probes: (n, 27) radiance SH
+    tree = cKDTree(X)
+
+    def knn(q, k=8):
+        d, i = tree.query(q, k=k)
+        w = 1.0 / np.maximum(d, 1e-9) ** 2
+        w /= w.sum(axis=1, keepdims=True)
+        return np.einsum("qk,qkd->qd", w, Lp[i])
+
+    rbf = RBFInterpolator(X, Lp, neighbors=32, kernel="thin_plate_spline")
+    lit = prv.relight(light)
+    methods = [("grid trilinear", lambda q: vol.radiance_at(q, light, visibility=False).reshape(len(q), -1)),
+               ("PRV (relit)", lambda q: lit.transfer_at(q)[..., 0].transpose(0, 2, 1).reshape(len(q), -1)),
+               ("KNN k=8", knn), ("RBF thin-plate, 32 neighbours", rbf)]
+    e_ref = irradiance_from_incident(np.einsum("qcoi,ic->qoc", np.broadcast_to(T, (len(T), 3) + T.shape[2:]),
+                                               light), n)
+    b = vol.bounds                                            # a line across the volume, above the floor
+    m = 4001
+    line = np.stack([np.linspace(b[0, 0] + 0.05, b[1, 0] - 0.05, m), np.full(m, b[0, 1] + 0.6 * (b[1, 1] - b[0, 1])),
+                     np.full(m, 0.11)], axis=1)
+    for name, f in methods:
+        t = time.perf_counter()
+        L = f(p).reshape(len(p), 9, 3)
+        dt = time.perf_counter() - t
+        e = irradiance_from_incident(L, n)
+        err = np.sqrt(np.mean((e - e_ref) ** 2) / np.mean(e_ref ** 2))
+        v = np.asarray(f(line)[:, 0], np.float64)            # red DC along a line across the volume
+        d1 = np.abs(np.diff(v))
+        d2 = np.abs(np.diff(v, 2))
+        # a jump in the value (C0 broken) makes one step far larger than the mean step; a kink (C1 broken)
+        # does the same to the second differences; a C1 function keeps both ratios small as the step shrinks
+        print(f"knn: {name}: {1e6 * dt / len(p):,.1f} us per query, irradiance error {100 * err:.2f}%, "
+              f"continuity along {m} points: largest / mean step {d1.max() / d1.mean():,.1f} (value), "
+              f"{d2.max() / d2.mean():,.1f} (slope)")
+
+
+def real(args):
+    from prtkit.scene import load_scene
+    from prtkit.volume import bake_volume
+    from prtkit.volume.prv import fit_prv, transfer_error
+
+    from dataclasses import replace
+
+    base = Path("/work/shared/data/scenes")
+    for name, spacing, rays in (("godot_occlusion_room.glb", 0.5, 256), ("godot_zdm2.glb", args.zdm2_spacing, 128)):
+        path = base / name
+        if not path.exists():
+            print(f"real: {path} not found; skipped")
+            continue
+        t = time.perf_counter()
+        vol = bake_volume(load_scene(path), spacing=spacing, rays=rays, progress=False,
+                          surface=__import__("prtkit.bake.settings", fromlist=["BakeSettings"]).BakeSettings(
+                              order=3, rays=64, bounces=1))
+        t_bake = time.perf_counter() - t
+        s = vol.samples
+        rng = np.random.default_rng(0)
+        out = (rng.random(s.n) < 0.1) & s.valid
+        fit_on = replace(s, valid=s.valid & ~out)
+        print(f"real: {name} at {spacing} m: {s.n:,} probes ({int((~s.valid).sum()):,} inside geometry), bake "
+              f"{t_bake:.1f} s, transfer {s.transfer.nbytes / 1e6:.1f} MB", flush=True)
+        for kw in (dict(levels=2, coarse=2, threshold=0.02), dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                                   precision="float16")):
+            t = time.perf_counter()
+            prv = fit_prv(fit_on, progress=False, **kw)
+            dt = time.perf_counter() - t
+            e = transfer_error(prv, s.positions[out], s.transfer[out])
+            e_tri = transfer_error(vol, s.positions[out], s.transfer[out])
+            print(f"real:   PRV {kw}: fit {dt:.1f} s, {prv.nbytes / 1e6:.2f} MB ({s.transfer.nbytes / prv.nbytes:.1f}x "
+                  f"smaller), held-out transfer error {100 * e:.2f}% (the grid's trilinear from its other probes "
+                  f"{100 * e_tri:.2f}%)", flush=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--case", choices=("default", "real"), default="default")
+    ap.add_argument("--rays", type=int, default=512)
+    ap.add_argument("--scenes", nargs="+", choices=sorted(SCENES), default=["ball", "rooms"])
+    ap.add_argument("--zdm2-spacing", type=float, default=2.0)
+    ap.add_argument("--no-plot", dest="plot", action="store_false")
+    a = ap.parse_args()
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    if a.case == "real":
+        real(a)
+        return
+    light = sky()
+    for scene in a.scenes:
+        ex, vols, prvs, ref = rd(a, scene)
+        if scene == a.scenes[0]:
+            query(vols[0.1], prvs["L=3 c=4 T=0.02"], light)
+            knn_rbf(vols[0.2], fit_prv_at(vols[0.2]), ref, light)
+
+
+def fit_prv_at(vol):
+    from prtkit.volume.prv import fit_prv
+
+    return fit_prv(vol.samples, levels=1, coarse=1, progress=False)
+
+
+if __name__ == "__main__":
+    main()
