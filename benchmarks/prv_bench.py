@@ -10,7 +10,7 @@ Cases:
          brighter overhead. Dense probe grids of transfer matrices (order 3 -> 3, float32, trilinear with the
          Chebyshev visibility of docs/volume.md) at several spacings, against PRVs fitted to the finest grid's
          samples with every option. Relative RMS irradiance error and bytes; docs/gallery/prv_error_vs_bytes.png.
-- query: cost per query (numba, 200,000 points): the probe grid's trilinear blend, the PRV's transfer, its
+- query: cost per query (numba, 50,000 points): the probe grid's trilinear blend, the PRV's transfer, its
          transfer with the analytic gradient, and the relit PRV (one sky folded in: radiance only).
 - knn:   K-nearest-neighbour (inverse distance, k = 8, scipy cKDTree) and radial-basis (scipy RBFInterpolator,
          thin-plate spline on 32 neighbours) interpolation of the same samples: cost, held-out error, and
@@ -119,6 +119,14 @@ def rd(args, scene):
         ("half", "L=1 c=4 f16", dict(levels=1, coarse=4, precision="float16")),
         ("pca", "L=1 c=4 pca 16,8", dict(levels=1, coarse=4, pca=(16, 8))),
         ("pca", "L=1 c=8 pca 8,8", dict(levels=1, coarse=8, pca=(8, 8))),
+        ("pca", "L=1 c=4 pca 16,8 f16", dict(levels=1, coarse=4, pca=(16, 8), precision="float16")),
+        ("pca", "L=1 c=6 pca 8,8 f16", dict(levels=1, coarse=6, pca=(8, 8), precision="float16")),
+        ("pca", "L=1 c=6 pca 4,6 f16", dict(levels=1, coarse=6, pca=(4, 6), precision="float16")),
+        ("half", "L=1 c=6 f16", dict(levels=1, coarse=6, precision="float16")),
+        ("pca", "L=2 c=4 T=0.05 luma pca 16,8 f16", dict(levels=2, coarse=4, threshold=0.05, luma_fine=True,
+                                                          pca=(16, 8), precision="float16")),
+        ("pca", "L=3 c=4 T=0.02 luma pca 32,12 f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                           pca=(32, 12), precision="float16")),
         ("prv", "L=1 c=2", dict(levels=1, coarse=2)),
         ("prv", "L=1 c=4", dict(levels=1, coarse=4)),
         ("prv", "L=2 c=4 T=0.02", dict(levels=2, coarse=4, threshold=0.02)),
@@ -227,7 +235,7 @@ def plot(rows, out, scene):
 def query(vol, prv, light):
     rng = np.random.default_rng(1)
     b = vol.bounds
-    q = rng.uniform(b[0], b[1], (200_000, 3))
+    q = rng.uniform(b[0], b[1], (50_000, 3))
     lit = prv.relight(light)
     fns = [("grid trilinear (transfer)", lambda x: vol.transfer_at(x, visibility=False)),
            ("grid trilinear + visibility", lambda x: vol.transfer_at(x)),
