@@ -3,6 +3,7 @@ disk. Reference: the incident radiance sampled exactly at every world vertex (vo
 as rho / pi E(n) (the sphere is convex: unshadowed transfer is exact)."""
 
 import numpy as np
+import pytest
 
 from prtkit.bake import bake
 from prtkit.render.dynamic import object_exit_radiance
@@ -15,12 +16,22 @@ from prtkit.volume.volume import irradiance_from_incident
 from .conftest import sky_coeffs
 
 
-def test_object_shading_from_the_volume_with_gradients(disk_exitance):
+@pytest.mark.parametrize("kind", ["grid", "prv"])
+def test_object_shading_from_the_volume_with_gradients(disk_exitance, kind):
+    """kind "grid": the probes' stored gradients; "prv": a parameterised radiance volume (docs/prv.md) fitted to
+    a 0.2 grid without gradients, whose gradient is the spline's analytic derivative."""
     v, f, _ = sphere_mesh(0.25, 2)
     ball = object_from_arrays("ball", v, f, albedo=1.0)
     prt = bake(Scene([ball]), mode="unshadowed", order=3, rays=64, progress=False)
-    vol = bake_volume(None, exitance=disk_exitance, bounds=((-0.8, 0.1, -0.8), (0.8, 1.3, 0.8)), spacing=0.4,
-                      rays=2048, gradients=3, progress=False)
+    box = ((-0.8, 0.1, -0.8), (0.8, 1.3, 0.8))
+    if kind == "grid":
+        vol = bake_volume(None, exitance=disk_exitance, bounds=box, spacing=0.4, rays=2048, gradients=3,
+                          progress=False)
+    else:
+        from prtkit.volume.prv import fit_prv
+
+        vol = fit_prv(bake_volume(None, exitance=disk_exitance, bounds=box, spacing=0.2, rays=1024,
+                                  progress=False).samples, levels=2, coarse=2, progress=False)
     R = euler_to_matrix(40, 25, -10)
     centre = np.array([0.15, 0.45, -0.1])
     world = prt.positions @ R.T + centre

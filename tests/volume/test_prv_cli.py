@@ -10,21 +10,7 @@ from prtkit.cli.main import main
 from prtkit.volume.prv.store import load_prv
 from prtkit.volume.store import load_volume
 
-SCENE = """
-name = "ball on a floor"
-[[objects]]
-name = "floor"
-shape = "plane"
-size = [2, 2]
-divisions = 4
-albedo = [0.7, 0.3, 0.2]
-[[objects]]
-name = "ball"
-shape = "sphere"
-radius = 0.3
-subdivisions = 2
-translate = [0, 0.3, 0]
-"""
+from .test_cli import SCENE  # the ball on a floor
 
 
 @pytest.fixture(scope="module")
