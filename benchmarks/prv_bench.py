@@ -156,12 +156,13 @@ def rd(args, scene):
         rows.append((kind, name, prv.nbytes, e, dt))
         prvs[name] = prv
         print(f"  PRV {name}: {prv.metadata['control_points']} control points, {prv.nbytes / 1e3:.1f} kB, "
-              f"irradiance error {100 * e:.2f}% (fit {dt:.1f} s)", flush=True)
+              f"irradiance error {100 * e:.2f}% (fit {dt:.1f} s), gradient jump across faces "
+              f"{gradient_jump(prv):.1e} of its RMS", flush=True)
     # the slice: chest height y = 1.0, measured within the slab it was fitted on
     H = 0.6 if scene == "ball" else 1.0
-    for name, kw in (("slice y=1 L=2 c=4", dict(levels=2, coarse=4, threshold=0.02)),
-                     ("slice y=1 L=3 c=4 luma f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
-                                                         precision="float16"))):
+    for name, kw in ((f"slice y={H:g} L=2 c=4", dict(levels=2, coarse=4, threshold=0.02)),
+                     (f"slice y={H:g} L=3 c=4 luma f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
+                                                              precision="float16"))):
         t = time.perf_counter()
         prv = fit_prv(src, progress=False, slice_y=H, slab=2.0, **kw)
         dt = time.perf_counter() - t
@@ -169,6 +170,7 @@ def rd(args, scene):
         e = irradiance_error(prv, p[m], T[m], light, n[m])
         e_grid = irradiance_error(vols[finest], p[m], T[m], light, n[m])
         rows.append(("slice", name, prv.nbytes, e, dt))
+        name += f" (gradient jump across faces {gradient_jump(prv):.1e} of its RMS)"
         print(f"  PRV {name}: {prv.nbytes / 1e3:.1f} kB, irradiance error {100 * e:.2f}% within +-{prv.slab:.2f} "
               f"of the slice (the h={finest} grid there: {100 * e_grid:.2f}%; fit {dt:.1f} s)", flush=True)
 
@@ -197,6 +199,32 @@ def rd(args, scene):
     if args.plot:
         plot(rows, ROOT / "docs" / "gallery" / f"prv_error_vs_bytes_{scene}.png", scene)
     return ex, vols, prvs, (p, T, n)
+
+
+def gradient_jump(prv, n=200, eps=1e-6, seed=0):
+    """C1 check of a fitted PRV: the largest jump of the analytic gradient across interior cell faces of any
+    level (points on random faces, +- eps along the face normal), relative to the RMS gradient there."""
+    rng = np.random.default_rng(seed)
+    jumps, norms = [], []
+    for lv in prv.levels:
+        g = lv.grid
+        for ax in range(3):
+            if g.cells[ax] < 2:
+                continue
+            p = rng.uniform(g.lo, g.hi, (n, 3))
+            p = np.clip(p, prv.bounds[0], prv.bounds[1])
+            k = rng.integers(1, g.cells[ax], n)
+            p[:, ax] = g.lo[ax] + k * g.cell[ax]
+            inside = (p[:, ax] > prv.bounds[0][ax] + 2 * eps) & (p[:, ax] < prv.bounds[1][ax] - 2 * eps)
+            if prv.slice_y is not None:
+                p[:, 1] = prv.slice_y
+            d = np.zeros(3)
+            d[ax] = eps
+            _, ga = prv.transfer_and_gradient_at(p[inside] + d)
+            _, gb = prv.transfer_and_gradient_at(p[inside] - d)
+            jumps.append(np.abs(ga - gb).max())
+            norms.append(np.sqrt(np.mean(ga ** 2)))
+    return float(max(jumps) / max(np.mean(norms), 1e-300)) if jumps else 0.0
 
 
 def plot(rows, out, scene):
@@ -307,39 +335,40 @@ def knn_rbf(vol, prv, ref, light):
 
 
 def real(args):
+    """Each scene's volume (interreflected surfaces, 1 bounce), reference samples at 600 random points of its box
+    (outside geometry), the grid's trilinear (with visibility) against PRVs fitted to the grid's probes."""
+    from prtkit.bake.exitance import exit_transfer
+    from prtkit.bake.settings import BakeSettings
     from prtkit.scene import load_scene
     from prtkit.volume import bake_volume
-    from prtkit.volume.prv import fit_prv, transfer_error
-
-    from dataclasses import replace
+    from prtkit.volume.prv import fit_prv, irradiance_error
 
     base = Path("/work/shared/data/scenes")
+    light = sky()
     for name, spacing, rays in (("godot_occlusion_room.glb", 0.5, 256), ("godot_zdm2.glb", args.zdm2_spacing, 128)):
         path = base / name
         if not path.exists():
             print(f"real: {path} not found; skipped")
             continue
         t = time.perf_counter()
-        vol = bake_volume(load_scene(path), spacing=spacing, rays=rays, progress=False,
-                          surface=__import__("prtkit.bake.settings", fromlist=["BakeSettings"]).BakeSettings(
-                              order=3, rays=64, bounces=1))
+        ex = exit_transfer(load_scene(path), BakeSettings(order=3, rays=64, bounces=1), progress=False)
+        vol = bake_volume(None, exitance=ex, spacing=spacing, rays=rays, progress=False)
         t_bake = time.perf_counter() - t
         s = vol.samples
-        rng = np.random.default_rng(0)
-        out = (rng.random(s.n) < 0.1) & s.valid
-        fit_on = replace(s, valid=s.valid & ~out)
+        p, T, n = reference(ex, vol.bounds, n=600, rays=rays)
+        e_grid = irradiance_error(vol, p, T, light, n)
         print(f"real: {name} at {spacing} m: {s.n:,} probes ({int((~s.valid).sum()):,} inside geometry), bake "
-              f"{t_bake:.1f} s, transfer {s.transfer.nbytes / 1e6:.1f} MB", flush=True)
-        for kw in (dict(levels=2, coarse=2, threshold=0.02), dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
-                                                                   precision="float16")):
+              f"{t_bake:.1f} s, transfer {s.transfer.nbytes / 1e6:.2f} MB; the grid's irradiance error at "
+              f"{len(p)} random points {100 * e_grid:.2f}%", flush=True)
+        for kw in (dict(levels=1, coarse=1), dict(levels=2, coarse=2, threshold=0.02, luma_fine=True,
+                                                   precision="float16"),
+                   dict(levels=1, coarse=2, pca=(16, 8), precision="float16")):
             t = time.perf_counter()
-            prv = fit_prv(fit_on, progress=False, **kw)
+            prv = fit_prv(s, progress=False, **kw)
             dt = time.perf_counter() - t
-            e = transfer_error(prv, s.positions[out], s.transfer[out])
-            e_tri = transfer_error(vol, s.positions[out], s.transfer[out])
+            e = irradiance_error(prv, p, T, light, n)
             print(f"real:   PRV {kw}: fit {dt:.1f} s, {prv.nbytes / 1e6:.2f} MB ({s.transfer.nbytes / prv.nbytes:.1f}x "
-                  f"smaller), held-out transfer error {100 * e:.2f}% (the grid's trilinear from its other probes "
-                  f"{100 * e_tri:.2f}%)", flush=True)
+                  f"smaller than the grid), irradiance error {100 * e:.2f}%", flush=True)
 
 
 def main():
