@@ -122,15 +122,18 @@ def _exposure(text: str):
 @click.option("--object", "object_bake", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="A moving object's own vertex bake (.prt), lit by --volume along --object-path.")
 @click.option("--volume", default=None, type=click.Path(dir_okay=False, path_type=Path),
-              help="The scene's volume samples (.vol, `prtkit volume bake`) that light --object.")
+              help="The scene's volume samples (.vol, `prtkit volume bake`) or PRV (.prv, `prtkit volume "
+              "fit`) that light --object.")
 @click.option("--object-path", default=None, metavar="X,Y,Z:X,Y,Z[:...]", help="Where --object's centre goes.")
 @click.option("--object-scale", default=1.0, show_default=True, type=FiniteFloat(0.0, min_open=True))
+@click.option("--object-shadow", is_flag=True, help="--object shadows the scene (its precomputed occlusion field, "
+              "docs/prv.md).")
 @click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (tone mapped) or .exr (linear); .gif/.webp with --turntable.")
 @window_option
 def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camera, look_at, fov, width, height, spp,
                exposure, curve, bounce, background, turntable, time_lapse, sun_split, fps, animation, anim_time, frames,
-               evaluation, object_bake, volume, object_path, object_scale, output, window):
+               evaluation, object_bake, volume, object_path, object_scale, object_shadow, output, window):
     """Relight a .prt, .prtc, .prtm (glossy, view dependent) or .ldprt bake and render it from a camera (an .ldprt in any pose of its skin);
     with --object, a PRT object moving through it, lit by the scene's --volume (docs/volume.md); light maps of
     local lights (.prtl, .prtlc) with --light-intensities."""
@@ -166,7 +169,8 @@ def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camer
             raise click.BadParameter("--object needs --volume and --object-path", param_hint="--object")
         cam = make_camera(load_transfer(transfer), camera, look_at, fov, width, height)
         render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"),
-                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
+                             max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output,
+                             shadow=object_shadow)
         return
     if frames:
         raise click.BadParameter("frames need an .ldprt --animation or an --object path", param_hint="--frames")
@@ -283,7 +287,7 @@ def _mib(nbytes: int) -> str:
 @click.command("info")
 @click.argument("transfer", type=click.Path(dir_okay=True, path_type=Path))
 def info_cmd(transfer):
-    """Describe a .prt, .prtc, .ldprt, .prtp or .vol file: order, samples, channels, bounces, sizes, metadata, energy."""
+    """Describe a .prt, .prtc, .prtm, .prtmc, .ldprt, .prtp, .vol or .prv file: order, samples, sizes, metadata."""
     import json
 
     from .ldprt_cmd import describe_ldprt, is_ldprt
@@ -295,6 +299,11 @@ def info_cmd(transfer):
         from ..params.paramfile import describe_params
 
         click.echo(describe_params(transfer))
+    elif transfer.suffix.lower() == ".prv":  # a parameterised radiance volume (prtkit.volume.prv)
+        from .prv_cmd import describe_prv
+
+        click.echo("\n".join(describe_prv(transfer)))
+    if transfer.suffix.lower() in (".prtp", ".prv"):
         return
     if transfer.suffix.lower() == ".vol":  # volume samples (prtkit.volume)
         from .volume_cmd import describe_volume

@@ -114,9 +114,11 @@ def describe_volume(path: Path) -> list[str]:
 def query_cmd(volume, point, light_spec, normal):
     """Print the incident radiance SH and the irradiance at a point."""
     from ..render.lights import parse_light
-    from ..volume.store import load_volume
+    from .prv_cmd import load_any_volume
 
-    vol = load_volume(volume)
+    vol = load_any_volume(volume)  # .vol or .prv
+    orders = (vol.order_in, vol.order_out) if hasattr(vol, "order_in") else (vol.samples.order_in,
+                                                                              vol.samples.order_out)
     x = np.array(_numbers(point, 3, "--at"))
     n = np.array(_numbers(normal, 3, "--normal"))
     if np.linalg.norm(n) == 0:
@@ -124,11 +126,11 @@ def query_cmd(volume, point, light_spec, normal):
     b = vol.bounds
     if np.any(x < b[0]) or np.any(x > b[1]):
         click.echo(f"note: {x.tolist()} is outside the volume {np.round(b, 4).tolist()}; clamped onto it", err=True)
-    light = parse_light(light_spec, vol.samples.order_in)
+    light = parse_light(light_spec, orders[0])
     sh = vol.radiance_at([x], light.coeffs)[0]
     e = vol.irradiance_at([x], [n / np.linalg.norm(n)], light.coeffs)[0]
     click.echo(f"irradiance {e.round(6).tolist()}")
-    click.echo(f"radiance SH (order {vol.samples.order_out}, RGB): {sh.round(6).tolist()}")
+    click.echo(f"radiance SH (order {orders[1]}, RGB): {sh.round(6).tolist()}")
 
 
 @volume_group.command("export")
@@ -137,11 +139,21 @@ def query_cmd(volume, point, light_spec, normal):
 @click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), required=True,
               help="JSON probe grid: per probe EXT_lights_image_based-style irradianceCoefficients (9 x 3).")
 def export_cmd(volume, light_spec, json_out):
-    """Export the probes lit by a sky, for engines (docs/volume.md, "Export")."""
+    """Export the probes (.vol) or B-spline control points (.prv) lit by a sky, for engines (docs/volume.md,
+    docs/prv.md)."""
     from ..render.lights import parse_light
     from ..volume.export import volume_to_json
     from ..volume.store import load_volume
 
+    if volume.suffix.lower() == ".prv":  # a parameterised radiance volume (cli/prv_cmd.py, docs/prv.md)
+        from ..volume.prv.export import export_prv_json
+        from ..volume.prv.store import load_prv
+
+        prv = load_prv(volume)
+        light = parse_light(light_spec, prv.order_in)
+        path = export_prv_json(prv, light.coeffs, json_out)
+        click.echo(f"wrote {path} ({len(prv.levels)} B-spline level(s), lit)")
+        return
     vol = load_volume(volume)
     light = parse_light(light_spec, vol.samples.order_in)
     path = volume_to_json(vol, light.coeffs, json_out)
@@ -167,11 +179,12 @@ COMMANDS = [volume_group]
 @click.option("--size", default="480x320", show_default=True, metavar="WxH")
 @click.option("--spp", type=int, default=4, show_default=True)
 @click.option("--no-gradients", is_flag=True, help="Light the object from its centre only.")
+@click.option("--object-shadow", is_flag=True, help="The object shadows the scene (its precomputed occlusion field).")
 @click.option("--exposure", type=float, default=None, help="Stops [default: auto from the first frame].")
 @click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help=".png (one frame, or frames side by side) or .gif (an animation).")
 def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_spec, eye, target, fov, size, spp,
-               no_gradients, exposure, output):
+               no_gradients, object_shadow, exposure, output):
     """Render a PRT object moving through a baked scene, lit by the scene's volume (CPU renderer)."""
     from ..render.camera import look_at
 
@@ -183,7 +196,7 @@ def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_
     tgt = pts.mean(axis=0) if target is None else np.array(_numbers(target, 3, "--target"))
     cam = look_at(_numbers(eye, 3, "--eye"), tgt, fov=fov, width=w, height=h)
     render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp,
-                         not no_gradients, exposure, output)
+                         not no_gradients, exposure, output, shadow=object_shadow)
 
 
 def path_points(path_spec: str, option: str = "--path") -> np.ndarray:
@@ -192,7 +205,7 @@ def path_points(path_spec: str, option: str = "--path") -> np.ndarray:
 
 
 def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, light_spec, cam, spp, use_gradients,
-                         exposure, output):
+                         exposure, output, shadow: bool = False):
     """Frames of the object moving along the polyline `pts`, written to .png (side by side) or .gif
     (shared by `prtkit volume render` and `prtkit render --object`)."""
     from ..io.prtfile import load_prt
@@ -201,7 +214,7 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     from ..render.output import save_render
     from ..render.tonemap import auto_exposure, tonemap, to_uint8
     from ..render.turntable import save_animation
-    from ..volume.store import load_volume
+    from .prv_cmd import load_any_volume
 
     output = Path(output)
     suffix = output.suffix.lower()
@@ -211,7 +224,8 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
         raise click.BadParameter("must be >= 1", param_hint="--frames")
     scene = load_prt(scene_bake)
     obj = load_prt(object_bake)
-    vol = load_volume(volume)
+    vol = load_any_volume(volume)  # .vol or .prv
+    order_in = vol.order_in if hasattr(vol, "order_in") else vol.samples.order_in
     b = vol.bounds
     if np.any(pts < b[0]) or np.any(pts > b[1]):
         click.echo(f"note: the path leaves the volume {np.round(b, 3).tolist()}; the light there is clamped "
@@ -221,13 +235,18 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     centres = np.stack([np.interp(s, cum, pts[:, a]) for a in range(3)], axis=1) if len(pts) > 1 \
         else np.repeat(pts[:1], frames, axis=0)
-    lv = parse_light(light_spec, vol.samples.order_in)
+    lv = parse_light(light_spec, order_in)
     ls = parse_light(light_spec, scene.order)
     imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
-                                  use_gradients=use_gradients, background=ls.environment)
+                                  use_gradients=use_gradients, background=ls.environment, shadow=shadow)
     stops = auto_exposure(imgs[0], alphas[0]) if exposure is None else exposure
     if suffix == ".gif":
         save_animation(output, [to_uint8(tonemap(im, stops)) for im in imgs], 8.0)
     else:
         save_render(output, np.concatenate(imgs, axis=1), exposure=stops)
     click.echo(f"wrote {output} ({frames} frame(s), exposure {stops:+.2f} stops)")
+
+
+from .prv_cmd import fit_cmd  # noqa: E402  `prtkit volume fit` (parameterised radiance volumes, docs/prv.md)
+
+volume_group.add_command(fit_cmd)
