@@ -7,9 +7,10 @@ prtkit.bake, cached in $TMPDIR/prtkit_bench_demo_o6_r{R}.prt; a synthetic stand-
 low-rank term, same size) if the baker is not available (the output says which).
 
 Printed figures (all measured in this run, on this machine):
-1. relighting time per frame: compressed exit_radiance (float32 / int16 weights) against the uncompressed
-   dot products (numpy einsum and a numba kernel), and against the memory-bandwidth bound of reading the
-   compressed per-sample data once (bandwidth measured here with a large parallel sum);
+1. relighting time per frame: compressed exit_radiance (float32 / int16 weights) against the sample-order
+   kernel it replaced, the uncompressed dot products (numpy einsum and a numba kernel), the memory-bandwidth
+   bound of reading the compressed per-sample data once (DRAM bandwidth measured here with a 1 GiB parallel
+   sum) and a read of the same number of bytes (which a 480 MB L3 may serve), interleaved, min and median;
 2. compression time and relative RMS error: prtkit static / iterative against scikit-learn KMeans + PCA per
    cluster, same K, N and seed (errors computed here from each reconstruction, in float64);
 3. the error and size table for K in {1, 16, 64, 256}, N in {4, 8, 12, 16, 24}.
@@ -141,6 +142,7 @@ def main():
     ap.add_argument("--prt", default=None, help="use this .prt instead of the demo bake")
     ap.add_argument("--standin", action="store_true", help="use the synthetic stand-in, not the bake")
     ap.add_argument("--repeat", type=int, default=2, help="runs of each compression timing (best kept)")
+    ap.add_argument("--relight-rounds", type=int, default=40, help="timed rounds per relighting case")
     ap.add_argument("--sections", default="1,2,3", help="which sections to run (1 relight, 2 vs sklearn, 3 table)")
     args = ap.parse_args()
     os.environ.setdefault("PRTKIT_PROGRESS", "0")
@@ -164,12 +166,52 @@ def main():
         table_section(x, args)
 
 
+@nb.njit(parallel=True, fastmath=True, cache=True, nogil=True)
+def _shade_sample_order(ids, w, proj_t, albedo, apply_albedo, out):
+    """The relighting kernel before samples were grouped by cluster (sample order), kept as the baseline."""
+    n, nmax = w.shape
+    for p in nb.prange(n):
+        k = ids[p]
+        r = proj_t[k, 0, 0]
+        g = proj_t[k, 1, 0]
+        b = proj_t[k, 2, 0]
+        for i in range(nmax):
+            wi = np.float32(w[p, i])
+            r += wi * proj_t[k, 0, i + 1]
+            g += wi * proj_t[k, 1, i + 1]
+            b += wi * proj_t[k, 2, i + 1]
+        if apply_albedo:
+            r *= albedo[p, 0]
+            g *= albedo[p, 1]
+            b *= albedo[p, 2]
+        out[p, 0] = r
+        out[p, 1] = g
+        out[p, 2] = b
+
+
+def interleaved(fns: dict, rounds: int, warmup: int = 3) -> dict:
+    """{name: (min s, median s)} of each function, timed in turn within each round (same load for each)."""
+    for fn in fns.values():
+        for _ in range(warmup):   # first runs page in buffers and start numba's thread pool
+            fn()
+    times = {name: [] for name in fns}
+    for _ in range(rounds):
+        for name, fn in fns.items():
+            t = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t)
+    return {name: (min(v), float(np.median(v))) for name, v in times.items()}
+
+
 def relight_section(prt, args):
     """1. relighting; runs first: scikit-learn's OpenMP threads (section 2) keep spinning a while after use."""
+    from prtkit.compress.clusterruns import cluster_runs
+    from prtkit.compress.relight import cluster_projections
+
     n = prt.n_samples
     bw_np, bw_nb = bandwidth()
     bw = max(bw_np, bw_nb)
-    print(f"\n## 1. Relighting per frame (best of repeats); read bandwidth: numpy sum {bw_np / 1e9:.1f} GB/s, "
+    print(f"\n## 1. Relighting per frame; DRAM read bandwidth (1 GiB): numpy sum {bw_np / 1e9:.1f} GB/s, "
           f"numba parallel sum {bw_nb / 1e9:.1f} GB/s (bound uses {bw / 1e9:.1f})")
     compress(prt, clusters=4, vectors=2, show_progress=False)   # compile the kernels outside the timings
     rng = np.random.default_rng(0)
@@ -189,29 +231,52 @@ def relight_section(prt, args):
           f"numba {t_unc * 1e3:.3f} ms; x{big} ({tr_big.nbytes / 1e6:.0f} MB): numba {t_unc_big * 1e3:.2f} ms "
           f"({t_unc_big / (tr_big.nbytes / bw):.2f} x its own bandwidth bound)")
     del tr_big, out_big
-    print(f"{'case':<26}{'samples':>9}{'MB read':>9}{'ms/frame':>10}{'bound ms':>10}{'x bound':>8}"
-          f"{'x r+w':>7}{'vs unc.':>8}")
+    rounds = 5 if args.quick else args.relight_rounds
+    print(f"compressed: {rounds} interleaved rounds of exit_radiance, the sample-order kernel it replaced, and a "
+          f"read of the same bytes; min (median) ms; load average {os.getloadavg()[0]:.2f}")
+    print(f"{'case':<22}{'samples':>9}{'MB read':>8}{'build ms':>9}{'ms/frame':>16}{'before':>16}{'speed-up':>9}"
+          f"{'DRAM bound':>11}{'x bound':>8}{'x r+w':>7}{'same-bytes read':>17}{'x read':>7}{'vs unc.':>8}")
     for k, nv, wk in ((64, 8, "float32"), (64, 8, "int16"), (256, 4, "int16"), (64, 24, "float32")):
         prtc = compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False)
         for times in (1,) if big == 1 else (1, big):
             pc = prtc if times == 1 else replicate(prtc, times)
             m = pc.n_samples
             out = np.empty((m, 3), np.float32)
-            t = best_time(lambda: exit_radiance(pc, light, out=out), rep if times == 1 else max(3, rep // 4))
+            out_old = np.empty((m, 3), np.float32)
+            t = time.perf_counter()
+            cluster_runs(pc)   # the layout is built once per data set and kept on it
+            t_build = time.perf_counter() - t
+            proj_t = np.ascontiguousarray(cluster_projections(pc, light).transpose(0, 2, 1))
+            alb = np.ascontiguousarray(pc.albedo, np.float32)
             nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + pc.means.nbytes + pc.basis.nbytes
             if not pc.albedo_applied:
                 nbytes += pc.albedo.nbytes
+            same = np.ones(nbytes // 8)   # the same number of bytes, read by the fastest reader here
+            res = interleaved({
+                "new": lambda: exit_radiance(pc, light, out=out),
+                "old": lambda: _shade_sample_order(pc.cluster_ids, pc.weights, proj_t, alb, not pc.albedo_applied,
+                                                   out_old),
+                "read_nb": lambda: _parallel_sum(same),
+                "read_np": lambda: same.sum()}, rounds)
+            err = float(np.abs(out - out_old).max() / max(np.abs(out_old).max(), 1e-30))
+            assert err < 1e-5, f"new and old kernels disagree: relative {err:.2e}"
+            t_new, t_old = res["new"], res["old"]
+            t_read = min(res["read_nb"][0], res["read_np"][0])
             bound = nbytes / bw
             bound_rw = (nbytes + out.nbytes) / bw
             unc = t_unc if times == 1 else t_unc_big
-            print(f"{f'K={k} N={nv} {wk}':<26}{m:>9}{nbytes / 1e6:>9.2f}{t * 1e3:>10.3f}{bound * 1e3:>10.3f}"
-                  f"{t / bound:>8.2f}{t / bound_rw:>7.2f}{unc / t:>7.1f}x")
+            print(f"{f'K={k} N={nv} {wk}':<22}{m:>9}{nbytes / 1e6:>8.2f}{t_build * 1e3:>9.1f}"
+                  f"{t_new[0] * 1e3:>8.3f} ({t_new[1] * 1e3:>5.3f}){t_old[0] * 1e3:>8.3f} ({t_old[1] * 1e3:>5.3f})"
+                  f"{t_old[0] / t_new[0]:>8.2f}x{bound * 1e3:>11.3f}{t_new[0] / bound:>8.2f}{t_new[0] / bound_rw:>7.2f}"
+                  f"{t_read * 1e3:>17.3f}{t_new[0] / t_read:>7.2f}{unc / t_new[0]:>7.1f}x")
             if times > 1:
-                del pc, out
-    print("(x bound = time / (bytes of ids + weights [+ albedo] + cluster tables, read once / bandwidth); "
-          "x r+w = the same with the (n, 3) float32 output written once counted too; "
+                del pc, out, out_old, same
+    print("(ms/frame and before: min (median) of the rounds; before = the sample-order kernel this layout "
+          "replaced, same data and light; build = grouping the samples by cluster, once per data set; "
+          "x bound = min time / (bytes of ids + weights [+ albedo] + cluster tables / DRAM bandwidth); "
+          "x r+w = the same with the (n, 3) float32 output written once counted too; same-bytes read = min time "
+          "of numpy and numba parallel sums over a buffer of that many bytes, x read = min time / it; "
           "vs unc. = uncompressed numba time at the same sample count / compressed time)")
-
 
 
 def sklearn_section(prt, x, args):
