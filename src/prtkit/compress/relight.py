@@ -37,6 +37,32 @@ def cluster_projections(prtc: PRTCData, light: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(p, dtype=np.float32).reshape(k, nmax + 1, 3)
 
 
+@nb.njit(inline="always", fastmath=True, nogil=True)
+def _four_weights(acc_r, acc_g, acc_b, weights_t, o0, m, j0, j1, proj_t, k, i):
+    """acc[j] += sum of weights i .. i + 3 times their rows, for the run j0 .. j1 (the first pass, i = 0, starts
+    from the mean's row instead of reading acc: no separate fill). Rows of weights_t are m apart."""
+    i1, i2, i3, i4 = i + np.uint64(1), i + np.uint64(2), i + np.uint64(3), i + np.uint64(4)
+    r0, r1, r2, r3 = proj_t[k, 0, i1], proj_t[k, 0, i2], proj_t[k, 0, i3], proj_t[k, 0, i4]
+    g0, g1, g2, g3 = proj_t[k, 1, i1], proj_t[k, 1, i2], proj_t[k, 1, i3], proj_t[k, 1, i4]
+    b0, b1, b2, b3 = proj_t[k, 2, i1], proj_t[k, 2, i2], proj_t[k, 2, i3], proj_t[k, 2, i4]
+    p0r, p0g, p0b = proj_t[k, 0, 0], proj_t[k, 1, 0], proj_t[k, 2, 0]
+    fresh = i == np.uint64(0)
+    o1 = o0 + m
+    o2 = o1 + m
+    o3 = o2 + m
+    for j in range(j0, j1):   # `fresh` is loop-invariant: LLVM unswitches it
+        x0 = np.float32(weights_t[o0 + j])
+        x1 = np.float32(weights_t[o1 + j])
+        x2 = np.float32(weights_t[o2 + j])
+        x3 = np.float32(weights_t[o3 + j])
+        ar = p0r if fresh else acc_r[j]
+        ag = p0g if fresh else acc_g[j]
+        ab = p0b if fresh else acc_b[j]
+        acc_r[j] = (((ar + x0 * r0) + x1 * r1) + x2 * r2) + x3 * r3
+        acc_g[j] = (((ag + x0 * g0) + x1 * g1) + x2 * g2) + x3 * g3
+        acc_b[j] = (((ab + x0 * b0) + x1 * b1) + x2 * b2) + x3 * b3
+
+
 @nb.njit(parallel=True, fastmath=True, cache=True, nogil=True)
 def _shade_runs(block, position, run_cluster, run_start, block_runs, weights_t, n_vectors, proj_t, albedo,
                 apply_albedo, out):
@@ -66,30 +92,15 @@ def _shade_runs(block, position, run_cluster, run_start, block_runs, weights_t, 
             j0 = np.uint64(run_start[r]) - s0
             j1 = np.uint64(run_start[r + 1]) - s0
             nk = np.uint64(n_vectors[k])
-            p0r, p0g, p0b = proj_t[k, 0, 0], proj_t[k, 1, 0], proj_t[k, 2, 0]
-            for j in range(j0, j1):
-                acc_r[j] = p0r
-                acc_g[j] = p0g
-                acc_b[j] = p0b
             i = np.uint64(0)
-            while i + np.uint64(4) <= nk:   # four weights per pass: the accumulators move once per four
-                i1, i2, i3, i4 = i + np.uint64(1), i + np.uint64(2), i + np.uint64(3), i + np.uint64(4)
-                r0, r1, r2, r3 = proj_t[k, 0, i1], proj_t[k, 0, i2], proj_t[k, 0, i3], proj_t[k, 0, i4]
-                g0, g1, g2, g3 = proj_t[k, 1, i1], proj_t[k, 1, i2], proj_t[k, 1, i3], proj_t[k, 1, i4]
-                b0, b1, b2, b3 = proj_t[k, 2, i1], proj_t[k, 2, i2], proj_t[k, 2, i3], proj_t[k, 2, i4]
-                o0 = base + i * m
-                o1 = o0 + m
-                o2 = o1 + m
-                o3 = o2 + m
+            if nk < np.uint64(4):
                 for j in range(j0, j1):
-                    x0 = np.float32(weights_t[o0 + j])
-                    x1 = np.float32(weights_t[o1 + j])
-                    x2 = np.float32(weights_t[o2 + j])
-                    x3 = np.float32(weights_t[o3 + j])
-                    acc_r[j] = (((acc_r[j] + x0 * r0) + x1 * r1) + x2 * r2) + x3 * r3
-                    acc_g[j] = (((acc_g[j] + x0 * g0) + x1 * g1) + x2 * g2) + x3 * g3
-                    acc_b[j] = (((acc_b[j] + x0 * b0) + x1 * b1) + x2 * b2) + x3 * b3
-                i = i4
+                    acc_r[j] = proj_t[k, 0, 0]
+                    acc_g[j] = proj_t[k, 1, 0]
+                    acc_b[j] = proj_t[k, 2, 0]
+            while i + np.uint64(4) <= nk:   # four weights per pass: the accumulators move once per four
+                _four_weights(acc_r, acc_g, acc_b, weights_t, base + i * m, m, j0, j1, proj_t, k, i)
+                i += np.uint64(4)
             while i < nk:
                 i1 = i + np.uint64(1)
                 pr, pg, pb = proj_t[k, 0, i1], proj_t[k, 1, i1], proj_t[k, 2, i1]
