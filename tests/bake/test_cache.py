@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from prtkit.bake.cache import build_surface_cache
-from prtkit.bake.transport import _corners
+from prtkit.bake.transport import cache_corners
 
 
 def _two_triangles():
@@ -33,7 +33,7 @@ def test_hit_interpolation_is_exact_for_linear_functions(shading, refine):
         if u + w > 1:
             u, w = 1 - u, 1 - w
         ff = t % 2
-        x0, x1, x2, w0, w1, w2 = _corners(ff, u, w, c.tri_level, c.tri_cells, c.cell_level, c.cell_start, c.ids)
+        x0, x1, x2, w0, w1, w2 = cache_corners(ff, u, w, c.tri_level, c.tri_cells, c.cell_level, c.cell_start, c.ids)
         assert min(w0, w1, w2) >= -1e-9 and abs(w0 + w1 + w2 - 1) < 1e-9
         q = w0 * allpos[x0] + w1 * allpos[x1] + w2 * allpos[x2]
         p = (1 - u - w) * v[f[ff, 0]] + u * v[f[ff, 1]] + w * v[f[ff, 2]]

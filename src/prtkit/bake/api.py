@@ -2,6 +2,10 @@
 
 The equations are in prtkit.bake.transport (direct and bounce passes) and docs/baking.md. This module checks
 arguments, builds the sample sets and the Embree scene, runs the passes and packs a `PRTData`.
+
+The other bakes of this package (exitance.py, matrix.py, chunked.py) build on the same pieces: `as_scene`,
+`World` (the concatenated objects, the Embree scene and the surface cache), `Passes` (the direct and bounce
+passes over a world), `texel_samples`, `receiver_geometry` and `is_grey`.
 """
 
 from __future__ import annotations
@@ -36,7 +40,14 @@ __all__ = ["bake", "bake_points", "BakeSettings", "default_bounce_rays", "MODES"
            "MAX_BOUNCES", "MAX_TEXELS"]
 
 
-def _as_scene(scene) -> Scene:
+def as_scene(scene) -> Scene:
+    """A Scene from a Scene, a scene/mesh/glTF path, or "demo" (the built-in demo scene).
+
+    Examples
+    --------
+    >>> len(as_scene("demo").receivers) >= 1
+    True
+    """
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, (str, os.PathLike)):
@@ -58,8 +69,13 @@ PROXIMITY_RAYS = 16
 STREAM_PROXIMITY = 0x9B0C5E
 
 
-class _World:
-    """All objects concatenated, receivers first: the bounce sources and the Embree scene (built once per bake)."""
+class World:
+    """All objects concatenated, receivers first: the bounce sources and the Embree scene (built once per bake).
+
+    Attributes (among others): positions, normals (V, 3) float64, albedo (V, 3), faces (F, 3) int32 with the
+    receivers' vertices and faces first (n_receiver_vertices, n_receiver_faces), caster (the Embree scene),
+    cache (the surface cache, bake/cache.py), diag (the scene's diagonal).
+    """
 
     def __init__(self, scene: Scene, settings: BakeSettings):
         self.scene = scene
@@ -157,7 +173,13 @@ class _World:
                          self.offset_dirs[:n])
 
 
-def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, int, list]:
+def texel_samples(world: World, resolution) -> tuple[SampleSet, np.ndarray, int, list]:
+    """Texel samples of the receivers' light-map layout at `resolution` (W, H).
+
+    Returns the samples (positions, normals and albedo interpolated at the texel centres), their (n, 2) texel
+    coordinates, how many are inner texels (the rest are gutter texels, baked at the nearest surface point)
+    and notes for the metadata.
+    """
     notes = []
     uvs = layout_uvs(world.receivers)  # checked by texel_layout
     faces = world.faces[:world.n_receiver_faces]
@@ -183,12 +205,19 @@ def _texel_samples(world: _World, resolution) -> tuple[SampleSet, np.ndarray, in
     return SampleSet(pos, nrm, albedo, np.ones(len(pos), bool), STREAM_SAMPLES), coords, n_inner, notes
 
 
-def _is_grey(albedo: np.ndarray, active: np.ndarray) -> bool:
+def is_grey(albedo: np.ndarray, active: np.ndarray) -> bool:
+    """True when every active sample's albedo (n, 3) has equal channels (within 1e-6): one channel suffices.
+
+    Examples
+    --------
+    >>> is_grey(np.array([[0.5, 0.5, 0.5], [1.0, 0.0, 0.0]]), np.array([True, False]))
+    True
+    """
     a = albedo[active]
     return bool(np.all(np.abs(a - a[:, :1]) <= 1e-6)) if len(a) else True
 
 
-class _Passes:
+class Passes:
     """One bake's passes over a world: `direct()`, then one `bounce(k)` call per bounce.
 
     Holds what the passes share: the tracer, the ray pattern, the hit stores, the ray count and the timings.
@@ -196,7 +225,7 @@ class _Passes:
     which then gets its own direct pass and its own gather from the sources' previous bounce.
     """
 
-    def __init__(self, world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool,
+    def __init__(self, world: "World", samples: SampleSet | None, settings: BakeSettings, progress: bool,
                  kind: str = "vertices"):
         s = settings
         self.s = s
@@ -284,12 +313,12 @@ class _Passes:
         return sum(0 if st is None else st.stored_hits for st in (self.src_store, self.smp_store))
 
 
-def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, progress: bool, extra_notes,
+def _run(world: "World", samples: SampleSet | None, settings: BakeSettings, progress: bool, extra_notes,
          kind: str = "vertices"):
     """The bake: the direct pass, then one bounce pass per bounce; returns (samples, transfer, bounce parts,
     metadata)."""
     s = settings
-    run = _Passes(world, samples, s, progress, kind)
+    run = Passes(world, samples, s, progress, kind)
     samples, sss, samples_are_sources = run.samples, run.sss, run.samples_are_sources
     n2, nb2 = s.order ** 2, s.effective_bounce_order ** 2
     run.lap("setup")
@@ -297,8 +326,8 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     run.lap("direct")
     # --- channels: RGB only where colour can appear ---------------------------------------------------------
     sources = run.sources
-    src_rgb = s.interreflected and not _is_grey(sources.albedo, sources.active)
-    smp_rgb = not s.albedo_apart and not _is_grey(samples.albedo, samples.active)
+    src_rgb = s.interreflected and not is_grey(sources.albedo, sources.active)
+    smp_rgb = not s.albedo_apart and not is_grey(samples.albedo, samples.active)
     c = 3 if (src_rgb or smp_rgb or sss) else 1
     c_src = 3 if (src_rgb or sss) else 1
     rho = samples.albedo[:, :c].astype(np.float32)[:, :, None]  # (n, c, 1)
@@ -363,7 +392,7 @@ def _run(world: "_World", samples: SampleSet | None, settings: BakeSettings, pro
     return samples, transfer, bounce_parts, metadata
 
 
-def _repair_folds(world: _World, s: BakeSettings, transfer, parts, meta) -> None:
+def _repair_folds(world: World, s: BakeSettings, transfer, parts, meta) -> None:
     """Count receiver vertices enclosed by the surface (folds) per object, note them in the repairs and, with
     `fix_folds`, fill their transfer from the nearest visible neighbours (prtkit.bake.folds), in place."""
     n = world.n_receiver_vertices
@@ -404,7 +433,9 @@ def _repair_folds(world: _World, s: BakeSettings, transfer, parts, meta) -> None
                 f"faces): {what}")
 
 
-def _receiver_geometry(world: _World):
+def receiver_geometry(world: World):
+    """The receivers' mesh as a .prt stores it: (vertices (V, 3) float32, faces (F, 3), layout UVs (V, 2)
+    float32 or None, object ids (V,) int16)."""
     n = world.n_receiver_vertices
     verts = world.positions[:n].astype(np.float32)
     faces = world.faces[:world.n_receiver_faces]
@@ -443,7 +474,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
     (40172, 3, 9)
     """
     s = BakeSettings.from_kwargs(_settings_arg(settings), **kwargs)
-    scene = _as_scene(scene)
+    scene = as_scene(scene)
     if not scene.receivers:
         raise PrtkitError(f"scene {scene.name!r} has no receiver (nothing to bake)")
     from threadpoolctl import threadpool_limits
@@ -454,10 +485,10 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         scene = subdivide_receivers(scene, float(s.max_edge))
     with threadpool_limits(1):  # BLAS stays single-threaded inside the ray-casting threads
         scene, resolution, lightmap = texel_layout(scene, s)
-        world = _World(scene, s)
+        world = World(scene, s)
         coords = None
         if resolution is not None:
-            samples, coords, n_inner, tnotes = _texel_samples(world, resolution)
+            samples, coords, n_inner, tnotes = texel_samples(world, resolution)
             samples, transfer, parts, meta = _run(world, samples, s, progress, tnotes, kind="texels")
             meta["lightmap"] = lightmap
             meta["n_inner_texels"] = n_inner
@@ -465,7 +496,7 @@ def bake(scene, settings: BakeSettings | None = None, *, progress: bool = True, 
         else:
             samples, transfer, parts, meta = _run(world, None, s, progress, world.coarse_receiver_notes(s))
             _repair_folds(world, s, transfer, parts, meta)
-    verts, faces, uvs, ids = _receiver_geometry(world)
+    verts, faces, uvs, ids = receiver_geometry(world)
     prt = PRTData(
         transfer=transfer, order=s.order, sample_kind="vertices" if coords is None else "texels",
         positions=samples.positions.astype(np.float32), normals=samples.normals.astype(np.float32),
@@ -504,7 +535,7 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSe
     s = BakeSettings.from_kwargs(_settings_arg(settings), **kwargs)
     if s.is_texel_bake:
         raise PrtkitError("texels do not apply to bake_points (the points are the samples)")
-    scene = _as_scene(scene)
+    scene = as_scene(scene)
     p = np.asarray(points, dtype=np.float64)
     n = np.asarray(normals, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3 or len(p) == 0:
@@ -525,9 +556,9 @@ def bake_points(scene, points, normals, albedo=(1.0, 1.0, 1.0), settings: BakeSe
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
-        world = _World(scene, s)
+        world = World(scene, s)
         samples, transfer, parts, meta = _run(world, samples, s, progress, [], kind="points")
-    verts, faces, uvs, ids = _receiver_geometry(world) if world.receivers else (None, None, None, None)
+    verts, faces, uvs, ids = receiver_geometry(world) if world.receivers else (None, None, None, None)
     return PRTData(
         transfer=transfer, order=s.order, sample_kind="points", positions=samples.positions.astype(np.float32),
         normals=samples.normals.astype(np.float32), albedo=samples.albedo.astype(np.float32),
@@ -540,3 +571,8 @@ def _settings_arg(settings):
         return settings
     raise PrtkitError(f"settings must be a BakeSettings (pass other settings by name, e.g. order=3), "
                       f"got {type(settings).__name__}")
+
+
+# The former private names, for branches written before the public ones (merge-time safety; remove once unused).
+_as_scene, _is_grey, _World, _Passes, _texel_samples, _receiver_geometry = (
+    as_scene, is_grey, World, Passes, texel_samples, receiver_geometry)

@@ -108,7 +108,7 @@ def _cells(n: int) -> np.ndarray:
     """(n**2, 3) int: the three corners (indices into the level-n grid) of each cell, lower cells first.
 
     A lower cell (i, j) has corners (i, j), (i + 1, j), (i, j + 1); an upper one (i + 1, j + 1), (i, j + 1),
-    (i + 1, j): its own (u, v) run along its 2nd and 3rd corners, as in `_corners`."""
+    (i + 1, j): its own (u, v) run along its 2nd and 3rd corners, as in `cache_corners`."""
     g = lambda i, j: j * (n + 1) - (j * (j - 1)) // 2 + i  # noqa: E731 (grid_index, vectorised)
     lo = _grid(n - 1)
     out = [np.stack([g(lo[:, 0], lo[:, 1]), g(lo[:, 0] + 1, lo[:, 1]), g(lo[:, 0], lo[:, 1] + 1)], axis=1)]

@@ -47,7 +47,7 @@ class _TraceWorld:
         if self._caster is None:
             from ..scene.raycast import RayCaster
 
-            self._caster = RayCaster(self.positions, self.faces)  # as _World builds it: same hits
+            self._caster = RayCaster(self.positions, self.faces)  # as World builds it: same hits
         return self._caster
 
     def __getstate__(self):
@@ -68,7 +68,7 @@ class BakePlan:
     def __init__(self, scene, settings: BakeSettings, chunk: int | None = None):
         from threadpoolctl import threadpool_limits
 
-        from .api import _as_scene, _Passes, _texel_samples, _World, _is_grey
+        from .api import as_scene, Passes, texel_samples, World, is_grey
         from .layout import texel_layout
 
         s = settings
@@ -82,19 +82,19 @@ class BakePlan:
             raise PrtkitError("--stitch-seams reads texels across chunks; bake to a .prt to stitch seams")
         self.settings = s
         t0 = time.perf_counter()
-        scene = _as_scene(scene)
+        scene = as_scene(scene)
         if not scene.receivers:
             raise PrtkitError(f"scene {scene.name!r} has no receiver (nothing to bake)")
         with threadpool_limits(1):
             scene, resolution, self.lightmap = texel_layout(scene, s)
-            self.world = world = _World(scene, s)
-            self.samples, self.coords, self.n_inner, self.notes = _texel_samples(world, resolution)
+            self.world = world = World(scene, s)
+            self.samples, self.coords, self.n_inner, self.notes = texel_samples(world, resolution)
             self.resolution = resolution
             sources = world.sources()
-            self.src_rgb = s.interreflected and not _is_grey(sources.albedo, sources.active)
-            smp_rgb = not s.albedo_apart and not _is_grey(self.samples.albedo, self.samples.active)
+            self.src_rgb = s.interreflected and not is_grey(sources.albedo, sources.active)
+            smp_rgb = not s.albedo_apart and not is_grey(self.samples.albedo, self.samples.active)
             self.channels = 3 if (self.src_rgb or smp_rgb) else 1
-            self.chain = self._bounce_chain(_Passes(world, None, s, progress=False)) if s.interreflected else []
+            self.chain = self._bounce_chain(Passes(world, None, s, progress=False)) if s.interreflected else []
         self.batch = max(1, RAYS_PER_CHUNK // s.rays)  # samples per direct-pass ray batch (transport._chunks)
         want = DEFAULT_CHUNK if chunk is None else int(chunk)
         if want < 1:
@@ -183,9 +183,9 @@ class BakePlan:
                 "albedo_applied": not s.albedo_apart, "prtkit_version": __version__}
 
     def small_arrays(self) -> dict:
-        from .api import _receiver_geometry
+        from .api import receiver_geometry
 
-        verts, faces, uvs, ids = _receiver_geometry(self.world)
+        verts, faces, uvs, ids = receiver_geometry(self.world)
         smp = self.samples
         return {"positions": smp.positions.astype(np.float32), "normals": smp.normals.astype(np.float32),
                 "albedo": smp.albedo.astype(np.float32), "texel_coords": self.coords.astype(np.int32),

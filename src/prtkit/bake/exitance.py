@@ -19,9 +19,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numba import njit
 
-from .api import _as_scene, _is_grey, _Passes, _World
+from .api import as_scene, is_grey, Passes, World
 from .settings import BakeSettings
-from .transport import _corners, direct_pass
+from .transport import cache_corners, direct_pass
 
 __all__ = ["ExitTransfer", "exit_transfer"]
 
@@ -32,7 +32,7 @@ class ExitTransfer:
 
     Attributes
     ----------
-    world : the baker's world (objects, caster, cache; see bake/api.py `_World`).
+    world : the baker's world (objects, caster, cache; see bake/api.py `World`).
     transfer : (P, c, order**2) float32
         Exit-radiance transfer of the P bounce sources (vertices, then cache points), albedo applied:
         B(q) = transfer[q, ch] . l[:, ch].
@@ -69,7 +69,7 @@ def _interpolate(tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids, t
     # serial: it runs inside the ray-casting worker threads (numba's default workqueue layer aborts on
     # concurrent parallel kernels)
     for h in range(len(tri)):
-        x0, x1, x2, w0, w1, w2 = _corners(tri[h], np.float64(u[h]), np.float64(v[h]), tri_level, tri_cells,
+        x0, x1, x2, w0, w1, w2 = cache_corners(tri[h], np.float64(u[h]), np.float64(v[h]), tri_level, tri_cells,
                                           cell_level, cell_start, ids)
         for ch in range(transfer.shape[1]):
             for i in range(transfer.shape[2]):
@@ -104,15 +104,15 @@ def exit_transfer(scene, settings: BakeSettings | None = None, *, progress: bool
     0.5
     """
     s = BakeSettings.from_kwargs(settings, **kwargs)
-    scene = _as_scene(scene)
+    scene = as_scene(scene)
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
         # the cache is built for every mode (a shadowed-only world would interpolate from vertices only)
-        world = _World(scene, s if s.interreflected else replace(s, mode="interreflected", bounces=1))
-        run = _Passes(world, None, s, progress)
+        world = World(scene, s if s.interreflected else replace(s, mode="interreflected", bounces=1))
+        run = Passes(world, None, s, progress)
         sources = run.sources
-        c = 1 if _is_grey(sources.albedo, sources.active) else 3
+        c = 1 if is_grey(sources.albedo, sources.active) else 3
         rho = sources.albedo[:, :c].astype(np.float32)[:, :, None]
         if not s.interreflected:
             d_src = direct_pass(run.tracer, sources, s.order, run.pattern, run.y_pattern, s.shadowed, 0, None)

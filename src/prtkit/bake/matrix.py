@@ -210,13 +210,13 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
     ((4, 1, 4, 4), 0.5)
     """
     from ..io.matrixfile import MatrixData
-    from .api import _as_scene, _is_grey, _receiver_geometry, _World
+    from .api import as_scene, is_grey, receiver_geometry, World
     from .exitance import exit_transfer
 
     s = BakeSettings.from_kwargs(settings, **kwargs)
     if s.texels is not None:
         raise PrtkitError("texels: matrix bakes are per vertex only (a texel matrix bake is not implemented)")
-    scene = _as_scene(scene)
+    scene = as_scene(scene)
     if not scene.receivers:
         raise PrtkitError(f"scene {scene.name!r} has no receiver (nothing to bake)")
     if s.max_edge is not None:
@@ -240,7 +240,7 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
             exitance = exit_transfer(scene, ex_s, progress=progress, keep_parts=True)
             world = exitance.world
         else:
-            world = _World(scene, s)
+            world = World(scene, s)
         n = world.n_receiver_vertices
         albedo = world.albedo[:n]
         c = exitance.channels if exitance is not None else 1
@@ -278,7 +278,7 @@ def bake_matrices(scene, settings: BakeSettings | None = None, *, progress: bool
             step = max(1, (64 << 20) // max(1, b * c * nout2 * nin2 * 4))
             for a in range(0, n, step):
                 transfer[a:a + step] = parts[:, a:a + step].sum(axis=0)
-        v, f, uv, ids = _receiver_geometry(world)
+        v, f, uv, ids = receiver_geometry(world)
         names = [o.name for o in world.receivers]
     meta = {"transfer": "matrix", "mode": s.mode, "bounces": b - 1, "rays": gather.R, "order_in": s.order,
             "order_out": n_out, "settings": s.metadata(), "rays_cast": int(gather.rays_cast),

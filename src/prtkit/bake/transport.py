@@ -223,9 +223,14 @@ def _locate(u, v, n):
 
 
 @njit(cache=True, nogil=True)
-def _corners(f, u, v, tri_level, tri_cells, cell_level, cell_start, ids):
+def cache_corners(f, u, v, tri_level, tri_cells, cell_level, cell_start, ids):
     """The three surface-cache points around hit (u, v) of triangle f and their barycentric weights (cache.py):
-    the cell of f's top grid that holds the hit, then the sub-triangle of that cell's own grid."""
+    the cell of f's top grid that holds the hit, then the sub-triangle of that cell's own grid.
+
+    Parameters: f the triangle, (u, v) Embree's barycentrics (float64); the rest are the SurfaceCache's arrays
+    of the same names. Returns (x0, x1, x2, w0, w1, w2): point indices into the bounce sources and weights
+    summing to 1, so that a value at the hit is w0 T[x0] + w1 T[x1] + w2 T[x2] (what a bounce pass gathers).
+    """
     n = tri_level[f]
     if n == 1:
         c = tri_cells[f]
@@ -266,7 +271,7 @@ def _gather(counts, tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids
     for p in range(counts.shape[0]):
         nt = 0
         for h in range(counts[p]):
-            x0, x1, x2, w0, w1, w2 = _corners(tri[pos], np.float64(u[pos]), np.float64(v[pos]), tri_level,
+            x0, x1, x2, w0, w1, w2 = cache_corners(tri[pos], np.float64(u[pos]), np.float64(v[pos]), tri_level,
                                               tri_cells, cell_level, cell_start, ids)
             pos += 1
             for corner in range(3):
@@ -323,3 +328,6 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
     done = parallel_chunks(work, len(ids), m, tracer.threads,
                            on_done=None if bar is None else (lambda k: bar.update(k * rb)))
     return out, int(sum(done))
+
+
+_corners = cache_corners   # the former private name (merge-time safety; remove once unused)
