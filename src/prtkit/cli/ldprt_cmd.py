@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from ..errors import PrtkitError
+from .params import OUTPUT_FILE, FiniteFloat
 
 __all__ = ["COMMANDS", "ldprt_group", "describe_ldprt", "is_ldprt"]
 
@@ -66,7 +67,7 @@ def ldprt_group() -> None:
 
 @ldprt_group.command("fit")
 @click.argument("input", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="The .ldprt file to write.")
 @click.option("--lobes", "-N", default=1, show_default=True, type=int, help="ZH lobes per sample, 1..4.")
 @click.option("--optimise-axis", is_flag=True, help="One lobe: optimise its axis (never worse than the linear "
@@ -167,17 +168,18 @@ def auto_exposure_of(img, alpha):
 
 @ldprt_group.command("bake")
 @click.argument("character", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="The .prt file to write (vertex samples in the glTF's vertex order).")
 @click.option("--animation", default=None, help="Bake this animation's pose instead of the rest pose.")
-@click.option("--time", "anim_time", default=0.0, show_default=True, type=float, help="Seconds into --animation.")
+@click.option("--time", "anim_time", default=0.0, show_default=True, type=FiniteFloat(0.0, unit="seconds"),
+              help="Seconds into --animation.")
 @click.option("--order", "-n", default=6, show_default=True, type=int)
 @click.option("--rays", "-r", default=512, show_default=True, type=int)
 @click.option("--mode", default="shadowed", show_default=True,
               type=click.Choice(("unshadowed", "shadowed", "interreflected")))
 @click.option("--bounces", default=1, show_default=True, type=int)
 @click.option("--tmax", type=float, default=None, help="Only occluders within this distance count (local shadows).")
-@click.option("--parts", "parts_depth", type=int, default=None,
+@click.option("--parts", "parts_depth", type=click.IntRange(min=0), default=None,
               help="Bake part by part (the joint `DEPTH` below the top joint names a part): parts do not "
                    "shadow each other.")
 @click.option("--quiet", "-q", is_flag=True)
@@ -204,7 +206,7 @@ def bake_cmd(character, output, animation, anim_time, order, rays, mode, bounces
 
 @ldprt_group.command("export")
 @click.argument("model_path", metavar="MODEL", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("-o", "--output", required=True, type=OUTPUT_FILE,
               help="The .glb to write (_LDPRT_* vertex attributes, skin and animations).")
 def export_cmd(model_path, output):
     """Write an .ldprt vertex model as glTF (.glb) for engines; shaders in prtkit/export/shaders/ldprt.*"""

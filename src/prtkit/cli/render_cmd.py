@@ -148,6 +148,9 @@ def render_cmd(transfer, light_spec, rotate, intensity, camera, look_at, fov, wi
         render_moving_object(transfer, volume, object_bake, path_points(object_path, "--object-path"),
                              max(frames, 1), object_scale, light_spec, cam, spp, True, _exposure(exposure), output)
         return
+    if volume is not None or object_path is not None:
+        raise click.BadParameter("lights an --object only (give --object FILE)",
+                                 param_hint="--volume" if volume is not None else "--object-path")
     if frames:
         raise click.BadParameter("frames need an .ldprt --animation or an --object path", param_hint="--frames")
     from ..render.background import rotated, scaled

@@ -8,6 +8,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
+from .params import FINITE, OUTPUT_FILE, FiniteFloat
 
 __all__ = ["COMMANDS", "volume_group", "describe_volume"]
 
@@ -17,8 +18,9 @@ def _numbers(text, count, option):
         vals = [float(x) for x in str(text).replace(";", ",").split(",")]
     except ValueError:
         vals = []
-    if len(vals) != count:
-        raise click.BadParameter(f"expected {count} comma-separated numbers, got {text!r}", param_hint=option)
+    if len(vals) != count or not all(np.isfinite(vals)):
+        raise click.BadParameter(f"expected {count} comma-separated numbers, all finite, got {text!r}",
+                                 param_hint=option)
     return vals
 
 
@@ -29,10 +31,9 @@ def volume_group():
 
 @volume_group.command("bake")
 @click.argument("scene", metavar="SCENE")
-@click.option("--output", "-o", type=click.Path(dir_okay=False, path_type=Path), required=True,
-              help="The .vol file to write.")
+@click.option("--output", "-o", type=OUTPUT_FILE, required=True, help="The .vol file to write.")
 @click.option("--spacing", type=float, default=None, help="Probe spacing (world units) [default: diagonal / 16].")
-@click.option("--probes", type=int, default=None, help="Probe budget instead of a spacing.")
+@click.option("--probes", type=click.IntRange(min=1), default=None, help="Probe budget instead of a spacing.")
 @click.option("--bounds", default=None, metavar="X0,Y0,Z0,X1,Y1,Z1",
               help="The volume's box [default: the scene's bounding box].")
 @click.option("--adaptive", is_flag=True, help="Refine near surfaces and where light varies (tetrahedra).")
@@ -116,15 +117,15 @@ def query_cmd(volume, point, light_spec, normal):
     from ..render.lights import parse_light
     from ..volume.store import load_volume
 
-    vol = load_volume(volume)
     x = np.array(_numbers(point, 3, "--at"))
     n = np.array(_numbers(normal, 3, "--normal"))
     if np.linalg.norm(n) == 0:
         raise click.BadParameter("the normal must not be zero", param_hint="--normal")
+    vol = load_volume(volume)
+    light = parse_light(light_spec, vol.samples.order_in)   # every input is checked before the note below
     b = vol.bounds
     if np.any(x < b[0]) or np.any(x > b[1]):
         click.echo(f"note: {x.tolist()} is outside the volume {np.round(b, 4).tolist()}; clamped onto it", err=True)
-    light = parse_light(light_spec, vol.samples.order_in)
     sh = vol.radiance_at([x], light.coeffs)[0]
     e = vol.irradiance_at([x], [n / np.linalg.norm(n)], light.coeffs)[0]
     click.echo(f"irradiance {e.round(6).tolist()}")
@@ -134,7 +135,7 @@ def query_cmd(volume, point, light_spec, normal):
 @volume_group.command("export")
 @click.argument("volume", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--light", "-l", "light_spec", required=True, help="The sky the probes are lit with.")
-@click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), required=True,
+@click.option("--json", "json_out", type=OUTPUT_FILE, required=True,
               help="JSON probe grid: per probe EXT_lights_image_based-style irradianceCoefficients (9 x 3).")
 def export_cmd(volume, light_spec, json_out):
     """Export the probes lit by a sky, for engines (docs/volume.md, "Export")."""
@@ -158,17 +159,18 @@ COMMANDS = [volume_group]
               help="The moving object's own vertex bake (.prt, baked alone in its frame).")
 @click.option("--path", "path_spec", required=True, metavar="X,Y,Z:X,Y,Z[:...]",
               help="Where the object's centre goes (a polyline through these points).")
-@click.option("--frames", type=int, default=1, show_default=True, help="Frames along the path (1: its start).")
-@click.option("--scale", type=float, default=1.0, show_default=True, help="Object scale.")
+@click.option("--frames", type=click.IntRange(1, 3600), default=1, show_default=True,
+              help="Frames along the path (1: its start).")
+@click.option("--scale", type=FiniteFloat(0.0, min_open=True), default=1.0, show_default=True, help="Object scale.")
 @click.option("--light", "-l", "light_spec", required=True, help="A probe, coefficient file or sun:... (as render).")
 @click.option("--eye", required=True, metavar="X,Y,Z", help="Camera position.")
 @click.option("--target", default=None, metavar="X,Y,Z", help="Camera target [default: the path's middle].")
-@click.option("--fov", type=float, default=50.0, show_default=True)
+@click.option("--fov", type=FiniteFloat(0.0, 179.0, min_open=True, unit="degrees"), default=50.0, show_default=True)
 @click.option("--size", default="480x320", show_default=True, metavar="WxH")
-@click.option("--spp", type=int, default=4, show_default=True)
+@click.option("--spp", type=click.IntRange(1, 1024), default=4, show_default=True)
 @click.option("--no-gradients", is_flag=True, help="Light the object from its centre only.")
-@click.option("--exposure", type=float, default=None, help="Stops [default: auto from the first frame].")
-@click.option("--output", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+@click.option("--exposure", type=FINITE, default=None, help="Stops [default: auto from the first frame].")
+@click.option("--output", "-o", required=True, type=OUTPUT_FILE,
               help=".png (one frame, or frames side by side) or .gif (an animation).")
 def render_cmd(scene_bake, volume, object_bake, path_spec, frames, scale, light_spec, eye, target, fov, size, spp,
                no_gradients, exposure, output):
@@ -195,6 +197,7 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
                          exposure, output):
     """Frames of the object moving along the polyline `pts`, written to .png (side by side) or .gif
     (shared by `prtkit volume render` and `prtkit render --object`)."""
+    from .._util import check_memory
     from ..io.prtfile import load_prt
     from ..render.dynamic import dynamic_frames
     from ..render.lights import parse_light
@@ -209,9 +212,12 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
         raise click.BadParameter("write .png or .gif", param_hint="--output")
     if frames < 1:
         raise click.BadParameter("must be >= 1", param_hint="--frames")
+    check_memory(2.0 * frames * cam.width * cam.height * 4 * 4, f"--frames {frames} at {cam.width}x{cam.height}")
     scene = load_prt(scene_bake)
     obj = load_prt(object_bake)
     vol = load_volume(volume)
+    lv = parse_light(light_spec, vol.samples.order_in)   # every input is checked before the note below
+    ls = parse_light(light_spec, scene.order)
     b = vol.bounds
     if np.any(pts < b[0]) or np.any(pts > b[1]):
         click.echo(f"note: the path leaves the volume {np.round(b, 3).tolist()}; the light there is clamped "
@@ -221,8 +227,6 @@ def render_moving_object(scene_bake, volume, object_bake, pts, frames, scale, li
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     centres = np.stack([np.interp(s, cum, pts[:, a]) for a in range(3)], axis=1) if len(pts) > 1 \
         else np.repeat(pts[:1], frames, axis=0)
-    lv = parse_light(light_spec, vol.samples.order_in)
-    ls = parse_light(light_spec, scene.order)
     imgs, alphas = dynamic_frames(scene, vol, obj, ls.coeffs, lv.coeffs, centres, cam, scale=scale, spp=spp,
                                   use_gradients=use_gradients, background=ls.environment)
     stops = auto_exposure(imgs[0], alphas[0]) if exposure is None else exposure
