@@ -277,6 +277,47 @@ def relight_section(prt, args):
           "x r+w = the same with the (n, 3) float32 output written once counted too; same-bytes read = min time "
           "of numpy and numba parallel sums over a buffer of that many bytes, x read = min time / it; "
           "vs unc. = uncompressed numba time at the same sample count / compressed time)")
+    serial_cpu_section(prt, light, big)
+
+
+def serial_cpu_section(prt, light, big):
+    """One thread, CPU time (time.thread_time: what other jobs on a loaded machine take is not counted): the
+    grouped-by-cluster kernel, the sample-order kernel and numpy reading the same bytes, interleaved."""
+    from prtkit.compress.clusterruns import cluster_runs
+    from prtkit.compress.relight import _shade_runs, cluster_projections
+
+    new_1 = nb.njit(fastmath=True)(_shade_runs.py_func)
+    old_1 = nb.njit(fastmath=True)(_shade_sample_order.py_func)
+    print(f"\none thread, CPU ms (min of 15 interleaved rounds; load average {os.getloadavg()[0]:.2f}):")
+    print(f"{'case':<22}{'samples':>9}{'grouped':>9}{'before':>9}{'speed-up':>9}{'read ids+w':>11}{'x read':>7}"
+          f"{'read+write':>11}{'x r+w':>7}")
+    for k, nv, wk in ((64, 8, "int16"), (256, 4, "int16"), (64, 8, "float32")):
+        pc = replicate(compress(prt, clusters=k, vectors=nv, weights=wk, show_progress=False), big)
+        runs = cluster_runs(pc)
+        proj_t = np.ascontiguousarray(cluster_projections(pc, light).transpose(0, 2, 1))
+        alb = np.ascontiguousarray(pc.albedo, np.float32)
+        out = np.empty((pc.n_samples, 3), np.float32)
+        nvec = np.ascontiguousarray(pc.n_vectors, dtype=np.int64)
+        nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + (0 if pc.albedo_applied else pc.albedo.nbytes)
+        same = np.ones(nbytes // 8)
+        wbuf = np.empty(out.nbytes // 8)
+        fns = {"new": lambda: new_1(runs.block, runs.position, runs.run_cluster, runs.run_start, runs.block_runs,
+                                    runs.weights_t, nvec, proj_t, alb, not pc.albedo_applied, out),
+               "old": lambda: old_1(pc.cluster_ids, pc.weights, proj_t, alb, not pc.albedo_applied, out),
+               "read": lambda: same.sum(), "write": lambda: wbuf.fill(1.0)}
+        for fn in fns.values():
+            fn()
+        t = {name: np.inf for name in fns}
+        for _ in range(15):
+            for name, fn in fns.items():
+                c = time.thread_time()
+                fn()
+                t[name] = min(t[name], time.thread_time() - c)
+        rw = t["read"] + t["write"]
+        print(f"{f'K={k} N={nv} {wk}':<22}{pc.n_samples:>9}{t['new'] * 1e3:>9.3f}{t['old'] * 1e3:>9.3f}"
+              f"{t['old'] / t['new']:>8.2f}x{t['read'] * 1e3:>11.3f}{t['new'] / t['read']:>7.2f}{rw * 1e3:>11.3f}"
+              f"{t['new'] / rw:>7.2f}")
+        del pc, runs, out, same, wbuf
 
 
 def sklearn_section(prt, x, args):
