@@ -84,6 +84,12 @@ class FiniteFloat(click.FloatRange):
             self.fail(f"expected {what}, got {value!r}", param, ctx)
         return super().convert(value, param, ctx)
 
+    def _describe_range(self) -> str:
+        # click writes "x<=None" in the help of a range with no bounds
+        if self.min is None and self.max is None:
+            return "finite"
+        return super()._describe_range()
+
 
 #: Any finite float (click's `float` accepts "nan" and "inf").
 FINITE = FiniteFloat()
