@@ -246,16 +246,16 @@ def relight_section(prt, args):
             t = time.perf_counter()
             cluster_runs(pc)   # the layout is built once per data set and kept on it
             t_build = time.perf_counter() - t
-            proj_t = np.ascontiguousarray(cluster_projections(pc, light).transpose(0, 2, 1))
-            alb = np.ascontiguousarray(pc.albedo, np.float32)
             nbytes = pc.cluster_ids.nbytes + pc.weights.nbytes + pc.means.nbytes + pc.basis.nbytes
             if not pc.albedo_applied:
                 nbytes += pc.albedo.nbytes
             same = np.ones(nbytes // 8)   # the same number of bytes, read by the fastest reader here
             res = interleaved({
                 "new": lambda: exit_radiance(pc, light, out=out),
-                "old": lambda: _shade_sample_order(pc.cluster_ids, pc.weights, proj_t, alb, not pc.albedo_applied,
-                                                   out_old),
+                "old": lambda: _shade_sample_order(   # with the per-frame work exit_radiance does around its kernel
+                    pc.cluster_ids, pc.weights,
+                    np.ascontiguousarray(cluster_projections(pc, light).transpose(0, 2, 1)),
+                    np.ascontiguousarray(pc.albedo, np.float32), not pc.albedo_applied, out_old),
                 "read_nb": lambda: _parallel_sum(same),
                 "read_np": lambda: same.sum()}, rounds)
             err = float(np.abs(out - out_old).max() / max(np.abs(out_old).max(), 1e-30))
