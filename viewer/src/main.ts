@@ -5,7 +5,7 @@
 //   viewer.ts (mesh, probes, light rotation)   sun.ts (sun + shadow map)  output.ts (background, tone map)
 //   ui.ts (panel, light drag, drop)            probeUpload.ts (.hdr upload)  stats.ts (info line, timings)
 //   ldprtUi.ts, ldprtViewer.ts (an LDPRT payload: the skinned glTF, its animations, full/table evaluation)
-//   volumeMode.ts (a moving object lit by a probe volume)
+//   volumeMode.ts (a moving object lit by a probe volume; prvMode.ts: by a PRV)
 // window.prtViewer = {ready, errors, viewer} is the page's scripting API (benchmarks and tests drive it).
 import { bindUi, panelEvents, showMessage } from './ui';
 import { isLDPRTManifest, startLDPRT } from './ldprtUi';

@@ -7,9 +7,11 @@
 // the controls. Both materials are lit by the viewer's PRTLighting, so the volume is relit with the scene.
 import * as THREE from 'three';
 import {
-  PRTMaterial, ProbeGrid, ProbeQueryPass, movingObjectShading, probeDisplayShading, type MovingObjectShading,
+  PRTMaterial, ProbeGrid, ProbeQueryPass, movingObjectShading, probeDisplayShading, type BSplineVolume,
+  type MovingObjectShading, type ProbeSource,
 } from 'three-prt';
-import type { ArrayRef } from './data';
+import type { ArrayRef, Loader } from './data';
+import { loadPrv, type PrvEntry } from './prvMode';
 import type { Viewer } from './viewer';
 
 /** The manifest's `volume` entry (prtkit.viewer.payload_volume). */
@@ -30,13 +32,14 @@ export interface ObjectEntry {
 
 export class VolumeMode {
   readonly object: THREE.Mesh;
-  readonly probes: THREE.InstancedMesh;
+  /** The probes as spheres (a grid; null for a PRV, which has control points, not probes). */
+  readonly probes: THREE.InstancedMesh | null = null;
   readonly shading: MovingObjectShading;
   /** Object -> world rotation (row-major). */
   rotation: number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   private dragging: { plane: THREE.Plane; offset: THREE.Vector3 } | null = null;
 
-  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid, readonly entry: ObjectEntry,
+  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | BSplineVolume, readonly entry: ObjectEntry,
               geometry: THREE.BufferGeometry, transfer: Float32Array) {
     this.shading = movingObjectShading({ order: entry.order, channels: entry.channels,
                                          texelsPerVertex: entry.texelsPerVertex, samples: entry.nVertices, transfer }, grid);
@@ -44,7 +47,13 @@ export class VolumeMode {
     this.object.scale.setScalar(entry.scale);
     this.object.frustumCulled = false;
     this.object.castShadow = true;
+    viewer.stage.scene.add(this.object);
+    viewer.lighting.add(this.object);
+    if (grid instanceof ProbeGrid) this.probes = this.probeSpheres(grid);
+    this.setPosition(entry.start);
+  }
 
+  private probeSpheres(grid: ProbeGrid): THREE.InstancedMesh {
     // the probes: small spheres, one instance each, radius a tenth of the spacing
     const sphere = new THREE.SphereGeometry(0.1 * grid.spacing, 16, 12);
     sphere.setAttribute('color', new THREE.BufferAttribute(new Float32Array(sphere.attributes.position.count * 3).fill(1), 3));
@@ -52,17 +61,15 @@ export class VolumeMode {
     const index = new Float32Array(n);
     for (let i = 0; i < n; i++) index[i] = i;
     sphere.setAttribute('pvIndex', new THREE.InstancedBufferAttribute(index, 1));
-    this.probes = new THREE.InstancedMesh(sphere, new PRTMaterial(probeDisplayShading(grid), true), n);
+    const probes = new THREE.InstancedMesh(sphere, new PRTMaterial(probeDisplayShading(grid), true), n);
     const m = new THREE.Matrix4(), pos = grid.data.positions;
-    for (let i = 0; i < n; i++) this.probes.setMatrixAt(i, m.makeTranslation(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
-    this.probes.instanceMatrix.needsUpdate = true;
-    this.probes.frustumCulled = false;
-    this.probes.visible = false;
-
-    viewer.stage.scene.add(this.object, this.probes);
-    viewer.lighting.add(this.object);
-    viewer.lighting.add(this.probes);
-    this.setPosition(entry.start);
+    for (let i = 0; i < n; i++) probes.setMatrixAt(i, m.makeTranslation(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+    probes.instanceMatrix.needsUpdate = true;
+    probes.frustumCulled = false;
+    probes.visible = false;
+    this.viewer.stage.scene.add(probes);
+    this.viewer.lighting.add(probes);
+    return probes;
   }
 
   /** The object's centre (world). */
@@ -83,16 +90,16 @@ export class VolumeMode {
     this.setPosition(this.position);
   }
 
-  setProbesVisible(on: boolean) { this.probes.visible = on; this.viewer.requestRender(); }
+  setProbesVisible(on: boolean) { if (this.probes) this.probes.visible = on; this.viewer.requestRender(); }
 
   /** Light across the object with the volume's gradients, or from its centre only. */
   setGradients(on: boolean) { this.shading.gradients = on; this.viewer.requestRender(); }
 
   /** Chebyshev visibility weights in the volume query (when the volume has depth moments). */
-  setVisibility(on: boolean) { this.grid.visibility = on; this.viewer.requestRender(); }
+  setVisibility(on: boolean) { if (this.grid instanceof ProbeGrid) this.grid.visibility = on; this.viewer.requestRender(); }
 
   /** GLSL queries of the grid at `points` (n * 3 numbers): `read(k)` gives coefficient k of each (tests). */
-  queryPass(points: ArrayLike<number>, grid: ProbeGrid = this.grid): ProbeQueryPass {
+  queryPass(points: ArrayLike<number>, grid: ProbeSource = this.grid): ProbeQueryPass {
     return new ProbeQueryPass(this.viewer.stage.renderer, grid, Float32Array.from(points));
   }
 
@@ -103,7 +110,9 @@ export class VolumeMode {
    * Microseconds per query (the pass without queries subtracted) and the pass times in ms.
    */
   benchQuery(n: number, reps: number, rounds = 3) {
-    const b = this.grid.data, lo = b.origin, pts = new Float32Array(3 * n);
+    if (!(this.grid instanceof ProbeGrid)) throw new Error('benchQuery: a probe grid only (a PRV: benchPrvQuery)');
+    const grid0 = this.grid;
+    const b = grid0.data, lo = b.origin, pts = new Float32Array(3 * n);
     let seed = 12345;
     const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
     for (let i = 0; i < n; i++) for (let a = 0; a < 3; a++) pts[3 * i + a] = lo[a] + rnd() * (b.shape[a] - 1) * b.spacing[a];
@@ -112,11 +121,24 @@ export class VolumeMode {
     plain.relight(this.viewer.light);
     plainVis.relight(this.viewer.light);
     plain.visibility = false;
-    const vis = this.grid.visibility;
-    this.grid.visibility = true;
-    const variants: [string, ProbeGrid][] = [['trilinear', plain]];
+    const vis = grid0.visibility;
+    grid0.visibility = true;
+    const variants: [string, ProbeSource][] = [['trilinear', plain]];
     if (b.depth) variants.push(['visibility', plainVis]);
-    if (this.grid.gradientCount) variants.push(['gradients', this.grid]);
+    if (grid0.gradientCount) variants.push(['gradients', grid0]);
+    const out = this.timeQueries(pts, variants, reps, rounds);
+    grid0.visibility = vis;
+    plain.dispose();
+    plainVis.dispose();
+    return out;
+  }
+
+  /**
+   * Time GLSL query passes of each `[name, source]` at `pts`, interleaved over `rounds` rounds of `reps` passes,
+   * the best round of each kept, and the pass without queries: microseconds per query (`${name}Us`) and ms.
+   */
+  timeQueries(pts: Float32Array, variants: [string, ProbeSource][], reps: number, rounds: number) {
+    const n = pts.length / 3;
     const passes = variants.map(([name, grid]) => [name, this.queryPass(pts, grid)] as const);
     const best: Record<string, number> = {};
     for (let r = 0; r < rounds; r++) {
@@ -129,9 +151,6 @@ export class VolumeMode {
       out[`${name}Us`] = ((best[name] - best.empty) * 1000) / n;
     }
     for (const [, pass] of passes) pass.dispose();
-    this.grid.visibility = vis;
-    plain.dispose();
-    plainVis.dispose();
     return out;
   }
 
@@ -195,33 +214,41 @@ export class VolumeMode {
       l.appendChild(box);
       panel.insertBefore(l, panel.querySelector('.hint'));
     };
-    row('show probes', false, (on) => this.setProbesVisible(on), 'volumeProbes');
+    if (this.probes) row('show probes', false, (on) => this.setProbesVisible(on), 'volumeProbes');
     if (this.grid.gradientCount) row('object: SH gradients', true, (on) => this.setGradients(on), 'volumeGradients');
-    if (this.grid.data.depth) row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
+    const grid = this.grid;
+    if (grid instanceof ProbeGrid && grid.data.depth) row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
     const hint = document.createElement('div');
     hint.className = 'hint';
-    hint.textContent = `${this.entry.name} lit by the volume (${this.grid.data.shape.join(' x ')} probes): drag it, `
+    const what = grid instanceof ProbeGrid ? `the volume (${grid.data.shape.join(' x ')} probes)`
+      : `the PRV (${grid.data.levels.length} B-spline levels, ${grid.n} control points)`;
+    hint.textContent = `${this.entry.name} lit by ${what}: drag it, `
       + 'or arrow keys / PageUp / PageDown (shift: small steps)';
     panel.appendChild(hint);
   }
 }
 
-/** Build the volume mode from the manifest's `volume` and `object` entries (after `viewer.load`). */
-export async function attachVolume(viewer: Viewer): Promise<VolumeMode | null> {
-  const m = viewer.manifest as unknown as { volume?: VolumeEntry; object?: ObjectEntry };
-  const ve = m.volume, oe = m.object;
-  if (!ve || !oe) return null;
-  const L = viewer.loader;
+/** The manifest's grid `volume` entry as a ProbeGrid. */
+async function loadGrid(L: Loader, ve: VolumeEntry): Promise<ProbeGrid> {
   const [transfer, positions, valid, gradients, depth] = await Promise.all([
     L.array(ve.transfer), L.array(ve.positions), L.array(ve.valid),
     ve.gradients ? L.array(ve.gradients) : Promise.resolve(null), ve.depth ? L.array(ve.depth) : Promise.resolve(null),
   ]);
-  const grid = new ProbeGrid({
+  return new ProbeGrid({
     orderIn: ve.orderIn, orderOut: ve.orderOut, channels: ve.channels, origin: ve.origin, spacing: ve.spacing,
     shape: ve.shape, transfer: transfer as Float32Array, gradients: gradients as Float32Array | null,
     gradientDirs: ve.gradientDirs, positions: positions as Float32Array, valid: valid as Uint8Array,
     depth: depth as Float32Array | null, depthResolution: ve.depthResolution,
   });
+}
+
+/** Build the volume mode from the manifest's `volume` (a grid or a PRV) and `object` entries (after `viewer.load`). */
+export async function attachVolume(viewer: Viewer): Promise<VolumeMode | null> {
+  const m = viewer.manifest as unknown as { volume?: VolumeEntry | PrvEntry; object?: ObjectEntry };
+  const ve = m.volume, oe = m.object;
+  if (!ve || !oe) return null;
+  const L = viewer.loader;
+  const source = ve.layout === 'prv' ? await loadPrv(L, ve) : await loadGrid(L, ve);
   const [pos, nrm, alb, idx, T] = await Promise.all([oe.positions, oe.normals, oe.albedo, oe.indices, oe.transfer].map((r) => L.array(r)));
   // the object's frame with its bounding-box centre at the origin (prtkit.render.dynamic.place_object)
   const p = Float32Array.from(pos as Float32Array);
@@ -232,7 +259,7 @@ export async function attachVolume(viewer: Viewer): Promise<VolumeMode | null> {
   geometry.setAttribute('color', new THREE.BufferAttribute(alb as Float32Array, 3));
   geometry.setIndex(new THREE.BufferAttribute(idx as Uint32Array, 1));
   geometry.computeBoundingSphere();
-  const mode = new VolumeMode(viewer, grid, oe, geometry, T as Float32Array);
+  const mode = new VolumeMode(viewer, source, oe, geometry, T as Float32Array);
   mode.bindControls();
   mode.addPanel();
   return mode;

@@ -36,3 +36,4 @@ export {
   evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
 } from './ProbeVolumeShading.js';
 export { ProbeQueryPass } from './ProbeQuery.js';
+export { BSplineVolume, type BSplineLevelData, type BSplineVolumeData } from './BSplineVolume.js';

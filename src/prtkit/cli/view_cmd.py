@@ -96,7 +96,8 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
 @click.option("--volume", "volume_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
-              help="The scene's probe volume (.vol, `prtkit volume bake`, grid layout) that lights --object.")
+              help="The scene's probe volume (.vol, `prtkit volume bake`, grid layout) or PRV (.prv, `prtkit volume fit`) "
+                   "that lights --object.")
 @click.option("--object", "object_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="A moving object's own vertex bake (.prt or .prtc), dragged through the scene (needs --volume).")
 @click.option("--object-at", default=None, metavar="X,Y,Z", help="Where --object starts [default: low in the volume].")
@@ -164,11 +165,15 @@ def _moving_object(data, volume_file, object_file, object_at, object_scale):
 
     if volume_file is None or object_file is None:
         raise click.BadParameter("--volume and --object go together", param_hint="--volume/--object")
+    if volume_file.suffix.lower() == ".prv":                 # a parameterised radiance volume (payload_prv.py)
+        from ..viewer.payload_prv import add_prv as add_volume, check_prv as check_volume
+        from ..volume.prv.store import load_prv as load_volume
     vol = load_volume(volume_file)
     check_volume(vol, volume_file.name)
-    if vol.samples.order_in > data.order:
+    order_in = vol.order_in if hasattr(vol, "order_in") else vol.samples.order_in
+    if order_in > data.order:
         click.echo(f"note: the page lights {volume_file.name} with the scene's {data.order} bands of light; "
-                   f"its higher bands (order_in {vol.samples.order_in}) see none", err=True)
+                   f"its higher bands (order_in {order_in}) see none", err=True)
     start = None
     if object_at is not None:
         from .volume_cmd import path_points

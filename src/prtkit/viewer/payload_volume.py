@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import PrtkitError
 from .payload import Payload, _bounds, pack_full, texels_per_vertex
 
-__all__ = ["add_volume", "check_volume", "load_object_bake", "MAX_VOLUME_ORDER"]
+__all__ = ["add_volume", "add_object", "check_volume", "load_object_bake", "MAX_VOLUME_ORDER"]
 
 #: Bands the page's volume query handles (the GLSL keeps n_out^2 RGB coefficients per vertex in registers).
 MAX_VOLUME_ORDER = 4
@@ -78,12 +78,9 @@ def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, 
     check_volume(volume, volume_name)
     s = volume.samples
     lay = volume.layout
-    if not np.isfinite(scale) or scale <= 0:
-        raise PrtkitError(f"--object-scale must be > 0, got {scale}")
     b = volume.bounds
     if start is None:
         start = [0.5 * (b[0, 0] + b[1, 0]), b[0, 1] + 0.25 * (b[1, 1] - b[0, 1]), 0.5 * (b[0, 2] + b[1, 2])]
-    start = np.asarray(start, np.float64).reshape(3)
     g = 0 if s.gradients is None else int(s.gradients.shape[1])
     vm = {
         "layout": "grid", "origin": list(map(float, lay.origin)), "spacing": list(map(float, lay.spacing)),
@@ -100,10 +97,17 @@ def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, 
         vm["depth"] = payload.add_array("volume/depth.bin", np.asarray(s.depth, np.float32))
         vm["depthResolution"] = int(s.depth.shape[1])
     payload.manifest["volume"] = vm
+    return add_object(payload, obj, name, start, scale)
 
+
+def add_object(payload: Payload, obj, name: str, start, scale: float) -> Payload:
+    """Add the moving object's manifest entry (its vertex bake, centre, `scale` and `start`); returns `payload`."""
+    if not np.isfinite(scale) or scale <= 0:
+        raise PrtkitError(f"--object-scale must be > 0, got {scale}")
     order = int(obj.order)
     if order > 8:
         raise PrtkitError(f"{name}: order {order} is above the viewer's limit of 8")
+    start = np.asarray(start, np.float64).reshape(3)
     v = np.asarray(obj.mesh_vertices, np.float64)
     centre = 0.5 * (v.min(axis=0) + v.max(axis=0))
     c = int(obj.transfer.shape[1])
