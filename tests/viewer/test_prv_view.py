@@ -1,0 +1,236 @@
+"""The viewer's volume mode with a parameterised radiance volume (`prtkit view SCENE.prt --volume scene.prv
+--object OBJECT.prt`; docs/prv.md, "In the viewer"), in headless Chromium (software WebGL2).
+
+The PRV is fitted (prtkit.volume.prv.fit_prv) to volume samples of a known smooth transfer field: a colour
+times the identity that varies like a sine across the box, a small random matrix that varies along z, and a
+local bump that makes the finer level sparse. References: three-prt's GLSL query (BSplineVolume.ts) against
+prtkit.volume.prv's own evaluation and analytic gradient; the object's pixels against the CPU path of
+`prtkit render --volume X.prv --object` (prtkit.render.dynamic.object_exit_radiance, shaded by the ray caster).
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+
+import numpy as np
+import pytest
+
+W, H = 200, 160
+BOX = ((-1.0, 0.0, -1.0), (1.0, 1.6, 1.0))
+BUMP = np.array([0.4, 0.6, 0.2])
+#: The bunny (~10 units tall) at a height of 0.5, centred near the bump (where the light varies most).
+SCALE = 0.05
+AT = (0.3, 0.55, 0.1)
+
+
+def _field(x):
+    """(n, 3) points -> (n, 3, 9, 9) float32 transfer (the module docstring's field)."""
+    rng = np.random.default_rng(3)
+    M = rng.normal(0.0, 1.0, (3, 9, 9))
+    colour = np.array([1.0, 0.8, 0.6])
+    a = 0.6 + 0.3 * np.sin(1.7 * x[:, 0] + 0.3) * np.cos(1.3 * x[:, 1]) + 0.2 * x[:, 2]
+    b = 0.05 * np.cos(2.5 * x[:, 2] + 2.0 * x[:, 0])
+    bump = 0.4 * np.exp(-np.sum((x - BUMP) ** 2, axis=1) / 0.05)
+    eye = np.eye(9)[None, None]
+    T = (a[:, None, None, None] * colour[None, :, None, None] + bump[:, None, None, None]) * eye
+    return (T + b[:, None, None, None] * M[None]).astype(np.float32)
+
+
+@pytest.fixture(scope="module")
+def samples():
+    from prtkit.volume.samples import VolumeSamples
+
+    ax = [np.arange(lo, hi + 1e-9, 0.1) for lo, hi in zip(*BOX)]
+    g = np.stack(np.meshgrid(*ax, indexing="ij"), -1).reshape(-1, 3)
+    n = len(g)
+    return VolumeSamples(g, _field(g), 3, 3, np.zeros(n), np.zeros((n, 1, 1, 2)), 1.0)
+
+
+#: The options the page is checked with: two RGB levels (the finer sparse), luminance finer levels with CPCA
+#: and half floats, and a single slice with its derivative out of the slice.
+VARIANTS = {
+    "levels": dict(levels=2, coarse=4, threshold=0.05),
+    "luma-pca-half": dict(levels=2, coarse=4, threshold=0.05, luma_fine=True, pca=(4, 4), precision="float16"),
+    "slice": dict(levels=2, coarse=4, threshold=0.05, slice_y=0.6, slab=2.0),
+}
+
+
+@pytest.fixture(scope="module")
+def prvs(samples):
+    from prtkit.volume.prv import fit_prv
+
+    out = {k: fit_prv(samples, progress=False, **kw) for k, kw in VARIANTS.items()}
+    for k, prv in out.items():                  # the finer level is sparse, so the page's binary search is used
+        assert len(prv.levels) == 2 and prv.levels[1].active is not None
+        assert 0 < prv.levels[1].rows < prv.levels[1].grid.n, k
+    lp = out["luma-pca-half"].levels
+    assert lp[1].luma and lp[0].pca is not None and lp[0].pca.weights.dtype == np.float16
+    assert all(lv.slope is not None for lv in out["slice"].levels)
+    return out
+
+
+def _serve(bunny, probes, prv, name):
+    from prtkit.viewer import build_payload, make_server
+    from prtkit.viewer.payload_prv import add_prv
+
+    _, prt, _ = bunny
+    p = build_payload(prt, name="scene.prt", probes=probes, compress=False, show_progress=False)
+    add_prv(p, prv, prt, name="bunny.prt", start=AT, scale=SCALE, volume_name=name)
+    srv = make_server(p)
+    threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True).start()
+    return srv, f"http://127.0.0.1:{srv.server_address[1]}/", p
+
+
+def _points(prv, n=200, seed=5):
+    """Random points in and around the box (some outside: clamped), float32 as the page holds them."""
+    rng = np.random.default_rng(seed)
+    b = np.asarray(prv.bounds)
+    pts = rng.uniform(b[0] - 0.3, b[1] + 0.3, (n, 3))
+    pts[: n // 4] = BUMP + rng.normal(0, 0.15, (n // 4, 3))       # where the sparse finer level has points
+    return pts.astype(np.float32).astype(np.float64)
+
+
+@pytest.mark.parametrize("variant", list(VARIANTS))
+def test_glsl_query_matches_the_python_prv(variant, drive, bunny, probes, prvs, page_errors):
+    """three-prt's GLSL `incidentSH` for a PRV (read back from a float target) against `PRV.radiance_at` and
+    the lit analytic gradient at random points: < 1e-5 of the largest value, for the values and the gradients."""
+    prv = prvs[variant]
+    srv, url, _ = _serve(bunny, probes, prv, f"{variant}.prv")
+    pts = _points(prv)
+    n2 = prv.order_out ** 2
+    js = f"""
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+await v.setProbe('uffizi');
+m.shading.update(v.light);
+const pass = m.queryPass({pts.reshape(-1).tolist()});
+const k = [];
+for (let i = 0; i < {4 * n2}; i++) k.push(Array.from(pass.read(i)));
+pass.dispose();
+return {{light: Array.from(v.light), k, n: m.grid.n, probes: m.probes === null}};"""
+    try:
+        out = drive({"url": url, "width": 320, "height": 240, "steps": [{"eval": js}]})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    res = out["results"][0]
+    assert res["n"] == sum(lv.rows for lv in prv.levels) and res["probes"]
+    light = np.asarray(res["light"]).reshape(-1, 3)[: prv.order_in ** 2]
+    page = np.asarray(res["k"]).reshape(4, n2, len(pts), 3).transpose(2, 0, 1, 3)      # (q, 1 + 3, n2, 3)
+    T, G = prv.transfer_and_gradient_at(pts)
+    L = np.einsum("qcoi,ic->qoc", T, light)
+    dL = np.einsum("qacoi,ic->qaoc", G, light)
+    for what, got, ref in (("radiance", page[:, 0], L), ("gradient", page[:, 1:], dL)):
+        err = np.abs(got - ref).max() / np.abs(ref).max()
+        print(f"GLSL PRV query ({variant}) vs prtkit.volume.prv, {what}: max abs error {err:.2e} of the largest")
+        assert err < 1e-5, (variant, what, err)
+
+
+def _camera(centre):
+    from prtkit.render.camera import look_at
+
+    c = np.asarray(centre, float)
+    return look_at(c + np.array([0.3, 0.25, 1.1]), c, fov=35.0, width=W, height=H)
+
+
+class _ObjectOnly:
+    """The placed object alone, as a vertex bake for the renderer's View."""
+
+    sample_kind = "vertices"
+
+    def __init__(self, world, faces):
+        self.mesh_vertices = np.asarray(world, np.float32)
+        self.mesh_faces = np.asarray(faces, np.int32)
+        self.n_samples = len(world)
+
+
+def _reference(obj, prv, light, centre, R=None):
+    """`prtkit render --volume X.prv --object`'s shading of the placed object (the CPU path)."""
+    from prtkit.render.dynamic import object_exit_radiance, place_object
+    from prtkit.render.renderer import View
+
+    world, R = place_object(obj, centre, SCALE, R)
+    rad = object_exit_radiance(obj, prv, light, centre, R, world)
+    view = View(_ObjectOnly(world, obj.mesh_faces), _camera(centre), spp=1)
+    return view.shade(rad), view.alpha
+
+
+def _read(centre, R=None, extra: str = "") -> dict:
+    cam = _camera(centre)
+    rot = "" if R is None else f"m.setRotation({json.dumps(np.asarray(R, float).reshape(-1).tolist())});"
+    return {"eval": f"""
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+v.bgMesh.visible = false; v.prtMesh.visible = false;
+await v.setProbe('sky');
+{rot}
+m.setPosition({list(centre)});
+{extra}
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+return v.readLinear({W}, {H});"""}
+
+
+def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, prvs, cpu_ref, decode_linear,
+                                                         page_errors):
+    """The page's object pixels against the CPU path at the same place: < 2% mean abs. difference, upright and
+    turned; lit from the centre only (no gradient term) the page is further off, so the comparison can fail."""
+    from prtkit.sh import euler_to_matrix
+
+    prv = prvs["levels"]
+    _, obj, _ = bunny
+    srv, url, payload = _serve(bunny, probes, prv, "scene.prv")
+    light = np.asarray(next(p for p in payload.manifest["probes"] if p["id"] == "sky")["sh"])
+    R = euler_to_matrix(50, 20, 0)
+    cases = [(AT, None), (AT, R)]
+    try:
+        out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(c, r) for c, r in cases] + [
+            _read(AT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);"),
+            {"eval": "return {relights: window.prtViewer.volume.grid.relights, "
+                     "panel: document.getElementById('panel').textContent};"}]})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    res = out["results"]
+    for (centre, rot), r in zip(cases, res):
+        rgb, alpha = decode_linear(r)
+        ref, ref_alpha = _reference(obj, prv, light, centre, rot)
+        err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
+        assert n_pix > 0.05 * W * H, f"the bunny covers too few pixels ({n_pix})"
+        print(f"PRV mode, page vs CPU at {centre}{' turned' if rot is not None else ''}: "
+              f"{100 * err:.3f}% over {n_pix} pixels")
+        assert err < 0.02, f"{centre}: {100 * err:.2f}% mean abs. difference"
+    rgb, alpha = decode_linear(res[len(cases)])
+    ref, ref_alpha = _reference(obj, prv, light, AT)
+    e_centre, _ = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
+    print(f"PRV mode, page lit from the centre only vs CPU with gradients: {100 * e_centre:.2f}%")
+    assert e_centre > 0.02, e_centre
+    info = res[len(cases) + 1]
+    assert info["relights"] >= 1 and "B-spline levels" in info["panel"]
+
+
+def test_cli_prv_view_dispatch_and_bad_input(bunny, prvs, tmp_path, capsys):
+    """`prtkit view --volume X.prv --object`: a .prv is read into the PRV payload (the command's own code path);
+    a PRV already lit by one sky and a broken .prv get one line naming the file and exit 2."""
+    from prtkit.cli.main import main
+    from prtkit.cli.view_cmd import _moving_object
+    from prtkit.io.prtfile import load_prt
+    from prtkit.viewer import build_payload
+    from prtkit.viewer.probes import analytic_sky
+    from prtkit.volume.prv.store import save_prv
+
+    path, prt, _ = bunny
+    good = save_prv(tmp_path / "scene.prv", prvs["slice"])
+    add = _moving_object(load_prt(path), good, path, "0.1,0.6,0", SCALE)
+    p = add(build_payload(prt, name="scene.prt", probes=[analytic_sky(3)], compress=False, show_progress=False))
+    vm = p.manifest["volume"]
+    assert vm["layout"] == "prv" and vm["sliceY"] == 0.6 and len(vm["levels"]) == 2
+    assert vm["levels"][1]["slope"] is not None and p.manifest["object"]["start"] == [0.1, 0.6, 0.0]
+
+    lit = save_prv(tmp_path / "lit.prv", prvs["levels"].relight(np.asarray(analytic_sky(3)["sh"])))
+    broken = tmp_path / "broken.prv"
+    broken.write_bytes(b"PK\x03\x04 garbage")
+    for vol, expect in [(lit, "lit.prv: this PRV is already lit by one sky"), (broken, "broken.prv")]:
+        assert main(["view", str(path), "--volume", str(vol), "--object", str(path)]) == 2, vol
+        err = capsys.readouterr().err
+        assert err.startswith("prtkit: error: ") and expect in err and err.count("\n") == 1, (vol, err)
