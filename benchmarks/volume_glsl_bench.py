@@ -11,6 +11,12 @@ values per probe).
 numba (prtkit.volume.Volume, 2 cores) in the same run, on the same volume: the full transfer matrices
 (3 x 9 x 9 per probe, the figures in docs/volume.md) and, like with like, the lit probes (9 x 3 per probe).
 
+PRV (docs/prv.md): a parameterised radiance volume fitted to the same samples (`fit_prv`, --prv-levels levels,
+coarse cells of 2 spacings, threshold 0.02), queried by three-prt's BSplineVolume `incidentSH` (27 taps per
+level, the value and its analytic gradient along x, y, z, control points lit once per light change), in the
+same pass on a second page served in the same run; its coarse level alone as a second variant. numba: the PRV
+lit once (`PRV.relight`) and queried with its gradient (`transfer_and_gradient_at`).
+
 Run: .venv/bin/python benchmarks/volume_glsl_bench.py [--queries N] [--reps R]   (needs node, chromium,
 viewer/node_modules: make browser-deps)
 """
@@ -47,21 +53,41 @@ def bake_room():
     return prt, vol, obj
 
 
-def glsl(prt, vol, obj, queries: int, reps: int, rounds: int) -> dict:
+#: The PRV page's timing: the full PRV and its coarse level alone, at points spread over the box.
+PRV_BENCH = """
+const m = window.prtViewer.volume, d = m.grid.data, b = d.bounds;
+let seed = 12345;
+const rnd = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
+const pts = new Float32Array(3 * QUERIES);
+for (let i = 0; i < QUERIES; i++) for (let a = 0; a < 3; a++) pts[3 * i + a] = b[0][a] + rnd() * (b[1][a] - b[0][a]);
+const coarse = new m.grid.constructor({ ...d, levels: d.levels.slice(0, 1) });
+m.grid.relight(v.light);
+coarse.relight(v.light);
+const out = m.timeQueries(pts, [['prv', m.grid], ['prvCoarse', coarse]], REPS, ROUNDS);
+coarse.dispose();
+return out;"""
+
+
+def glsl(prt, vol, obj, queries: int, reps: int, rounds: int, prv=None) -> dict:
     from prtkit.viewer import build_payload, make_server
+    from prtkit.viewer.payload_prv import add_prv
     from prtkit.viewer.payload_volume import add_volume
     from prtkit.viewer.probes import analytic_sky
 
     p = build_payload(prt, name="room.prt", probes=[analytic_sky(3)], compress=False, show_progress=False)
-    add_volume(p, vol, obj, scale=0.1)
+    if prv is None:
+        add_volume(p, vol, obj, scale=0.1)
+        bench = f"return window.prtViewer.volume.benchQuery({queries}, {reps}, {rounds});"
+    else:
+        add_prv(p, prv, obj, scale=0.1)
+        bench = PRV_BENCH.replace("QUERIES", str(queries)).replace("REPS", str(reps)).replace("ROUNDS", str(rounds))
     srv = make_server(p)
     threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True).start()
     with tempfile.TemporaryDirectory() as tmp:
         spec, out = Path(tmp) / "spec.json", Path(tmp) / "out.json"
         spec.write_text(json.dumps({
             "url": f"http://127.0.0.1:{srv.server_address[1]}/", "width": 320, "height": 240, "timeoutMs": 590000,
-            "steps": [{"eval": "const v = window.prtViewer.viewer; v.prtMesh.visible = false; "
-                                f"return window.prtViewer.volume.benchQuery({queries}, {reps}, {rounds});"},
+            "steps": [{"eval": "const v = window.prtViewer.viewer; v.prtMesh.visible = false;\n" + bench},
                       {"eval": "const c = document.createElement('canvas').getContext('webgl2'); "
                                "const d = c.getExtension('WEBGL_debug_renderer_info'); "
                                "return d ? c.getParameter(d.UNMASKED_RENDERER_WEBGL) : 'unknown';"}]}))
@@ -106,7 +132,7 @@ def numba(vol, light, n: int = 200_000, reps: int = 3) -> dict:
         else:
             blend(lit, idx, w)
 
-    return {
+    out = {
         "matrices": {"trilinear": best(lambda: vol.transfer_at(pts, visibility=False, gradients=False)),
                      "visibility": best(lambda: vol.transfer_at(pts, visibility=True, gradients=False)),
                      "gradients": best(lambda: (vol.transfer_at(pts, visibility=True), vol.gradient_at(pts)))},
@@ -114,6 +140,21 @@ def numba(vol, light, n: int = 200_000, reps: int = 3) -> dict:
                 "gradients": best(lambda: lit_query(True, True))},
         "queries": n,
     }
+    return out
+
+
+def numba_prv(prv, light, n: int = 50_000, reps: int = 3) -> float:
+    """us per query of the PRV lit once (`PRV.relight`), radiance and analytic gradient, numba."""
+    rng = np.random.default_rng(0)
+    pts = rng.uniform(prv.bounds[0], prv.bounds[1], (n, 3))
+    lit = prv.relight(light)
+    lit.transfer_and_gradient_at(pts[:100])                                    # compile / warm up
+    t = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        lit.transfer_and_gradient_at(pts)
+        t.append(time.perf_counter() - t0)
+    return 1e6 * min(t) / n
 
 
 def main():
@@ -121,6 +162,7 @@ def main():
     ap.add_argument("--queries", type=int, default=65536, help="GLSL queries per pass")
     ap.add_argument("--reps", type=int, default=2, help="timed passes per variant and round")
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (the best is kept)")
+    ap.add_argument("--prv-levels", type=int, default=2, help="levels of the PRV fitted to the room's samples")
     a = ap.parse_args()
     from prtkit.viewer.probes import analytic_sky
 
@@ -128,8 +170,17 @@ def main():
     prt, vol, obj = bake_room()
     print(f"living room volume: {vol.samples.n} probes {vol.layout.shape}, 3 gradients, "
           f"{int((~vol.samples.valid).sum())} inside geometry (baked in {time.perf_counter() - t0:.1f} s)")
+    from prtkit.volume.prv import fit_prv
+
+    t0 = time.perf_counter()
+    prv = fit_prv(vol.samples, levels=a.prv_levels, coarse=2, threshold=0.02, progress=False)
+    print(f"PRV fitted to it: {' + '.join(str(lv.rows) for lv in prv.levels)} control points "
+          f"({time.perf_counter() - t0:.1f} s)")
     g = glsl(prt, vol, obj, a.queries, a.reps, a.rounds)
-    nb = numba(vol, np.asarray(analytic_sky(3)["sh"]))
+    gp = glsl(prt, vol, obj, a.queries, a.reps, a.rounds, prv)
+    sky = np.asarray(analytic_sky(3)["sh"])
+    nb = numba(vol, sky)
+    nbp = numba_prv(prv, sky)
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; WebGL renderer: {g['renderer']}")
     print(f"GLSL pass of {g['queries']:,} queries; the empty pass takes {g['emptyPassMs']:.1f} ms\n")
     print("| query (per point, us) | GLSL (SwiftShader) | numba, lit probes (9 x 3) | numba, matrices (3 x 9 x 9) |")
@@ -142,6 +193,15 @@ def main():
         f"{k} {g[k + 'Us'] / nb['lit'][k]:.2f}x" for k in ("trilinear", "visibility", "gradients")))
     print("GLSL visibility / trilinear: {:.2f}x, gradients / trilinear: {:.2f}x".format(
         g["visibilityUs"] / g["trilinearUs"], g["gradientsUs"] / g["trilinearUs"]))
+    n_lv = len(prv.levels)
+    print(f"\n| PRV query, radiance + analytic gradient (per point, us) | GLSL (SwiftShader) | numba, lit once |")
+    print("|---|---|---|")
+    print(f"| {n_lv} levels ({' + '.join(str(lv.rows) for lv in prv.levels)} control points) | "
+          f"{gp['prvUs']:.3f} ({gp['prvPassMs']:.0f} ms a pass) | {nbp:.3f} |")
+    print(f"| coarse level alone ({prv.levels[0].rows} control points) | {gp['prvCoarseUs']:.3f} | |")
+    print(f"ratios in this run: GLSL PRV / GLSL grid with visibility and 3 gradients: "
+          f"{gp['prvUs'] / g['gradientsUs']:.2f}x, / grid trilinear {gp['prvUs'] / g['trilinearUs']:.2f}x; "
+          f"GLSL PRV / numba PRV lit: {gp['prvUs'] / nbp:.2f}x")
 
 
 if __name__ == "__main__":

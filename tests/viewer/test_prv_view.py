@@ -173,7 +173,8 @@ return v.readLinear({W}, {H});"""}
 def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, prvs, cpu_ref, decode_linear,
                                                          page_errors):
     """The page's object pixels against the CPU path at the same place: < 2% mean abs. difference, upright and
-    turned; lit from the centre only (no gradient term) the page is further off, so the comparison can fail."""
+    turned; lit from the centre only (no gradient term) the page is further off, so the comparison can fail;
+    turning the sky relights the PRV's control points once."""
     from prtkit.sh import euler_to_matrix
 
     prv = prvs["levels"]
@@ -185,7 +186,9 @@ def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, pr
     try:
         out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(c, r) for c, r in cases] + [
             _read(AT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);"),
-            {"eval": "return {relights: window.prtViewer.volume.grid.relights, "
+            {"eval": "const v = window.prtViewer.viewer, s = window.prtViewer.volume.grid, r0 = s.relights;\n"
+                     "v.setLightRotation([0, 0, 1, 0, 1, 0, -1, 0, 0]); v.renderOnce();\n"     # the sky turned
+                     "return {relights: r0, turned: s.relights - r0, "
                      "panel: document.getElementById('panel').textContent};"}]})
     finally:
         srv.shutdown()
@@ -206,7 +209,8 @@ def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, pr
     print(f"PRV mode, page lit from the centre only vs CPU with gradients: {100 * e_centre:.2f}%")
     assert e_centre > 0.02, e_centre
     info = res[len(cases) + 1]
-    assert info["relights"] >= 1 and "B-spline levels" in info["panel"]
+    # the PRV was relit for the sky, and once more when the sky was turned
+    assert info["relights"] >= 1 and info["turned"] == 1 and "B-spline levels" in info["panel"], info
 
 
 def test_cli_prv_view_dispatch_and_bad_input(bunny, prvs, tmp_path, capsys):

@@ -39,8 +39,8 @@ export class VolumeMode {
   rotation: number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   private dragging: { plane: THREE.Plane; offset: THREE.Vector3 } | null = null;
 
-  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | BSplineVolume, readonly entry: ObjectEntry,
-              geometry: THREE.BufferGeometry, transfer: Float32Array) {
+  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | BSplineVolume,
+              readonly entry: ObjectEntry, geometry: THREE.BufferGeometry, transfer: Float32Array) {
     this.shading = movingObjectShading({ order: entry.order, channels: entry.channels,
                                          texelsPerVertex: entry.texelsPerVertex, samples: entry.nVertices, transfer }, grid);
     this.object = new THREE.Mesh(geometry, new PRTMaterial(this.shading, entry.albedoApplied));
@@ -96,7 +96,10 @@ export class VolumeMode {
   setGradients(on: boolean) { this.shading.gradients = on; this.viewer.requestRender(); }
 
   /** Chebyshev visibility weights in the volume query (when the volume has depth moments). */
-  setVisibility(on: boolean) { if (this.grid instanceof ProbeGrid) this.grid.visibility = on; this.viewer.requestRender(); }
+  setVisibility(on: boolean) {
+    if (this.grid instanceof ProbeGrid) this.grid.visibility = on;
+    this.viewer.requestRender();
+  }
 
   /** GLSL queries of the grid at `points` (n * 3 numbers): `read(k)` gives coefficient k of each (tests). */
   queryPass(points: ArrayLike<number>, grid: ProbeSource = this.grid): ProbeQueryPass {
@@ -217,7 +220,9 @@ export class VolumeMode {
     if (this.probes) row('show probes', false, (on) => this.setProbesVisible(on), 'volumeProbes');
     if (this.grid.gradientCount) row('object: SH gradients', true, (on) => this.setGradients(on), 'volumeGradients');
     const grid = this.grid;
-    if (grid instanceof ProbeGrid && grid.data.depth) row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
+    if (grid instanceof ProbeGrid && grid.data.depth) {
+      row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
+    }
     const hint = document.createElement('div');
     hint.className = 'hint';
     const what = grid instanceof ProbeGrid ? `the volume (${grid.data.shape.join(' x ')} probes)`

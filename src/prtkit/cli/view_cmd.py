@@ -96,8 +96,8 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
 @click.option("--volume", "volume_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
-              help="The scene's probe volume (.vol, `prtkit volume bake`, grid layout) or PRV (.prv, `prtkit volume fit`) "
-                   "that lights --object.")
+              help="The scene's probe volume (.vol, `prtkit volume bake`, grid layout) or PRV "
+                   "(.prv, `prtkit volume fit`) that lights --object.")
 @click.option("--object", "object_file", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="A moving object's own vertex bake (.prt or .prtc), dragged through the scene (needs --volume).")
 @click.option("--object-at", default=None, metavar="X,Y,Z", help="Where --object starts [default: low in the volume].")
