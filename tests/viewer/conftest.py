@@ -265,6 +265,65 @@ def cpu_ref():
     return SimpleNamespace(camera=_orbit_camera, image=_cpu_image, rel_mad=_rel_mad)
 
 
+# ---- the volume mode's moving object (test_volume_view.py, test_prv_view.py) -------------------------------------
+
+class _ObjectOnly:
+    """The placed object alone, as a vertex bake for the renderer's View."""
+
+    sample_kind = "vertices"
+
+    def __init__(self, world, faces):
+        self.mesh_vertices = np.asarray(world, np.float32)
+        self.mesh_faces = np.asarray(faces, np.int32)
+        self.n_samples = len(world)
+
+
+class MovingObjectCheck:
+    """The volume mode's object on the page and its CPU reference, seen from `offset` beyond its centre.
+
+    `read(centre, R, extra)` is a drive() step that places the object (hiding the scene) under the analytic sky
+    and reads the linear frame back; `reference(obj, volume, light, centre, R)` is `prtkit render --object`'s
+    shading of the same placement (prtkit.render.dynamic.object_exit_radiance, shaded by the ray caster).
+    """
+
+    def __init__(self, offset, scale: float, width: int, height: int):
+        self.offset, self.scale, self.width, self.height = np.asarray(offset, float), scale, width, height
+
+    def camera(self, centre):
+        from prtkit.render.camera import look_at
+
+        c = np.asarray(centre, float)
+        return look_at(c + self.offset, c, fov=35.0, width=self.width, height=self.height)
+
+    def reference(self, obj, volume, light, centre, R=None):
+        from prtkit.render.dynamic import object_exit_radiance, place_object
+        from prtkit.render.renderer import View
+
+        world, R = place_object(obj, centre, self.scale, R)
+        rad = object_exit_radiance(obj, volume, light, centre, R, world)
+        view = View(_ObjectOnly(world, obj.mesh_faces), self.camera(centre), spp=1)
+        return view.shade(rad), view.alpha
+
+    def read(self, centre, R=None, extra: str = "") -> dict:
+        cam = self.camera(centre)
+        rot = "" if R is None else f"m.setRotation({json.dumps(np.asarray(R, float).reshape(-1).tolist())});"
+        return {"eval": f"""
+const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+v.bgMesh.visible = false; v.prtMesh.visible = false;
+await v.setProbe('sky');
+{rot}
+m.setPosition({list(centre)});
+{extra}
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+return v.readLinear({self.width}, {self.height});"""}
+
+
+@pytest.fixture(scope="session")
+def moving_object():
+    """MovingObjectCheck(offset, scale, width, height) (above)."""
+    return MovingObjectCheck
+
+
 # ---- three-prt (js/three-prt): the npm package, its example page and a harness page ---------------------------
 
 THREE_PRT = REPO / "js" / "three-prt"

@@ -10,7 +10,6 @@ prtkit.volume.prv's own evaluation and analytic gradient; the object's pixels ag
 
 from __future__ import annotations
 
-import json
 import threading
 
 import numpy as np
@@ -127,51 +126,8 @@ return {{light: Array.from(v.light), k, n: m.grid.n, probes: m.probes === null}}
         assert err < 1e-5, (variant, what, err)
 
 
-def _camera(centre):
-    from prtkit.render.camera import look_at
-
-    c = np.asarray(centre, float)
-    return look_at(c + np.array([0.3, 0.25, 1.1]), c, fov=35.0, width=W, height=H)
-
-
-class _ObjectOnly:
-    """The placed object alone, as a vertex bake for the renderer's View."""
-
-    sample_kind = "vertices"
-
-    def __init__(self, world, faces):
-        self.mesh_vertices = np.asarray(world, np.float32)
-        self.mesh_faces = np.asarray(faces, np.int32)
-        self.n_samples = len(world)
-
-
-def _reference(obj, prv, light, centre, R=None):
-    """`prtkit render --volume X.prv --object`'s shading of the placed object (the CPU path)."""
-    from prtkit.render.dynamic import object_exit_radiance, place_object
-    from prtkit.render.renderer import View
-
-    world, R = place_object(obj, centre, SCALE, R)
-    rad = object_exit_radiance(obj, prv, light, centre, R, world)
-    view = View(_ObjectOnly(world, obj.mesh_faces), _camera(centre), spp=1)
-    return view.shade(rad), view.alpha
-
-
-def _read(centre, R=None, extra: str = "") -> dict:
-    cam = _camera(centre)
-    rot = "" if R is None else f"m.setRotation({json.dumps(np.asarray(R, float).reshape(-1).tolist())});"
-    return {"eval": f"""
-const v = window.prtViewer.viewer, m = window.prtViewer.volume;
-v.bgMesh.visible = false; v.prtMesh.visible = false;
-await v.setProbe('sky');
-{rot}
-m.setPosition({list(centre)});
-{extra}
-v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
-return v.readLinear({W}, {H});"""}
-
-
 def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, prvs, cpu_ref, decode_linear,
-                                                         page_errors):
+                                                         page_errors, moving_object):
     """The page's object pixels against the CPU path at the same place: < 2% mean abs. difference, upright and
     turned; lit from the centre only (no gradient term) the page is further off, so the comparison can fail;
     turning the sky relights the PRV's control points once."""
@@ -183,9 +139,10 @@ def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, pr
     light = np.asarray(next(p for p in payload.manifest["probes"] if p["id"] == "sky")["sh"])
     R = euler_to_matrix(50, 20, 0)
     cases = [(AT, None), (AT, R)]
+    mo = moving_object((0.3, 0.25, 1.1), SCALE, W, H)
     try:
-        out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(c, r) for c, r in cases] + [
-            _read(AT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);"),
+        out = drive({"url": url, "width": 480, "height": 360, "steps": [mo.read(c, r) for c, r in cases] + [
+            mo.read(AT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);"),
             {"eval": "const v = window.prtViewer.viewer, s = window.prtViewer.volume.grid, r0 = s.relights;\n"
                      "v.setLightRotation([0, 0, 1, 0, 1, 0, -1, 0, 0]); v.renderOnce();\n"     # the sky turned
                      "return {relights: r0, turned: s.relights - r0, "
@@ -197,14 +154,14 @@ def test_object_lit_by_the_prv_matches_the_cpu_renderer(drive, bunny, probes, pr
     res = out["results"]
     for (centre, rot), r in zip(cases, res):
         rgb, alpha = decode_linear(r)
-        ref, ref_alpha = _reference(obj, prv, light, centre, rot)
+        ref, ref_alpha = mo.reference(obj, prv, light, centre, rot)
         err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
         assert n_pix > 0.05 * W * H, f"the bunny covers too few pixels ({n_pix})"
         print(f"PRV mode, page vs CPU at {centre}{' turned' if rot is not None else ''}: "
               f"{100 * err:.3f}% over {n_pix} pixels")
         assert err < 0.02, f"{centre}: {100 * err:.2f}% mean abs. difference"
     rgb, alpha = decode_linear(res[len(cases)])
-    ref, ref_alpha = _reference(obj, prv, light, AT)
+    ref, ref_alpha = mo.reference(obj, prv, light, AT)
     e_centre, _ = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
     print(f"PRV mode, page lit from the centre only vs CPU with gradients: {100 * e_centre:.2f}%")
     assert e_centre > 0.02, e_centre

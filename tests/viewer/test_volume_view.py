@@ -8,8 +8,6 @@ room (interreflected surfaces, 3 gradients, depth moments), the object a real sh
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 
@@ -61,50 +59,8 @@ def volume_url(room, probes):
     srv.server_close()
 
 
-def _camera(centre):
-    from prtkit.render.camera import look_at
-
-    c = np.asarray(centre, float)
-    return look_at(c + np.array([0.6, 0.5, 2.2]), c, fov=35.0, width=W, height=H)
-
-
-class _ObjectOnly:
-    """The placed object alone, as a vertex bake for the renderer's View."""
-
-    sample_kind = "vertices"
-
-    def __init__(self, world, faces):
-        self.mesh_vertices = np.asarray(world, np.float32)
-        self.mesh_faces = np.asarray(faces, np.int32)
-        self.n_samples = len(world)
-
-
-def _reference(obj, vol, light, centre, R=None):
-    from prtkit.render.dynamic import object_exit_radiance, place_object
-    from prtkit.render.renderer import View
-
-    world, R = place_object(obj, centre, SCALE, R)
-    rad = object_exit_radiance(obj, vol, light, centre, R, world)
-    view = View(_ObjectOnly(world, obj.mesh_faces), _camera(centre), spp=1)
-    return view.shade(rad), view.alpha
-
-
-def _read(centre, R=None, extra: str = "") -> dict:
-    cam = _camera(centre)
-    rot = "" if R is None else f"m.setRotation({json.dumps(np.asarray(R, float).reshape(-1).tolist())});"
-    return {"eval": f"""
-const v = window.prtViewer.viewer, m = window.prtViewer.volume;
-v.bgMesh.visible = false; v.prtMesh.visible = false;
-await v.setProbe('sky');
-{rot}
-m.setPosition({list(centre)});
-{extra}
-v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
-return v.readLinear({W}, {H});"""}
-
-
 def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(drive, volume_url, room, cpu_ref,
-                                                                           decode_linear, page_errors):
+                                                                           decode_linear, page_errors, moving_object):
     """The page's object pixels against `prtkit render --object`'s shading at the same place: < 2% mean abs.
     difference, in the sun-lit courtyard, inside the house and turned; and moving it inside darkens it."""
     from prtkit.sh import euler_to_matrix
@@ -114,17 +70,18 @@ def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(dri
     light = np.asarray(next(p for p in payload.manifest["probes"] if p["id"] == "sky")["sh"])
     R = euler_to_matrix(50, 20, 0)
     cases = [(LIT, None), (SHADE, None), (LIT, R)]
-    out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(c, r) for c, r in cases] + [
+    mo = moving_object((0.6, 0.5, 2.2), SCALE, W, H)
+    out = drive({"url": url, "width": 480, "height": 360, "steps": [mo.read(c, r) for c, r in cases] + [
         {"eval": "const m = window.prtViewer.volume; return {n: m.grid.n, relights: m.grid.relights, "
                  "mode: !!m, pos: m.position};"},
-        _read(LIT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);")]})
+        mo.read(LIT, None, "m.setGradients(false); m.setRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);")]})
     assert page_errors(out) == []
     res = out["results"]
     assert res[len(cases)]["mode"] and res[len(cases)]["n"] == vol.samples.n
     means = []
     for (centre, rot), r in zip(cases, res):
         rgb, alpha = decode_linear(r)
-        ref, ref_alpha = _reference(obj, vol, light, centre, rot)
+        ref, ref_alpha = mo.reference(obj, vol, light, centre, rot)
         err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
         assert n_pix > 0.05 * W * H, f"{centre}: the bunny covers too few pixels ({n_pix})"
         print(f"volume mode, page vs CPU at {centre}{' turned' if rot is not None else ''}: "
@@ -134,7 +91,7 @@ def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(dri
     lit, shade, _ = means
     # without the gradient term across the object the page no longer matches (so the comparison can fail)
     rgb, alpha = decode_linear(res[len(cases) + 1])
-    ref, ref_alpha = _reference(obj, vol, light, LIT)
+    ref, ref_alpha = mo.reference(obj, vol, light, LIT)
     e_centre, _ = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
     print(f"volume mode, page lit from the centre only vs CPU with gradients: {100 * e_centre:.2f}%")
     assert e_centre > 0.02, e_centre
