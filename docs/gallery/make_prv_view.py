@@ -15,8 +15,9 @@ import threading
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-#: The object's centre out in the courtyard and inside the house (tests/viewer/test_volume_view.py).
-PLACES = [(0.0, 1.5, 10.0), (0.3, 1.5, 0.0)]
+#: The object's centre out in the courtyard and inside the house (tests/viewer/test_volume_view.py), and where
+#: the camera stands from it.
+PLACES = [((0.0, 1.5, 10.0), (0.9, 0.9, -2.8)), ((0.3, 1.5, 0.0), (0.9, 0.7, 2.6))]
 
 
 def main():
@@ -33,14 +34,14 @@ def main():
     prt, vol, obj = bake_room()
     prv = fit_prv(vol.samples, levels=2, coarse=2, threshold=0.02, progress=False)
     p = build_payload(prt, name="room.prt", probes=[analytic_sky(3)], compress=False, show_progress=False)
-    add_prv(p, prv, obj, name="bunny.prt", start=PLACES[0], scale=0.15, volume_name="room.prv")
+    add_prv(p, prv, obj, name="bunny.prt", start=PLACES[0][0], scale=0.15, volume_name="room.prv")
     srv = make_server(p)
     threading.Thread(target=srv.serve_forever, daemon=True).start()
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         steps = []
-        for i, c in enumerate(PLACES):
-            eye = [c[0] + 2.0, c[1] + 1.2, c[2] + 4.5]
+        for i, (c, off) in enumerate(PLACES):
+            eye = [a + b for a, b in zip(c, off)]
             steps += [{"eval": f"const v = window.prtViewer.viewer, m = window.prtViewer.volume; "
                                f"document.getElementById('panel').style.display = 'none'; await v.setProbe('sky'); "
                                f"m.setPosition({list(c)}); v.setCamera({eye}, {list(c)}, [0, 1, 0], 40); "
