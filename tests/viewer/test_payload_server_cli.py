@@ -178,7 +178,7 @@ def test_cli_view_serves_until_stopped(bunny):
     finally:
         proc.send_signal(2)
         try:
-            proc.wait(timeout=10)
+            proc.wait(timeout=30)  # generous: interpreter shutdown is slow on a loaded 2-core machine
         except subprocess.TimeoutExpired:
             proc.kill()
     assert proc.returncode in (0, 130)
