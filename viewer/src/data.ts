@@ -1,6 +1,7 @@
 // The payload the Python side writes (prtkit.viewer.payload; docs/viewer.md "Payload"): a manifest.json and
 // raw little-endian arrays. Each fetch is counted so the page can show the bytes it received.
 import type { GlossySet } from './glossySets';
+import type { SunSplitDef } from './sunSplit';
 
 export interface ArrayRef { url: string; dtype: 'float32' | 'int16' | 'uint16' | 'uint8' | 'uint32'; shape: number[] }
 
@@ -16,6 +17,8 @@ export type TransferSet = FullSet | CompressedSet | GlossySet;
 
 export interface Probe {
   id: string; label: string; sh: number[][]; background: ArrayRef | null;
+  /** The probe minus its sun, and the sun (prtkit.viewer.payload_sun); absent when no sun was found. */
+  sunSplit?: SunSplitDef | null;
 }
 
 /** The day's sky and sun tables (prtkit.viewer.daylight; docs/sky.md). */
@@ -41,6 +44,8 @@ export interface Manifest {
   probes: Probe[]; defaultProbe: string;
   server?: { probeApi: string };
   daylight?: Daylight;
+  /** The bake's bounces >= 1, lit by a probe's sun (prtkit.viewer.payload_sun); absent without bounce parts. */
+  sunIndirect?: TransferSet;
   /** Light maps of local lights (prtkit.viewer.payload_lights): one slider each. */
   localLights?: { name: string; kind: string; color: number[]; power: number }[];
   metadata: Record<string, unknown>;

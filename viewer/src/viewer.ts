@@ -10,6 +10,7 @@ import { Stage } from './stage';
 import { benchFrames, emptyStats, infoText, type Stats } from './stats';
 import { buildSet, loadTexelLayout, type ActiveSet } from './transferSets';
 import { LocalLights } from './localLights';
+import { SunSplit } from './sunSplit';
 import type { TexelLayout } from 'three-prt';
 
 /** What the page's controls need to hear from the viewer. */
@@ -46,6 +47,9 @@ export class Viewer {
   daylightState: DaylightState | null = null;
   /** Light maps of local lights (the manifest's `localLights`): their sliders set the shown set's light. */
   localLights: LocalLights | null = null;
+  /** The sun split (sunSplit.ts): sky minus sun + the sun's indirect PRT + the shadow-mapped sun. */
+  sunSplit!: SunSplit;
+  private sunNote = '';
   private layout: TexelLayout | null = null;
   private dirty = false;
 
@@ -79,6 +83,8 @@ export class Viewer {
     this.stage.bounds = m.bounds;
     this.sun.fit(m.bounds);
     this.stage.scene.add(this.background.mesh, this.prtMesh, this.sun.light, this.sun.light.target);
+    this.sunSplit = new SunSplit(this, m.sunIndirect);
+    await this.sunSplit.load(this.layout);
     this.stage.controls.target.set(m.bounds.center[0], m.bounds.center[1], m.bounds.center[2]);
     this.stage.setOrbit(30, 20, this.stage.framingDistance());
 
@@ -172,6 +178,7 @@ export class Viewer {
     this.lightRot = R.slice();
     const m = new THREE.Matrix4().set(R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, 0, 0, 0, 1);
     this.timeLightChange(() => this.lighting.setRotation(new THREE.Quaternion().setFromRotationMatrix(m)));
+    this.sunSplit.setRotation(this.lighting.rotation);
     this.background.setRotation(R);
     this.sun.place(R);
     this.requestRender();
@@ -195,6 +202,11 @@ export class Viewer {
     else this.sun.setColor([1, 1, 1]);
     const lum = d ? 0.2126 * d.sunRGB[0] + 0.7152 * d.sunRGB[1] + 0.0722 * d.sunRGB[2] : 0;
     this.sun.set(this.sunOn && (!d || lum > 0), d ? lum : this.sunScale * Math.PI * this.meanRadiance);
+    // a probe with its sun cut out: the sun is not counted twice (sunSplit.ts)
+    this.timeLightChange(() => this.sunSplit.apply(d ? null : this.probe, this.sunOn, this.sunScale));
+    const note = d ? '' : this.sunSplit.note(this.probe, this.sunOn);
+    if (note || this.sunNote) this.events.message(note, false);
+    this.sunNote = note;
     this.sun.place(this.lightRot);
     this.requestRender();
   }

@@ -21,6 +21,7 @@ import numpy as np
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..sh import eval_sh, lambertian_band_factors
+from .payload_sun import SUN_INDIRECT_SET, cut_to_order, sun_indirect_transfer
 
 __all__ = ["Payload", "build_payload", "load_bake", "unshadowed_transfer", "pack_full", "pack_compressed",
            "MANIFEST", "FORMAT_VERSION"]
@@ -196,21 +197,24 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         geometry["uvs"] = p.add_array("geometry/uvs.bin", np.asarray(data.mesh_uvs, dtype=np.float32))
     sets: list[dict] = []
 
-    def full(set_id: str, label: str, transfer: np.ndarray):
-        sets.append({"id": set_id, "label": label, "kind": "full", "channels": int(transfer.shape[1]),
-                     "texelsPerVertex": texels_per_vertex(transfer.shape[1], order),
-                     "transfer": p.add_array(f"sets/{set_id}.bin", pack_full(transfer))})
+    def full(set_id: str, label: str, transfer: np.ndarray, into: list | None = None):
+        (sets if into is None else into).append(
+            {"id": set_id, "label": label, "kind": "full", "channels": int(transfer.shape[1]),
+             "texelsPerVertex": texels_per_vertex(transfer.shape[1], order),
+             "transfer": p.add_array(f"sets/{set_id}.bin", pack_full(transfer))})
 
-    def compressed(prtc, of: str | None, label: str):
+    def compressed(prtc, of: str | None, label: str, set_id: str = "compressed", into: list | None = None):
         packed = pack_compressed(prtc)
-        sets.append({"id": "compressed", "label": label, "kind": "compressed", "of": of,
-                     "channels": int(prtc.means.shape[1]), "clusters": packed["K"], "vectors": packed["N"],
-                     "weightAttributes": packed["A"],
-                     "clusterIds": p.add_array("sets/compressed_ids.bin", packed["clusterIds"]),
-                     "weights": p.add_array("sets/compressed_weights.bin", packed["weights"]),
-                     "basis": p.add_array("sets/compressed_basis.bin", packed["basis"]),
-                     "weightScale": None})
+        (sets if into is None else into).append(
+            {"id": set_id, "label": label, "kind": "compressed", "of": of,
+             "channels": int(prtc.means.shape[1]), "clusters": packed["K"], "vectors": packed["N"],
+             "weightAttributes": packed["A"],
+             "clusterIds": p.add_array(f"sets/{set_id}_ids.bin", packed["clusterIds"]),
+             "weights": p.add_array(f"sets/{set_id}_weights.bin", packed["weights"]),
+             "basis": p.add_array(f"sets/{set_id}_basis.bin", packed["basis"]),
+             "weightScale": None})
 
+    sun_sets: list[dict] = []      # the sun's indirect light, lit by the sun's SH (payload_sun.py)
     mode = str(data.metadata.get("mode", "")).lower()
     if mode != "unshadowed":
         full("unshadowed", "unshadowed (from normals)",
@@ -244,6 +248,15 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
             extra = f", rel. RMS {100 * err:.2f}%" if isinstance(err, (int, float)) else ""
             compressed(prtc, "total", f"compressed ({K} clusters, {N} vectors{extra})")
             default = "compressed"
+        indirect = sun_indirect_transfer(data)
+        if indirect is not None and not (compressed_form is not None or compress):
+            full(SUN_INDIRECT_SET, "sun, indirect (bounces >= 1)", indirect.transfer, into=sun_sets)
+        elif indirect is not None:
+            from ..compress import compress as cpca
+
+            small = cpca(indirect, clusters=prtc.basis.shape[0], vectors=prtc.basis.shape[1], mode="static",
+                         show_progress=show_progress)
+            compressed(small, None, "sun, indirect (bounces >= 1, compressed)", SUN_INDIRECT_SET, into=sun_sets)
 
     probe_entries = add_probes(p, probes, order)
 
@@ -255,6 +268,8 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         "probes": probe_entries, "defaultProbe": probe_entries[0]["id"],
         "metadata": _jsonable(data.metadata),
     }
+    if sun_sets:
+        p.manifest["sunIndirect"] = sun_sets[0]
     if daylight is not None:
         entry = {k: v for k, v in daylight.items() if k not in ("sun", "sky")}
         entry["sun"] = p.add_array("daylight/sun.bin", np.asarray(daylight["sun"], dtype=np.float32))
@@ -299,6 +314,8 @@ def add_probes(p: Payload, probes: list[dict] | None, order: int) -> list[dict]:
         if pr.get("background") is not None:
             entry["background"] = p.add_array(f"probes/{i}_{_safe(pr['id'])}.bin",
                                               np.asarray(pr["background"], dtype=np.float32))
+        if pr.get("sunSplit"):
+            entry["sunSplit"] = cut_to_order(pr["sunSplit"], order)
         entries.append(entry)
     if not entries:
         raise PrtkitError("the viewer needs at least one lighting probe")

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
+from .payload_sun import sun_split
 from ..sh import project_function
 
 __all__ = ["viewer_probes", "probe_from_file", "probe_from_bytes", "analytic_sky", "BACKGROUND_SIZE"]
@@ -54,7 +55,8 @@ def probe_from_file(path, order: int, probe_id: str | None = None, label: str | 
     path = Path(path)
     probe = load_probe(path)
     return {"id": probe_id or path.stem, "label": label or path.name,
-            "sh": relighting_coeffs(probe, order, window), "background": _background(probe)}
+            "sh": relighting_coeffs(probe, order, window), "background": _background(probe),
+            "sunSplit": sun_split(probe, order, window)}
 
 
 def probe_from_bytes(data: bytes, name: str, order: int) -> dict:
@@ -89,8 +91,12 @@ def analytic_sky(order: int) -> dict:
 
     W, H = BACKGROUND_SIZE
     bg = radiance(equirect_directions(W, H).reshape(-1, 3)).reshape(H, W, 3).astype(np.float32)
+    from ..lighting.probe import Probe
+
+    # the split cuts the sun's lobe out of a 1024 x 512 picture of the sky (the background is too coarse)
+    pic = radiance(equirect_directions(1024, 512).reshape(-1, 3)).reshape(512, 1024, 3).astype(np.float32)
     return {"id": "sky", "label": "analytic sky + sun", "sh": project_function(radiance, order, degree=2 * order + 64),
-            "background": bg}
+            "background": bg, "sunSplit": sun_split(Probe("equirect", pic, "analytic sky"), order, "none")}
 
 
 def viewer_probes(order: int, extra=(), bundled=BUNDLED, window: str = "auto") -> list[dict]:
@@ -118,4 +124,4 @@ def _from_probe(probe, order: int, name: str, window: str = "auto") -> dict:
     from ..lighting.relighting import relighting_coeffs
 
     return {"id": name, "label": name, "sh": relighting_coeffs(probe, order, window),
-            "background": _background(probe)}
+            "background": _background(probe), "sunSplit": sun_split(probe, order, window)}

@@ -209,6 +209,8 @@ class _Handler(BaseHTTPRequestHandler):
             k, ref = self._keep_background(np.asarray(probe["background"], np.float32))
             entry = {"id": f"{probe['id']}#{k}", "label": probe["label"], "sh": np.asarray(probe["sh"]).tolist(),
                      "background": ref}
+            if probe.get("sunSplit"):     # the dropped probe's sun, cut out (payload_sun.py)
+                entry["sunSplit"] = probe["sunSplit"]
             return self._json(200, entry)
         except (PrtkitError, ValueError) as e:
             return self._json(400, {"error": str(e)})
