@@ -14,6 +14,8 @@ import numpy as np
 import pytest
 
 W, H = 240, 180
+_a = np.radians(70.0)
+ROT = np.array([[np.cos(_a), 0, np.sin(_a)], [0, 1, 0], [-np.sin(_a), 0, np.cos(_a)]])   # yaw 70 degrees
 
 
 @pytest.fixture(scope="module")
@@ -45,10 +47,11 @@ def quarry_url(bunny, sun_probes):
     srv.server_close()
 
 
-def _read(cam, sun: bool, direct: bool = True, probe: str = "quarry") -> dict:
+def _read(cam, sun: bool, direct: bool = True, probe: str = "quarry", R=np.eye(3)) -> dict:
     return {"eval": f"""
 const v = window.prtViewer.viewer;
 await v.setProbe({json.dumps(probe)});
+v.setLightRotation({json.dumps(np.asarray(R, float).reshape(-1).tolist())});
 v.setBackgroundVisible(false);
 v.setSun({json.dumps(sun)}, 3);
 v.sun.light.visible = {json.dumps(sun and direct)};
@@ -67,10 +70,10 @@ def test_split_matches_cpu_terms_and_counts_the_sun_once(drive, cpu_ref, quarry_
     cam = cpu_ref.camera(prt, W, H)
     out = drive({"url": url, "width": 480, "height": 360,
                  "steps": [_read(cam, False), _read(cam, True, direct=False), _read(cam, True),
-                           _read(cam, True, probe="uffizi")]})
+                           _read(cam, True, probe="uffizi"), _read(cam, True, direct=False, R=ROT)]})
     assert page_errors(out) == []
-    (off, off_a), (split, split_a), (total, total_a), _ = [decode_linear(r) for r in out["results"]]
-    assert [r["split"] for r in out["results"]] == [False, True, True, False]
+    (off, off_a), (split, split_a), (total, total_a), _, (turned, turned_a) = [decode_linear(r) for r in out["results"]]
+    assert [r["split"] for r in out["results"]] == [False, True, True, False, True]
     # a probe without a sun keeps the added sun, and the page says why
     assert "no sun found" in out["results"][3]["note"]
 
@@ -82,6 +85,11 @@ def test_split_matches_cpu_terms_and_counts_the_sun_once(drive, cpu_ref, quarry_
     err, n_pix = cpu_ref.rel_mad(split, split_a, ref, ref_a)
     print(f"sky minus sun + sun indirect, page vs CPU: {100 * err:.3f}% over {n_pix} pixels")
     assert n_pix > 0.1 * W * H and err < 0.02
+    # the light turned: the sky and the sun's SH turn together (the sun to R s)
+    ref_t, ref_ta = cpu_ref.image(prt, exit_radiance(prt, sky, rotation=ROT) + sun_indirect(prt, ROT @ s, E), cam)
+    r_err, _ = cpu_ref.rel_mad(turned, turned_a, ref_t, ref_ta)
+    print(f"turned light: {100 * r_err:.3f}%")
+    assert r_err < 0.02
     # the shadow-mapped direct sun against the ray-traced one per pixel (shadow-map texels at the edges)
     direct = sun_direct_image(prt, cam, s, E, spp=1)
     d_err, _ = cpu_ref.rel_mad(total - split, total_a, direct, ref_a)
@@ -126,3 +134,31 @@ return {cut, whole: Array.from(v.lighting.coefficients), note: document.getEleme
     np.testing.assert_allclose(r["cut"], np.ravel(entry["sunSplit"]["sh"]), rtol=1e-6)
     np.testing.assert_allclose(r["whole"], np.ravel(entry["sh"]), rtol=1e-6)
     assert r["note"] == "" and "no bounce parts" in r["noteOn"]
+
+
+def test_texel_bake_split(drive, cpu_ref, data_dir, sun_probes, page_errors, decode_linear):
+    """A real interreflected texel bake (Spot, 32 x 32 texels, one bounce): the sun's indirect set is shaded per
+    pixel over the layout like the shown set; sky minus sun + sun indirect within 2% of the CPU terms."""
+    from prtkit.bake import bake
+    from prtkit.render.relight import exit_radiance
+    from prtkit.render.sunsplit import split_light, sun_indirect
+    from prtkit.viewer import build_payload
+
+    prt = bake(data_dir / "meshes" / "spot_triangulated.obj", order=3, rays=32, mode="interreflected", bounces=1,
+               texels=(32, 32), progress=False)
+    payload = build_payload(prt, name="spot.prt", probes=sun_probes, compress=False, show_progress=False)
+    assert payload.manifest["sunIndirect"]["kind"] == "full"
+    srv, url = _served(payload)
+    cam = cpu_ref.camera(prt, W, H)
+    try:
+        out = drive({"url": url, "width": 480, "height": 360, "steps": [_read(cam, True, direct=False)]})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    rgb, alpha = decode_linear(out["results"][0])
+    sky, s, E, _ = split_light(str(data_dir / "probes" / "quarry_01_1k.hdr"), 3)
+    ref, ref_a = cpu_ref.image(prt, exit_radiance(prt, sky) + sun_indirect(prt, s, E), cam)
+    err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_a)
+    print(f"texel bake, sky minus sun + sun indirect, page vs CPU: {100 * err:.3f}% over {n_pix} pixels")
+    assert n_pix > 0.1 * W * H and err < 0.02
