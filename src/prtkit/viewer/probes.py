@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import PrtkitError
-from .payload_sun import sun_split
 from ..sh import project_function
+from .payload_sun import sun_split
 
 __all__ = ["viewer_probes", "probe_from_file", "probe_from_bytes", "analytic_sky", "BACKGROUND_SIZE"]
 
