@@ -162,3 +162,50 @@ def test_texel_bake_split(drive, cpu_ref, data_dir, sun_probes, page_errors, dec
     err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_a)
     print(f"texel bake, sky minus sun + sun indirect, page vs CPU: {100 * err:.3f}% over {n_pix} pixels")
     assert n_pix > 0.1 * W * H and err < 0.02
+
+
+def test_daylight_sun_lights_the_indirect_set(drive, cpu_ref, bunny, sun_probes, page_errors, decode_linear):
+    """--daylight: the PRT sky has no sun in it; the day's sun lights the bounce parts too (its SH made in the
+    page from the sun's direction and irradiance), within 2% of the CPU terms for the page's own sky and sun."""
+    import datetime as dt
+
+    from prtkit.render.relight import exit_radiance
+    from prtkit.render.sunsplit import sun_indirect
+    from prtkit.viewer import build_payload
+    from prtkit.viewer.daylight import daylight_tables
+
+    prt = bunny[1]
+    day = daylight_tables(3, dt.datetime(2026, 6, 21, tzinfo=dt.timezone.utc), latitude=48.14, longitude=11.58,
+                          turbidity=3.0, albedo=0.2)
+    payload = build_payload(prt, name="bunny.prt", probes=sun_probes, compress=False, show_progress=False,
+                            daylight=day)
+    srv, url = _served(payload)
+    cam = cpu_ref.camera(prt, W, H)
+    step = {"eval": f"""
+const v = window.prtViewer.viewer;
+v.setSun(true, 3);
+v.setTimeOfDay(600);
+v.sun.light.visible = false;
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+const img = v.readLinear({W}, {H});
+const p = v.sun.light.position, t = v.sun.light.target.position;
+return {{...img, light: Array.from(v.light), sunDir: [p.x - t.x, p.y - t.y, p.z - t.z],
+        rgb: v.daylightState.sunRGB, shown: v.sunSplit.mesh.visible}};"""}
+    try:
+        out = drive({"url": url, "width": 480, "height": 360, "steps": [step]})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    r = out["results"][0]
+    assert r["shown"]
+    rgb, alpha = decode_linear(r)
+    s = np.array(r["sunDir"]) / np.linalg.norm(r["sunDir"])
+    sky_part = exit_radiance(prt, np.reshape(r["light"], (9, 3)))
+    indirect = sun_indirect(prt, s, np.array(r["rgb"]))
+    ref, ref_a = cpu_ref.image(prt, sky_part + indirect, cam)
+    err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_a)
+    print(f"daylight, sky + sun indirect, page vs CPU: {100 * err:.3f}% over {n_pix} pixels; "
+          f"indirect share {indirect.mean() / (sky_part + indirect).mean():.3f}")
+    assert n_pix > 0.1 * W * H and err < 0.02
+    assert indirect.mean() > 0.05 * sky_part.mean()           # the term is there to be seen

@@ -30,6 +30,8 @@ export interface Daylight {
   sun: ArrayRef;
   /** (n_elevations, order^2, 3): the sky's SH for a sun due north. */
   sky: ArrayRef;
+  /** With a `sunIndirect` set: 1 / S_N, the SH of a sun of irradiance E along s is Y(s) E / S_N. */
+  sunShScale?: number;
 }
 
 export interface Manifest {

@@ -6,7 +6,7 @@
 // The sun's indirect set is a second draw of the same geometry with three-prt's PRTMaterial (the one PRT
 // formula), added to the frame; its direct lights are zeroed so that the sun's direct term is drawn once.
 import * as THREE from 'three';
-import { PRTLighting } from 'three-prt';
+import { PRTLighting, evalSH } from 'three-prt';
 import type { Probe, TransferSet } from './data';
 import { buildSet, type ActiveSet } from './transferSets';
 import type { TexelLayout } from 'three-prt';
@@ -99,6 +99,23 @@ export class SunSplit {
     if (this.mesh) this.lighting.setCoefficients(split.sunSh.map((row) => row.map((c) => c * k)));
     this.lighting.setRotation(v.lighting.rotation);
     return true;
+  }
+
+  /**
+   * The day's sun (the Preetham sky has no disk to cut: the PRT sky is already the sky minus the sun): light
+   * the indirect set with the sun along `dir0` (before the light rotation) of RGB irradiance `rgb`,
+   * c = Y(dir0) rgb `scale` (the manifest's daylight.sunShScale, 1 / S_N); hidden with the sun off or down.
+   */
+  applyDaylight(dir0: THREE.Vector3, rgb: number[], sunOn: boolean, scale: number | undefined) {
+    const on = sunOn && !!this.mesh && scale !== undefined && rgb.some((c) => c > 0);
+    if (this.mesh) this.mesh.visible = on;
+    if (!on || scale === undefined) return;
+    const order = this.viewer.manifest.order;
+    const Y = evalSH(dir0.x, dir0.y, dir0.z, order);
+    const sh = new Float64Array(order * order * 3);
+    for (let i = 0; i < order * order; i++) for (let c = 0; c < 3; c++) sh[3 * i + c] = Y[i] * rgb[c] * scale;
+    this.lighting.setCoefficients(sh);
+    this.lighting.setRotation(this.viewer.lighting.rotation);
   }
 
   /** Follow the viewer's light rotation. */

@@ -204,6 +204,7 @@ export class Viewer {
     this.sun.set(this.sunOn && (!d || lum > 0), d ? lum : this.sunScale * Math.PI * this.meanRadiance);
     // a probe with its sun cut out: the sun is not counted twice (sunSplit.ts)
     this.timeLightChange(() => this.sunSplit.apply(d ? null : this.probe, this.sunOn, this.sunScale));
+    if (d) this.sunSplit.applyDaylight(this.sun.dir0, d.sunRGB, this.sunOn, this.daylight?.def.sunShScale);
     const note = d ? '' : this.sunSplit.note(this.probe, this.sunOn);
     if (note || this.sunNote) this.events.message(note, false);
     this.sunNote = note;

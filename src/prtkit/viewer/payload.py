@@ -21,7 +21,7 @@ import numpy as np
 from ..errors import PrtkitError
 from ..io.prtfile import PRTData
 from ..sh import eval_sh, lambertian_band_factors
-from .payload_sun import SUN_INDIRECT_SET, cut_to_order, sun_indirect_transfer
+from .payload_sun import SUN_INDIRECT_SET, cut_to_order, sun_indirect_transfer, sun_sh_scale
 
 __all__ = ["Payload", "build_payload", "load_bake", "unshadowed_transfer", "pack_full", "pack_compressed",
            "MANIFEST", "FORMAT_VERSION"]
@@ -274,6 +274,8 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         entry = {k: v for k, v in daylight.items() if k not in ("sun", "sky")}
         entry["sun"] = p.add_array("daylight/sun.bin", np.asarray(daylight["sun"], dtype=np.float32))
         entry["sky"] = p.add_array("daylight/sky.bin", np.asarray(daylight["sky"], dtype=np.float32)[:, : order * order])
+        if sun_sets:
+            entry["sunShScale"] = sun_sh_scale(order)     # the day's sun lights the sunIndirect set too
         p.manifest["daylight"] = entry
     if server_api:
         p.manifest["server"] = {"probeApi": server_api}

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["sun_split", "sun_indirect_transfer", "SUN_INDIRECT_SET"]
+__all__ = ["sun_split", "sun_indirect_transfer", "sun_sh_scale", "SUN_INDIRECT_SET"]
 
 #: The id of the payload's set of the sun's indirect light (not in the set menu: the sun's checkbox shows it).
 SUN_INDIRECT_SET = "sunIndirect"
@@ -88,3 +88,18 @@ def sun_indirect_transfer(prt):
     indirect = np.asarray(prt.transfer, dtype=np.float32) - np.asarray(prt.bounces[0], dtype=np.float32)
     return replace(prt, transfer=np.ascontiguousarray(indirect), bounces=None,
                    metadata={**prt.metadata, "part": "bounces >= 1 (the sun's indirect light)"})
+
+
+def sun_sh_scale(order: int) -> float:
+    """1 / S_N: a sun of irradiance E along s is the SH light c_lm = Y_lm(s) E / S_N (directional_light of
+    radiance E / pi, S_N = sum_{l<N} A_l (2l + 1) / (4 pi)); the page's daylight sun (a new direction each
+    minute) is made from it.
+
+    Examples
+    --------
+    >>> round(sun_sh_scale(3), 6)              # 1 / (1 + 2 + 5/4) * 4
+    0.941176
+    """
+    from ..lighting.analytic import directional_light
+
+    return float(directional_light([0.0, 0.0, 1.0], 1.0 / np.pi, order)[0, 0] / np.sqrt(1.0 / (4.0 * np.pi)))
