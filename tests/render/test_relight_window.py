@@ -1,17 +1,94 @@
 """Probes become lighting through an automatic ringing window by default (issue #9): no negative radiance on a
-real mesh at order 6 under a probe with strong sources, and --window none still gives the raw projection."""
+real mesh at order 6 under a probe with strong sources, and --window none still gives the raw projection.
+
+With the bake known, 'auto' keeps the relit samples' exit radiance non-negative (the exit-radiance criterion,
+prtkit.sh.windowing.exit_window), a far gentler window than keeping the light itself non-negative."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from prtkit.bake import bake
+from prtkit.bake import BakeSettings, bake, bake_points
 from prtkit.cli.main import main
 from prtkit.io.prtfile import save_prt
+from prtkit.lighting import bundled_probe
+from prtkit.lighting.relighting import relighting_coeffs
 from prtkit.render.lights import parse_light
-from prtkit.render.relight import exit_radiance
-from prtkit.scene import load_scene
+from prtkit.render.relight import exit_radiance, rotation_matrix
+from prtkit.render.window_transfer import window_transfer
+from prtkit.scene import demo_scene, load_scene
+from prtkit.sh import apply_window, hanning_window
+
+
+@pytest.fixture(scope="module")
+def bunny():
+    """The demo's scene (the bundled bunny on a ground plane), interreflected as the demo bakes it, at 2000
+    random bunny vertices and the ground's 289 (a demo-like bake in a few seconds)."""
+    scene = demo_scene(ground_divisions=16)
+    rng = np.random.default_rng(0)
+    pts, nrm = [], []
+    for o in scene.objects:
+        idx = rng.choice(o.n_vertices, min(o.n_vertices, 2000), replace=False)
+        pts.append(o.vertices[idx])
+        nrm.append(o.normals[idx])
+    return bake_points(scene, np.concatenate(pts), np.concatenate(nrm), progress=False,
+                       settings=BakeSettings(order=6, rays=256, mode="interreflected", bounces=1, seed=0))
+
+
+def _band_ratios(w, raw):
+    n = int(np.sqrt(len(raw)))
+    return [float(np.linalg.norm(w[l * l:(l + 1) ** 2]) / np.linalg.norm(raw[l * l:(l + 1) ** 2])) for l in range(n)]
+
+
+def _negative_samples(rad):
+    """Samples with a channel below -1e-6 x the brightest (the criterion's tolerance), with room for the float32
+    rounding of the relighting (the window is chosen in float64, exactly at the tolerance)."""
+    return int((rad < -2e-6 * rad.max()).any(axis=1).sum())
+
+
+def test_exit_criterion_keeps_the_bands_of_uffizi_on_the_demo_bunny(bunny):
+    raw = relighting_coeffs(bundled_probe("uffizi"), 6, "none")
+    old = relighting_coeffs(bundled_probe("uffizi"), 6)                  # no transfer: the light non-negative
+    new = relighting_coeffs(bundled_probe("uffizi"), 6, transfer=window_transfer(bunny))
+    assert _band_ratios(old, raw)[2] < 0.01                              # the finding of the task: ambient only
+    ratios = _band_ratios(new, raw)
+    assert ratios[2] > 0.5 and ratios[3] > 0.3, ratios
+    assert _negative_samples(exit_radiance(bunny, new)) == 0
+    # the gentlest such window: 5% gentler and some sample goes negative
+    width = np.pi / np.arccos(2 * ratios[1] - 1)                          # h_1 = (1 + cos(pi / W)) / 2
+    gentler = apply_window(raw, hanning_window(6, 1.05 * width))
+    assert _negative_samples(exit_radiance(bunny, gentler)) > 0
+
+
+def test_exit_criterion_removes_the_negative_samples_of_grace(bunny, dragon):
+    for prt in (bunny, dragon):
+        raw = parse_light("grace", 6, window="none").coeffs
+        assert _negative_samples(exit_radiance(prt, raw)) > 0
+        new = parse_light("grace", 6, transfer=window_transfer(prt)).coeffs
+        assert _negative_samples(exit_radiance(prt, new)) == 0
+        assert _band_ratios(new, raw)[2] > _band_ratios(parse_light("grace", 6).coeffs, raw)[2] + 0.1
+
+
+def test_window_rows_follow_the_light_rotation_and_the_compressed_form(dragon):
+    from prtkit.compress import compress
+
+    light = relighting_coeffs(bundled_probe("grace"), 6, "none")
+    R = rotation_matrix((40.0, -25.0, 10.0))
+    rows = window_transfer(dragon, rotations=[None, R], max_rows=10 ** 9)
+    n = dragon.n_samples
+    np.testing.assert_allclose(rows[:n, 0] @ light, exit_radiance(dragon, light), rtol=1e-4, atol=1e-5)
+    np.testing.assert_allclose(rows[n:, 0] @ light, exit_radiance(dragon, light, rotation=R), rtol=1e-4, atol=1e-5)
+    # the window chosen against the turned rows holds when the light is turned
+    w = relighting_coeffs(bundled_probe("grace"), 6, transfer=window_transfer(dragon, rotations=[R]))
+    assert _negative_samples(exit_radiance(dragon, w, rotation=R)) == 0
+    # a random subset, the same samples for every rotation
+    sub = window_transfer(dragon, rotations=[None, R], max_rows=1000)
+    assert sub.shape == (1000, 1, 36)
+    prtc = compress(dragon, clusters=8, vectors=4, show_progress=False)
+    rows = window_transfer(prtc, max_rows=10 ** 9)
+    np.testing.assert_allclose(rows[:, 0] @ light, exit_radiance(prtc, light), rtol=1e-3, atol=1e-4)
+    assert window_transfer(object()) is None
 
 
 @pytest.fixture(scope="module")

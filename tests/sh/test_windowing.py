@@ -86,3 +86,50 @@ def test_bad_arguments_raise(kwargs, match):
         window_coefficients(np.ones(9), **kwargs)
     with pytest.raises(PrtkitError, match="square"):
         window_coefficients(np.ones(8))
+
+
+def test_exit_window_against_the_closed_form_width():
+    """Light 1 + z-lobe seen by one sample with transfer (a, 0, -b, 0): e(W) = a - b h_1(W) >= 0 exactly when
+    (1 + cos(pi / W)) / 2 <= a / b, so the gentlest width is W = pi / arccos(2 a / b - 1)."""
+    from prtkit.sh import exit_window
+
+    light = np.array([1.0, 0.0, 1.0, 0.0])
+    for a, b in [(0.886, 1.023), (0.3, 1.0), (0.9, 1.0)]:
+        T = np.array([[a, 0.0, -b, 0.0]])
+        w, width = exit_window(light, T)
+        assert width == pytest.approx(np.pi / np.arccos(2 * a / b - 1), rel=1e-5)
+        assert (T @ w)[0] >= -1e-6 * abs((T @ w)[0])
+    # a sample that sees only the bright side needs no window; no rows at all neither
+    w, width = exit_window(light, np.array([[0.886, 0.0, 1.023, 0.0]]))
+    assert width == np.inf and np.array_equal(w, light)
+
+
+def test_exit_window_mono_rows_light_every_channel_and_shapes_are_checked():
+    from prtkit.sh import exit_window
+
+    rng = np.random.default_rng(1)
+    light = np.abs(_cap(4))[:, None] * [1.0, 0.5, 0.25] + rng.normal(0, 0.02, (16, 3))
+    rows = rng.normal(0, 1, (200, 1, 16))
+    rows[:, 0, 0] = 3.0
+    a = exit_window(light, rows)
+    b = exit_window(light, np.repeat(rows, 3, axis=1))
+    c = exit_window(light, rows[:, 0, :])
+    assert a[1] == b[1] == c[1] and np.isfinite(a[1])
+    np.testing.assert_array_equal(a[0], b[0])
+    with pytest.raises(PrtkitError, match="transfer of shape"):
+        exit_window(light, rows[:, :, :9])
+    with pytest.raises(PrtkitError, match="transfer of shape"):
+        exit_window(light, np.zeros((5, 2, 16)))
+
+
+def test_auto_without_a_transfer_is_the_reconstruction_criterion():
+    c = _cap(6)
+    w, info = window_coefficients(c, "auto")
+    ref, widths = auto_window(c)
+    np.testing.assert_array_equal(w, ref)
+    assert info["width"] == widths[0]
+    # with a transfer that sees the cap only from its bright side, nothing is windowed
+    up = np.zeros((1, 36))
+    up[0, 0] = 1.0
+    w, info = window_coefficients(c, "auto", transfer=up)
+    assert info["width"] is None and np.array_equal(w, c)

@@ -60,6 +60,7 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
     from ..render.renderer import View
     from ..render.tonemap import auto_exposure, to_uint8, tonemap
     from ..render.turntable import save_animation, turntable_frames
+    from ..render.window_transfer import MAX_WINDOW_ROWS, window_transfer
     from ..scene import demo_scene
 
     s = settings
@@ -71,7 +72,6 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
         scene = demo_scene(ground_divisions=s.ground_divisions)
         probe_path = bundled_probe("uffizi")
         probe = load_probe(probe_path)
-        light = relighting_coeffs(probe, s.order, window)
     echo(f"scene: {', '.join(f'{o.name} ({o.n_vertices} vertices)' for o in scene.objects)}; "
          f"light: {Path(probe_path).name} at order {s.order}")
 
@@ -85,6 +85,12 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
 
     # The probe turned so the bright Uffizi skylight falls from the upper left onto the bunny's front.
     R = rotation_matrix((-60.0, 0.0, 0.0))
+    # 'auto' keeps what is shown non-negative: both bakes at R and the interreflected one at every turntable
+    # frame (frame k turns the light by yaw 360 k / frames after R; prtkit.render.turntable)
+    turns = [rotation_matrix((360.0 * k / s.frames, 0.0, 0.0)) @ R for k in range(s.frames)]
+    rows = np.concatenate([window_transfer(unshadowed, [R], max_rows=MAX_WINDOW_ROWS // 4),
+                           window_transfer(prt, turns)])
+    light = relighting_coeffs(probe, s.order, window, transfer=rows)
     env = rotated(probe_environment(probe), R)
     bunny = scene.objects[0]
     lo, hi = bunny.vertices[bunny.active].min(axis=0), bunny.vertices[bunny.active].max(axis=0)

@@ -200,17 +200,26 @@ def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camer
     stops = _exposure(exposure)
     t0 = time.perf_counter()
     data = load_transfer(transfer)
+    R = rotation_matrix(rot)
+    from ..lighting.relighting import parse_window
+    from ..render.window_transfer import window_transfer
+
+    # 'auto' keeps the shown exit radiance non-negative: at this rotation, or at (up to 36 of) the turntable's
+    turns = [rotation_matrix((360.0 * f / turntable, 0.0, 0.0)) @ (np.eye(3) if R is None else R)
+             for f in np.unique(np.linspace(0, turntable, min(turntable, 36), endpoint=False).astype(int))] \
+        if turntable else [R]
+    rows = window_transfer(data, rotations=turns) if parse_window(window)[0] == "auto" else None
     if sun_split:
         from ..render.lights import Light
         from ..render.sunsplit import split_image, split_light, split_radiance
 
         sky_c, sun_d, sun_E, split_env = split_light(light_spec, data.order, when=times[0] if times else None,
-                                                     window=window)
+                                                     window=window, transfer=rows)
         light = Light(sky_c, split_env, light_spec + " (sun split)")
     else:
-        light = parse_light(light_spec, data.order, window, when=times[0] if times else None)   # bad terms fail here
+        light = parse_light(light_spec, data.order, window, when=times[0] if times else None,   # bad terms fail here
+                            transfer=rows)
     cam = make_camera(data, camera, look_at, fov, width, height)
-    R = rotation_matrix(rot)
     env = None if background == "black" else light.environment
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, as one line
         if sun_split:

@@ -33,26 +33,34 @@ def _is_light_maps(data) -> bool:
     return isinstance(data, (LightMapData, CompressedLightMaps))
 
 
-def _probes(order: int, extra: tuple[Path, ...], window: str = "auto"):
+def _rows(data, window: str):
+    """Transfer rows that 'auto' keeps non-negative (prtkit.render.window_transfer); None: the light itself."""
+    from ..lighting.relighting import parse_window
+    from ..render.window_transfer import window_transfer
+
+    return window_transfer(data) if parse_window(window)[0] == "auto" else None
+
+
+def _probes(order: int, extra: tuple[Path, ...], window: str = "auto", transfer=None):
     from ..viewer import viewer_probes
 
-    return viewer_probes(order, extra=extra, window=window)
+    return viewer_probes(order, extra=extra, window=window, transfer=transfer)
 
 
-def resolve_lighting(spec: str, order: int, window: str = "auto") -> tuple[str, np.ndarray]:
+def resolve_lighting(spec: str, order: int, window: str = "auto", transfer=None) -> tuple[str, np.ndarray]:
     """(name, (order**2, 3) SH) of --lighting: a bundled probe name, 'sky', or an image file (windowed by
-    `window`, prtkit.lighting.relighting)."""
+    `window` against the exit radiance of `transfer` rows when given, prtkit.lighting.relighting)."""
     from ..viewer.probes import analytic_sky, probe_from_file
 
     if spec == "sky":
         return "sky", np.asarray(analytic_sky(order)["sh"])
     p = Path(spec)
     if p.exists():
-        return p.stem, np.asarray(probe_from_file(p, order, window=window)["sh"])
+        return p.stem, np.asarray(probe_from_file(p, order, window=window, transfer=transfer)["sh"])
     from ..lighting import BUNDLED_PROBES, bundled_probe
 
     if spec in BUNDLED_PROBES:
-        return spec, np.asarray(probe_from_file(bundled_probe(spec), order, window=window)["sh"])
+        return spec, np.asarray(probe_from_file(bundled_probe(spec), order, window=window, transfer=transfer)["sh"])
     raise PrtkitError(f"--lighting {spec!r}: not a file, nor a bundled probe ({', '.join(BUNDLED_PROBES)}) "
                       "nor 'sky'")
 
@@ -136,7 +144,8 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
 
             payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
         else:
-            payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window),
+            payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window,
+                                                                         _rows(data, window)),
                                     clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day)
         if moving is not None:
             moving(payload)
@@ -221,7 +230,7 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
     matrices = getattr(data, "order_out", None) is not None        # a .prtm / .prtmc: glossy exports
     from ..io.prtcfile import PRTCData
 
-    light_name, light = resolve_lighting(lighting or "uffizi", data.order, window) \
+    light_name, light = resolve_lighting(lighting or "uffizi", data.order, window, _rows(data, window)) \
         if (lighting or gltf_path or any(lighting_outs.values())) else (None, None)
     if web_dir:
         from ..viewer import build_payload, write_web_bundle
@@ -231,7 +240,7 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
 
             payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
         else:
-            payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window),
+            payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window, _rows(data, window)),
                                     clusters=clusters, vectors=vectors, daylight=_daylight(daylight, data.order))
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "

@@ -21,5 +21,5 @@ def _check_window(ctx, param, value):
 #: --window of every command that turns a probe into lighting (render, view, export, demo).
 window_option = click.option(
     "--window", default="auto", show_default=True, callback=_check_window, metavar="auto|none|hanning:W|lanczos:W",
-    help="Ringing window for probes (prtkit.lighting.relighting): auto = the gentlest Hanning window whose "
-         "lighting is nowhere negative; none = the raw projection.")
+    help="Ringing window for probes (prtkit.lighting.relighting): auto = the gentlest Hanning window under "
+         "which no relit sample of the bake goes negative; none = the raw projection.")

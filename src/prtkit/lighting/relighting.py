@@ -4,8 +4,16 @@
 A probe with a strong small source (the sun, a window) truncated at order 6 rings: its SH reconstruction goes
 negative in places, and relighting shows it as saturated stains of the complementary colour. Every command that
 turns a probe into lighting (render, view, export, demo) goes through `relighting_coeffs`, whose default window
-is 'auto' (prtkit.sh.windowing: the gentlest Hanning window whose reconstruction is non-negative; a probe that
-does not ring is left as it is). `--window none` opts out.
+is 'auto': the gentlest Hanning window (prtkit.sh.windowing) under which what is shown stays non-negative. A
+probe that does not ring is left as it is; `--window none` opts out. Two criteria:
+
+- the transfer being relit is known (render, view, export, demo): the *exit-radiance criterion*
+  (`prtkit.sh.windowing.exit_window`), every relit sample and channel >= -1e-6 x the largest. Exit radiance is
+  the integral of T(w) L(w) with T >= 0, so a light whose reconstruction dips below zero where the samples see
+  little of it needs no window; real probes keep their bands >= 2.
+- it is not (`prtkit sh project`, a probe dropped in the page): the reconstruction criterion
+  (`prtkit.sh.windowing.auto_window`), the light itself non-negative in every direction. Much stronger: for
+  Uffizi and Grace it keeps only band 0 and about half of band 1.
 """
 
 from __future__ import annotations
@@ -45,8 +53,19 @@ def parse_window(spec: str, option: str = "--window") -> tuple[str, float | None
     return m.group(1), width
 
 
-def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW) -> np.ndarray:
+def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW, transfer=None) -> np.ndarray:
     """(order**2, 3) float64 radiance SH of a probe for relighting, windowed by `window` (`parse_window`).
+
+    Parameters
+    ----------
+    probe : Probe, str or Path
+    order : int
+    window : str
+        auto | none | hanning:W | lanczos:W.
+    transfer : (n, order**2) or (n, c, order**2) array_like, optional
+        Transfer rows of what will be relit (all samples, a random subset, or rows for several light rotations
+        stacked; prtkit.render.window_transfer makes them from a bake). With it 'auto' uses the exit-radiance
+        criterion, without it the reconstruction criterion (module docstring).
 
     Examples
     --------
@@ -57,4 +76,8 @@ def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW) -> np.nda
     (True, True)
     """
     kind, width = parse_window(window)
+    if kind == "auto" and transfer is not None:
+        from ..sh.windowing import exit_window
+
+        return exit_window(project_probe(probe, order), transfer)[0]
     return project_probe(probe, order, window=kind, window_width=width)

@@ -5,7 +5,8 @@ A specification is one or more terms joined by '+' (their SH coefficients add up
     uffizi | grace                a probe bundled with prtkit (prtkit.lighting.bundled_probe)
     PATH.hdr|.exr|.pfm|.dds|...   a light probe in any layout prtkit reads (equirect, angular map, cube cross,
                                   DDS cube); projected to the bake's order and windowed against ringing
-                                  (prtkit.lighting.relighting; window 'auto' unless told otherwise)
+                                  (prtkit.lighting.relighting; window 'auto' unless told otherwise, against
+                                  the exit radiance of `transfer` when it is given)
     PATH.json                     SH radiance coefficients (prtkit.io.coeffs)
     sun:dx,dy,dz[:r,g,b]          a directional light from direction (dx, dy, dz) (towards the light); colour =
                                   exit radiance of a white diffuse surface facing it, D3DX's normalisation
@@ -124,7 +125,7 @@ def daylight(params: dict, order: int, when=None):
     return coeffs, (lambda d: np.asarray(sky.radiance(d), dtype=np.float32)), sky
 
 
-def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None):
+def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None):
     """(coeffs, environment or None, is_probe) for one term."""
     s = spec.strip()
     low = s.lower()
@@ -160,13 +161,14 @@ def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None):
             raise PrtkitError(f"{path}: holds {meta.get('quantity')!r} coefficients; rendering needs radiance")
         return coeffs, sh_environment(coeffs), False
     probe = load_probe(path)
-    return relighting_coeffs(probe, order, window), probe_environment(probe), True
+    return relighting_coeffs(probe, order, window, transfer=transfer), probe_environment(probe), True
 
 
-def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None) -> Light:
+def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None) -> Light:
     """Resolve a light specification (module docstring) at SH `order`; probe terms are windowed by `window`
     (auto | none | hanning:W | lanczos:W, prtkit.lighting.relighting); `when` (a datetime) sets the time of
-    its daylight terms (a time-lapse frame).
+    its daylight terms (a time-lapse frame). `transfer`: the rows 'auto' keeps non-negative
+    (prtkit.render.window_transfer); None for the reconstruction criterion.
 
     Examples
     --------
@@ -182,7 +184,7 @@ def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None) 
         if not term.strip():
             raise PrtkitError(f"light {spec!r}: empty term (join a probe, a coefficient .json, sun:... and "
                               "sky:... with '+')")
-        c, e, is_probe = _term(term, order, window, when)
+        c, e, is_probe = _term(term, order, window, when, transfer)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
         if is_probe and env is None:

@@ -75,13 +75,14 @@ def split_radiance(prt, sky_coeffs, sun_direction, sun_irradiance) -> np.ndarray
             + sun_direct(prt, sun_direction, sun_irradiance))
 
 
-def split_light(spec: str, order: int, when=None, window: str | None = None):
+def split_light(spec: str, order: int, when=None, window: str | None = None, transfer=None):
     """(sky_coeffs (order**2, 3), sun_direction (3,), sun_irradiance (3,), environment) of a light spec that
     is one probe (its sun's disk found and cut out, prtkit.lighting.sundisk) or one daylight term (the
     Preetham sky has no disk; the sun is the attenuated direct beam).
 
     A probe's cut sky is projected as every relit probe is, windowed by `window` (default: the relighting
-    default, prtkit.lighting.relighting.RELIGHT_WINDOW, "auto"; "none" for the plain projection)."""
+    default, prtkit.lighting.relighting.RELIGHT_WINDOW, "auto"; "none" for the plain projection), against the
+    exit radiance of `transfer` rows when given (prtkit.render.window_transfer)."""
     from pathlib import Path
 
     from ..lighting import bundled_probe
@@ -110,7 +111,7 @@ def split_light(spec: str, order: int, when=None, window: str | None = None):
     if not path.exists():
         raise PrtkitError(f"--sun-split: no such probe {spec!r}")
     cut, sun = remove_sun(load_probe(path))
-    coeffs = relighting_coeffs(cut, order, window=RELIGHT_WINDOW if window is None else window)
+    coeffs = relighting_coeffs(cut, order, window=RELIGHT_WINDOW if window is None else window, transfer=transfer)
     return coeffs, sun.direction, sun.irradiance, probe_environment(cut)
 
 

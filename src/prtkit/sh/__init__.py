@@ -15,7 +15,8 @@ from .product import gaunt_table, product_matrix, sh_add, sh_dot, sh_product, sh
 from .quadrature import project_function, sphere_quadrature
 from .rotation import euler_to_matrix, rotate_sh, rotate_sh_batch, rotate_sh_z, sh_rotation_matrix
 from .windowing import (
-    apply_window, auto_window, hanning_window, lanczos_window, reconstruction_minimum, window_coefficients,
+    apply_window, auto_window, exit_window, hanning_window, lanczos_window, reconstruction_minimum,
+    window_coefficients,
 )
 from .zonal import (
     clamped_cosine_zh, convolve, irradiance_from_radiance, lambertian_band_factors, project_zonal, zh_to_sh,
@@ -28,7 +29,7 @@ __all__ = [
     "zh_to_sh",
     "sh_rotation_matrix", "rotate_sh", "rotate_sh_batch", "rotate_sh_z", "euler_to_matrix",
     "gaunt_table", "sh_product", "product_matrix", "sh_dot", "sh_add", "sh_scale",
-    "hanning_window", "lanczos_window", "apply_window", "reconstruction_minimum", "auto_window",
+    "hanning_window", "lanczos_window", "apply_window", "reconstruction_minimum", "auto_window", "exit_window",
     "window_coefficients",
     "to_no_condon_shortley", "from_no_condon_shortley", "reflect_sh", "to_threejs_sh3", "from_threejs_sh3",
     "to_filament_irradiance", "from_filament_irradiance", "to_unity_sh_l2", "from_unity_sh_l2",

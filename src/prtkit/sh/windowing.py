@@ -13,6 +13,13 @@ A larger width is a gentler window (w -> infinity leaves the coefficients unchan
 searches, by bisection on 1 / width, the gentlest Hanning window whose reconstruction is non-negative
 everywhere (Sloan's deringing); the minimum of a reconstruction is found by dense sampling and a local
 refinement with the analytic gradient (`eval_sh_grad`).
+
+Non-negative light is sufficient for non-negative shading, but far from necessary. What is shown is the exit
+radiance of each relit sample, e_p = sum_i T_pi L_i = integral of T_p(w) L(w) over the sphere with T_p >= 0
+(visibility x cosine x albedo, Sloan, Kautz & Snyder 2002, eq. 7), and that needs only e_p >= 0. When the
+transfer being relit is known, `exit_window` bisects the same Hanning family for the gentlest window whose
+exit radiance is non-negative at every given sample (the *exit-radiance criterion*); real probes then keep
+their bands >= 2 where the reconstruction criterion keeps only bands 0 and half of 1.
 """
 
 from __future__ import annotations
@@ -27,8 +34,8 @@ from ..errors import PrtkitError
 from .basis import band_of, check_order, eval_sh, eval_sh_grad
 
 __all__ = [
-    "hanning_window", "lanczos_window", "apply_window", "reconstruction_minimum", "auto_window",
-    "window_coefficients", "WINDOW_KINDS",
+    "hanning_window", "lanczos_window", "apply_window", "reconstruction_minimum", "auto_window", "exit_window",
+    "window_coefficients", "WINDOW_KINDS", "EXIT_TOLERANCE",
 ]
 
 #: Values accepted by `window_coefficients(kind=...)`.
@@ -236,7 +243,99 @@ def auto_window(coeffs, per_channel: bool = False, tol: float = 0.0, iterations:
     return out.reshape(c.shape), widths
 
 
-def window_coefficients(coeffs, kind: str = "none", width: float | None = None) -> tuple[np.ndarray, dict]:
+#: `exit_window`: an exit radiance counts as non-negative when it is >= -EXIT_TOLERANCE x the largest one.
+EXIT_TOLERANCE = 1e-6
+
+
+def _band_exit(c2: np.ndarray, transfer, order: int) -> np.ndarray:
+    """(rows, channels, order) float64 exit radiance of each band alone: P[p, k, l] = sum_{i in band l}
+    T[p, k, i] c[i, k] (a mono transfer row applies to every channel)."""
+    T = np.asarray(transfer)
+    if T.ndim == 2:
+        T = T[:, None, :]
+    n2 = order * order
+    if T.ndim != 3 or T.shape[-1] != n2 or T.shape[1] not in (1, c2.shape[1]):
+        raise PrtkitError(f"transfer of shape {T.shape} does not match lighting of shape {c2.shape}: expected "
+                          f"(n, {n2}) or (n, c, {n2}) with c 1 or {c2.shape[1]}")
+    out = np.empty((T.shape[0], c2.shape[1], order))
+    for l in range(order):
+        sl = slice(l * l, (l + 1) * (l + 1))
+        Tl = np.asarray(T[:, :, sl], dtype=np.float64)                  # (rows, 1 or c, 2l + 1)
+        if Tl.shape[1] == 1:
+            out[:, :, l] = Tl[:, 0, :] @ c2[sl]
+        else:
+            out[:, :, l] = np.einsum("pki,ik->pk", Tl, c2[sl])
+    return out
+
+
+def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int = 24):
+    """Gentlest Hanning window under which the relit exit radiance is non-negative (the exit-radiance
+    criterion, module docstring): bisection on t = 1 / width as in `auto_window`.
+
+    The exit radiance e_p = sum_i T_pi w_(l(i)) L_i (Sloan, Kautz & Snyder 2002, eq. 7) is linear in the window
+    factors w_l, so it is split once into bands, e_p = sum_l w_l P_pl, and each bisection step is one small
+    product. A sample counts as non-negative when e_p >= -tol * max_p e_p (every channel; all channels share
+    one width, so colours stay in proportion).
+
+    Parameters
+    ----------
+    coeffs : (order**2,) or (order**2, c) array_like
+        Radiance coefficients, SH axis first.
+    transfer : (n, order**2) or (n, k, order**2) array_like, k 1 or c
+        Transfer rows of the samples being relit (prtkit's transfer layout; a mono row lights every channel).
+        A random subset of the samples, or rows for several light rotations stacked, are fine.
+    tol : float
+        Relative tolerance (default EXIT_TOLERANCE).
+    iterations : int
+        Bisection steps on t in [0, 1]; the result is the non-negative end of the bracket.
+
+    Returns
+    -------
+    windowed : coefficients of coeffs' shape
+    width : float, the window width in bands (inf where no window was needed)
+
+    Examples
+    --------
+    >>> c = np.zeros(4); c[0], c[2] = 1.0, 1.0      # rings below the horizon (reconstruction >= -0.21)
+    >>> up = np.array([[0.886, 0.0, 1.023, 0.0]])   # the clamped cosine around +z: a surface facing up
+    >>> w, width = exit_window(c, up)               # it sees only the bright side: nothing to window
+    >>> width
+    inf
+    >>> down = np.array([[0.886, 0.0, -1.023, 0.0]])  # facing -z: exit radiance 0.886 - 1.023 < 0
+    >>> w, width = exit_window(c, down)
+    >>> bool((down @ w)[0] >= 0), round(width, 2)
+    (True, 4.19)
+    """
+    c = np.asarray(coeffs, dtype=np.float64)
+    order = _sh_order(c)
+    if not np.all(np.isfinite(c)):
+        raise PrtkitError("coefficients contain NaN or infinite values")
+    c2 = c.reshape(c.shape[0], -1)
+    P = _band_exit(c2, transfer, order)
+    if not np.all(np.isfinite(P)):
+        raise PrtkitError("transfer contains NaN or infinite values")
+    P = P.reshape(-1, order)
+
+    def ok(t):
+        e = P @ _hann_by_t(order, t)
+        return bool(e.size == 0 or e.min() >= -tol * max(float(e.max()), 0.0))
+
+    t = 0.0
+    if not ok(0.0):
+        lo, hi = 0.0, 1.0            # lo: negative samples; hi: width 1 keeps only the constant band
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            if ok(mid):
+                hi = mid
+            else:
+                lo = mid
+        t = hi
+    out = apply_window(c2, _hann_by_t(order, t)).reshape(c.shape)
+    return out, (1.0 / t if t > 0 else np.inf)
+
+
+def window_coefficients(coeffs, kind: str = "none", width: float | None = None,
+                        transfer=None) -> tuple[np.ndarray, dict]:
     """Window SH coefficients: the single entry point used by the CLI.
 
     Parameters
@@ -244,10 +343,14 @@ def window_coefficients(coeffs, kind: str = "none", width: float | None = None) 
     coeffs : (n,) or (n, c) array_like
         Coefficients, SH axis first (lighting layout).
     kind : {'none', 'hanning', 'lanczos', 'auto'}
-        'auto' finds the gentlest Hanning window whose reconstruction is non-negative (shared by all channels;
-        `width` is ignored). If it already is, nothing changes and info['width'] is None.
+        'auto' finds the gentlest Hanning window (shared by all channels; `width` is ignored) whose relit exit
+        radiance is non-negative at every row of `transfer` (`exit_window`), or, without a transfer, whose
+        reconstruction is non-negative everywhere (`auto_window`). If it already is, nothing changes and
+        info['width'] is None.
     width : float, optional
         Window width in bands for 'hanning' / 'lanczos'; default `order`.
+    transfer : (n, order**2) or (n, k, order**2) array_like, optional
+        Transfer rows of what is relit, for 'auto' (`exit_window`); ignored by the other kinds.
 
     Returns
     -------
@@ -271,7 +374,10 @@ def window_coefficients(coeffs, kind: str = "none", width: float | None = None) 
     before = float(np.min(reconstruction_minimum(c)[0]))
     if kind == "none":
         return c.copy(), {"kind": "none", "width": None, "min_before": before, "min_after": before}
-    if kind == "auto":
+    if kind == "auto" and transfer is not None:
+        out, w = exit_window(c, transfer)
+        w = float(w) if np.isfinite(w) else None
+    elif kind == "auto":
         out, widths = auto_window(c)
         w = float(widths[0]) if np.isfinite(widths[0]) else None
     else:

@@ -45,16 +45,17 @@ def _background(probe) -> np.ndarray:
 
 
 def probe_from_file(path, order: int, probe_id: str | None = None, label: str | None = None,
-                    window: str = "auto") -> dict:
+                    window: str = "auto", transfer=None) -> dict:
     """Viewer probe from an image file (any layout prtkit.lighting.load_probe reads), windowed against ringing
-    (prtkit.lighting.relighting)."""
+    (prtkit.lighting.relighting; 'auto' keeps the exit radiance of the `transfer` rows non-negative,
+    prtkit.render.window_transfer, or without them the light itself)."""
     from ..lighting.probe import load_probe
     from ..lighting.relighting import relighting_coeffs
 
     path = Path(path)
     probe = load_probe(path)
     return {"id": probe_id or path.stem, "label": label or path.name,
-            "sh": relighting_coeffs(probe, order, window), "background": _background(probe)}
+            "sh": relighting_coeffs(probe, order, window, transfer=transfer), "background": _background(probe)}
 
 
 def probe_from_bytes(data: bytes, name: str, order: int) -> dict:
@@ -93,10 +94,11 @@ def analytic_sky(order: int) -> dict:
             "background": bg}
 
 
-def viewer_probes(order: int, extra=(), bundled=BUNDLED, window: str = "auto") -> list[dict]:
+def viewer_probes(order: int, extra=(), bundled=BUNDLED, window: str = "auto", transfer=None) -> list[dict]:
     """The probes offered in the page: `extra` files first, then the bundled probes, then the analytic sky;
-    windowed by `window` (prtkit.lighting.relighting)."""
-    out = [probe_from_file(p, order, window=window) for p in extra]
+    windowed by `window` against the exit radiance of `transfer` rows when given (prtkit.lighting.relighting,
+    prtkit.render.window_transfer)."""
+    out = [probe_from_file(p, order, window=window, transfer=transfer) for p in extra]
     try:
         from ..lighting import bundled_probe  # the lighting area's bundled probes
     except ImportError:
@@ -107,15 +109,15 @@ def viewer_probes(order: int, extra=(), bundled=BUNDLED, window: str = "auto") -
                 src = bundled_probe(name)
             except PrtkitError:
                 continue
-            p = probe_from_file(src, order, probe_id=name, label=name, window=window) \
-                if isinstance(src, (str, Path)) else _from_probe(src, order, name, window)
+            p = probe_from_file(src, order, probe_id=name, label=name, window=window, transfer=transfer) \
+                if isinstance(src, (str, Path)) else _from_probe(src, order, name, window, transfer)
             out.append(p)
     out.append(analytic_sky(order))
     return out
 
 
-def _from_probe(probe, order: int, name: str, window: str = "auto") -> dict:
+def _from_probe(probe, order: int, name: str, window: str = "auto", transfer=None) -> dict:
     from ..lighting.relighting import relighting_coeffs
 
-    return {"id": name, "label": name, "sh": relighting_coeffs(probe, order, window),
+    return {"id": name, "label": name, "sh": relighting_coeffs(probe, order, window, transfer=transfer),
             "background": _background(probe)}
