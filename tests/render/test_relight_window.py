@@ -38,7 +38,8 @@ def bunny():
 
 def _band_ratios(w, raw):
     n = int(np.sqrt(len(raw)))
-    return [float(np.linalg.norm(w[l * l:(l + 1) ** 2]) / np.linalg.norm(raw[l * l:(l + 1) ** 2])) for l in range(n)]
+    return [float(np.linalg.norm(w[l * l:(l + 1) ** 2]) / np.linalg.norm(raw[l * l:(l + 1) ** 2]))
+            for l in range(n)]
 
 
 def _negative_samples(rad):
@@ -70,24 +71,24 @@ def test_exit_criterion_removes_the_negative_samples_of_grace(bunny, dragon):
         assert _band_ratios(new, raw)[2] > _band_ratios(parse_light("grace", 6).coeffs, raw)[2] + 0.1
 
 
-def test_window_rows_follow_the_light_rotation_and_the_compressed_form(dragon):
+def test_window_holds_under_the_light_rotations_and_for_the_compressed_form(dragon):
     from prtkit.compress import compress
 
-    light = relighting_coeffs(bundled_probe("grace"), 6, "none")
-    R = rotation_matrix((40.0, -25.0, 10.0))
-    rows = window_transfer(dragon, rotations=[None, R], max_rows=10 ** 9)
-    n = dragon.n_samples
-    np.testing.assert_allclose(rows[:n, 0] @ light, exit_radiance(dragon, light), rtol=1e-4, atol=1e-5)
-    np.testing.assert_allclose(rows[n:, 0] @ light, exit_radiance(dragon, light, rotation=R), rtol=1e-4, atol=1e-5)
-    # the window chosen against the turned rows holds when the light is turned
-    w = relighting_coeffs(bundled_probe("grace"), 6, transfer=window_transfer(dragon, rotations=[R]))
-    assert _negative_samples(exit_radiance(dragon, w, rotation=R)) == 0
-    # a random subset, the same samples for every rotation
-    sub = window_transfer(dragon, rotations=[None, R], max_rows=1000)
-    assert sub.shape == (1000, 1, 36)
+    turns = [rotation_matrix((40.0 + 90.0 * k, -25.0, 10.0)) for k in range(4)]
+    rows = window_transfer(dragon)
+    w0 = relighting_coeffs(bundled_probe("grace"), 6, transfer=rows)
+    w = relighting_coeffs(bundled_probe("grace"), 6, transfer=rows, rotations=turns)
+    # unturned, the window holds only for the light as it is; chosen for the turns, it holds at each of them
+    assert sum(_negative_samples(exit_radiance(dragon, w0, rotation=R)) for R in turns) > 0
+    assert all(_negative_samples(exit_radiance(dragon, w, rotation=R)) == 0 for R in turns)
+    # a random subset of the rows; the CPCA reconstruction of a .prtc is what its relighting shows
+    assert window_transfer(dragon, max_rows=1000).shape == (1000, 1, 36)
     prtc = compress(dragon, clusters=8, vectors=4, show_progress=False)
-    rows = window_transfer(prtc, max_rows=10 ** 9)
-    np.testing.assert_allclose(rows[:, 0] @ light, exit_radiance(prtc, light), rtol=1e-3, atol=1e-4)
+    light = relighting_coeffs(bundled_probe("grace"), 6, "none")
+    np.testing.assert_allclose(window_transfer(prtc)[:, 0] @ light, exit_radiance(prtc, light), rtol=1e-3,
+                               atol=1e-4)
+    wc = relighting_coeffs(bundled_probe("grace"), 6, transfer=window_transfer(prtc))
+    assert _negative_samples(exit_radiance(prtc, wc)) == 0
     assert window_transfer(object()) is None
 
 

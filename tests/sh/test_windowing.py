@@ -98,7 +98,7 @@ def test_exit_window_against_the_closed_form_width():
         T = np.array([[a, 0.0, -b, 0.0]])
         w, width = exit_window(light, T)
         assert width == pytest.approx(np.pi / np.arccos(2 * a / b - 1), rel=1e-5)
-        assert (T @ w)[0] >= -1e-6 * abs((T @ w)[0])
+        assert (T @ w)[0] >= -2e-6 * a      # the tolerance, 1e-6 x the constant band's exit, + float32 sums
     # a sample that sees only the bright side needs no window; no rows at all neither
     w, width = exit_window(light, np.array([[0.886, 0.0, 1.023, 0.0]]))
     assert width == np.inf and np.array_equal(w, light)

@@ -60,7 +60,7 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
     from ..render.renderer import View
     from ..render.tonemap import auto_exposure, to_uint8, tonemap
     from ..render.turntable import save_animation, turntable_frames
-    from ..render.window_transfer import MAX_WINDOW_ROWS, window_transfer
+    from ..render.window_transfer import window_transfer
     from ..scene import demo_scene
 
     s = settings
@@ -85,12 +85,11 @@ def run_demo(out_dir: Path, settings: DemoSettings, echo=print, window: str = "a
 
     # The probe turned so the bright Uffizi skylight falls from the upper left onto the bunny's front.
     R = rotation_matrix((-60.0, 0.0, 0.0))
-    # 'auto' keeps what is shown non-negative: both bakes at R and the interreflected one at every turntable
-    # frame (frame k turns the light by yaw 360 k / frames after R; prtkit.render.turntable)
+    # 'auto' keeps what is shown non-negative: both bakes at every turntable frame (frame k turns the light by
+    # yaw 360 k / frames after R, prtkit.render.turntable; frame 0 is the still pictures' R)
     turns = [rotation_matrix((360.0 * k / s.frames, 0.0, 0.0)) @ R for k in range(s.frames)]
-    rows = np.concatenate([window_transfer(unshadowed, [R], max_rows=MAX_WINDOW_ROWS // 4),
-                           window_transfer(prt, turns)])
-    light = relighting_coeffs(probe, s.order, window, transfer=rows)
+    rows = np.concatenate([window_transfer(unshadowed), window_transfer(prt)])
+    light = relighting_coeffs(probe, s.order, window, transfer=rows, rotations=turns)
     env = rotated(probe_environment(probe), R)
     bunny = scene.objects[0]
     lo, hi = bunny.vertices[bunny.active].min(axis=0), bunny.vertices[bunny.active].max(axis=0)

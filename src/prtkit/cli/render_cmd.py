@@ -204,11 +204,12 @@ def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camer
     from ..lighting.relighting import parse_window
     from ..render.window_transfer import window_transfer
 
-    # 'auto' keeps the shown exit radiance non-negative: at this rotation, or at (up to 36 of) the turntable's
-    turns = [rotation_matrix((360.0 * f / turntable, 0.0, 0.0)) @ (np.eye(3) if R is None else R)
-             for f in np.unique(np.linspace(0, turntable, min(turntable, 36), endpoint=False).astype(int))] \
-        if turntable else [R]
-    rows = window_transfer(data, rotations=turns) if parse_window(window)[0] == "auto" else None
+    # 'auto' keeps the shown exit radiance non-negative: at this rotation, or at the frames of a turntable (at
+    # most 72 of them, 5 degrees apart: the bisection holds rows x rotations band sums)
+    R0 = np.eye(3) if R is None else R
+    shown = np.unique(np.linspace(0, turntable, min(turntable, 72), endpoint=False).astype(int))
+    turns = [rotation_matrix((360.0 * f / turntable, 0.0, 0.0)) @ R0 for f in shown] if turntable else [R0]
+    rows = window_transfer(data) if parse_window(window)[0] == "auto" else None
     if sun_split:
         from ..render.lights import Light
         from ..render.sunsplit import split_image, split_light, split_radiance
@@ -217,8 +218,8 @@ def render_cmd(transfer, light_spec, light_intensities, rotate, intensity, camer
                                                      window=window, transfer=rows)
         light = Light(sky_c, split_env, light_spec + " (sun split)")
     else:
-        light = parse_light(light_spec, data.order, window, when=times[0] if times else None,   # bad terms fail here
-                            transfer=rows)
+        light = parse_light(light_spec, data.order, window, when=times[0] if times else None,   # bad terms fail
+                            transfer=rows, rotations=turns)
     cam = make_camera(data, camera, look_at, fov, width, height)
     env = None if background == "black" else light.environment
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below, as one line

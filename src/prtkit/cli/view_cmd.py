@@ -60,7 +60,8 @@ def resolve_lighting(spec: str, order: int, window: str = "auto", transfer=None)
     from ..lighting import BUNDLED_PROBES, bundled_probe
 
     if spec in BUNDLED_PROBES:
-        return spec, np.asarray(probe_from_file(bundled_probe(spec), order, window=window, transfer=transfer)["sh"])
+        probe = probe_from_file(bundled_probe(spec), order, window=window, transfer=transfer)
+        return spec, np.asarray(probe["sh"])
     raise PrtkitError(f"--lighting {spec!r}: not a file, nor a bundled probe ({', '.join(BUNDLED_PROBES)}) "
                       "nor 'sky'")
 
@@ -240,7 +241,8 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
 
             payload = build_light_payload(data, name=file.name, clusters=clusters, vectors=vectors)
         else:
-            payload = build_payload(data, name=file.name, probes=_probes(data.order, (), window, _rows(data, window)),
+            probes = _probes(data.order, (), window, _rows(data, window))
+            payload = build_payload(data, name=file.name, probes=probes,
                                     clusters=clusters, vectors=vectors, daylight=_daylight(daylight, data.order))
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "

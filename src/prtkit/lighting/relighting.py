@@ -53,7 +53,8 @@ def parse_window(spec: str, option: str = "--window") -> tuple[str, float | None
     return m.group(1), width
 
 
-def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW, transfer=None) -> np.ndarray:
+def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW, transfer=None,
+                      rotations=None) -> np.ndarray:
     """(order**2, 3) float64 radiance SH of a probe for relighting, windowed by `window` (`parse_window`).
 
     Parameters
@@ -63,9 +64,11 @@ def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW, transfer=
     window : str
         auto | none | hanning:W | lanczos:W.
     transfer : (n, order**2) or (n, c, order**2) array_like, optional
-        Transfer rows of what will be relit (all samples, a random subset, or rows for several light rotations
-        stacked; prtkit.render.window_transfer makes them from a bake). With it 'auto' uses the exit-radiance
-        criterion, without it the reconstruction criterion (module docstring).
+        Transfer rows of what will be relit (all samples or a random subset; prtkit.render.window_transfer makes
+        them from a bake). With it 'auto' uses the exit-radiance criterion, without it the reconstruction
+        criterion (module docstring).
+    rotations : sequence of (3, 3), optional
+        With `transfer`: every rotation the light will be shown turned by (default: as it is).
 
     Examples
     --------
@@ -79,5 +82,5 @@ def relighting_coeffs(probe, order: int, window: str = RELIGHT_WINDOW, transfer=
     if kind == "auto" and transfer is not None:
         from ..sh.windowing import exit_window
 
-        return exit_window(project_probe(probe, order), transfer)[0]
+        return exit_window(project_probe(probe, order), transfer, rotations)[0]
     return project_probe(probe, order, window=kind, window_width=width)

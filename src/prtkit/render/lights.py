@@ -125,7 +125,7 @@ def daylight(params: dict, order: int, when=None):
     return coeffs, (lambda d: np.asarray(sky.radiance(d), dtype=np.float32)), sky
 
 
-def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None):
+def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None, rotations=None):
     """(coeffs, environment or None, is_probe) for one term."""
     s = spec.strip()
     low = s.lower()
@@ -161,14 +161,16 @@ def _term(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transf
             raise PrtkitError(f"{path}: holds {meta.get('quantity')!r} coefficients; rendering needs radiance")
         return coeffs, sh_environment(coeffs), False
     probe = load_probe(path)
-    return relighting_coeffs(probe, order, window, transfer=transfer), probe_environment(probe), True
+    return relighting_coeffs(probe, order, window, transfer, rotations), probe_environment(probe), True
 
 
-def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None) -> Light:
+def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, transfer=None,
+                rotations=None) -> Light:
     """Resolve a light specification (module docstring) at SH `order`; probe terms are windowed by `window`
     (auto | none | hanning:W | lanczos:W, prtkit.lighting.relighting); `when` (a datetime) sets the time of
     its daylight terms (a time-lapse frame). `transfer`: the rows 'auto' keeps non-negative
-    (prtkit.render.window_transfer); None for the reconstruction criterion.
+    (prtkit.render.window_transfer), under each of `rotations` of the light (default: as it is); None for the
+    reconstruction criterion.
 
     Examples
     --------
@@ -184,7 +186,7 @@ def parse_light(spec: str, order: int, window: str = RELIGHT_WINDOW, when=None, 
         if not term.strip():
             raise PrtkitError(f"light {spec!r}: empty term (join a probe, a coefficient .json, sun:... and "
                               "sky:... with '+')")
-        c, e, is_probe = _term(term, order, window, when, transfer)
+        c, e, is_probe = _term(term, order, window, when, transfer, rotations)
         n = min(len(c), order * order)
         total[:n] += np.asarray(c, dtype=np.float64)[:n]
         if is_probe and env is None:

@@ -32,6 +32,7 @@ from scipy.optimize import minimize
 
 from ..errors import PrtkitError
 from .basis import band_of, check_order, eval_sh, eval_sh_grad
+from .rotation import rotate_sh
 
 __all__ = [
     "hanning_window", "lanczos_window", "apply_window", "reconstruction_minimum", "auto_window", "exit_window",
@@ -243,39 +244,56 @@ def auto_window(coeffs, per_channel: bool = False, tol: float = 0.0, iterations:
     return out.reshape(c.shape), widths
 
 
-#: `exit_window`: an exit radiance counts as non-negative when it is >= -EXIT_TOLERANCE x the largest one.
+#: `exit_window`: an exit radiance counts as non-negative when it is >= -EXIT_TOLERANCE x the largest exit radiance
+#: of the constant band (max_p t_p0 L_0: the same for every window and light rotation).
 EXIT_TOLERANCE = 1e-6
 
 
-def _band_exit(c2: np.ndarray, transfer, order: int) -> np.ndarray:
-    """(rows, channels, order) float64 exit radiance of each band alone: P[p, k, l] = sum_{i in band l}
-    T[p, k, i] c[i, k] (a mono transfer row applies to every channel)."""
+def _rows3(transfer, order: int, channels: int) -> np.ndarray:
+    """The transfer rows as (n, 1 or channels, order**2), shape checked."""
     T = np.asarray(transfer)
     if T.ndim == 2:
         T = T[:, None, :]
     n2 = order * order
-    if T.ndim != 3 or T.shape[-1] != n2 or T.shape[1] not in (1, c2.shape[1]):
-        raise PrtkitError(f"transfer of shape {T.shape} does not match lighting of shape {c2.shape}: expected "
-                          f"(n, {n2}) or (n, c, {n2}) with c 1 or {c2.shape[1]}")
-    out = np.empty((T.shape[0], c2.shape[1], order))
+    if T.ndim != 3 or T.shape[-1] != n2 or T.shape[1] not in (1, channels):
+        raise PrtkitError(f"transfer of shape {T.shape} does not match lighting with {n2} coefficients and "
+                          f"{channels} channels: expected (n, {n2}) or (n, c, {n2}) with c 1 or {channels}")
+    return T
+
+
+def _band_exit(T: np.ndarray, lights: list, order: int) -> np.ndarray:
+    """(rows x lights x channels, order) float32 exit radiance of each band alone, for each light:
+    P[p, r, k, l] = sum_{i in band l} T[p, k, i] L_r[i, k] (a mono transfer row applies to every channel); one
+    matrix product per band (and channel) for all the lights together."""
+    L = np.stack(lights, axis=1)                                          # (order**2, lights, channels)
+    n, nl, nc = T.shape[0], L.shape[1], L.shape[2]
+    out = np.empty((n, nl, nc, order), dtype=np.float32)
     for l in range(order):
         sl = slice(l * l, (l + 1) * (l + 1))
         Tl = np.asarray(T[:, :, sl], dtype=np.float64)                  # (rows, 1 or c, 2l + 1)
         if Tl.shape[1] == 1:
-            out[:, :, l] = Tl[:, 0, :] @ c2[sl]
+            out[..., l] = (Tl[:, 0, :] @ L[sl].reshape(2 * l + 1, nl * nc)).reshape(n, nl, nc)
         else:
-            out[:, :, l] = np.einsum("pki,ik->pk", Tl, c2[sl])
-    return out
+            for k in range(nc):
+                out[:, :, k, l] = Tl[:, k, :] @ L[sl, :, k]
+    return out.reshape(-1, order)
 
 
-def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int = 24):
+def _band_norms(x: np.ndarray, order: int) -> np.ndarray:
+    """(..., order) Euclidean norm of each band of x (..., order**2): rotation invariant."""
+    return np.stack([np.linalg.norm(x[..., l * l:(l + 1) ** 2], axis=-1) for l in range(order)], axis=-1)
+
+
+def exit_window(coeffs, transfer, rotations=None, tol: float = EXIT_TOLERANCE, iterations: int = 24):
     """Gentlest Hanning window under which the relit exit radiance is non-negative (the exit-radiance
     criterion, module docstring): bisection on t = 1 / width as in `auto_window`.
 
-    The exit radiance e_p = sum_i T_pi w_(l(i)) L_i (Sloan, Kautz & Snyder 2002, eq. 7) is linear in the window
-    factors w_l, so it is split once into bands, e_p = sum_l w_l P_pl, and each bisection step is one small
-    product. A sample counts as non-negative when e_p >= -tol * max_p e_p (every channel; all channels share
-    one width, so colours stay in proportion).
+    The exit radiance of sample p under the light turned by R, windowed by factors w_l (Sloan, Kautz & Snyder
+    2002, eq. 7), is linear in the w_l: e_p = sum_l w_l P_pl with P_pl = t_p,l . (D_l(R) L_l), so it is split
+    into bands once and each bisection step is one small product. Rows that no window in [0, 1] and no rotation
+    can make negative are dropped first, exactly: e_p >= t_p0 L_0 - sum_{l>=1} |t_p,l| |L_l| (Cauchy-Schwarz;
+    band norms are rotation invariant). A sample counts as non-negative when e_p >= -tol x max_p t_p0 L_0 (every
+    channel; all channels share one width, so colours stay in proportion).
 
     Parameters
     ----------
@@ -283,7 +301,9 @@ def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int =
         Radiance coefficients, SH axis first.
     transfer : (n, order**2) or (n, k, order**2) array_like, k 1 or c
         Transfer rows of the samples being relit (prtkit's transfer layout; a mono row lights every channel).
-        A random subset of the samples, or rows for several light rotations stacked, are fine.
+    rotations : sequence of (3, 3) rotations, optional
+        The light will be shown turned by each (g(d) = f(R^T d), `prtkit.sh.rotation.rotate_sh`); every one must
+        keep the samples non-negative. Default: only the light as it is.
     tol : float
         Relative tolerance (default EXIT_TOLERANCE).
     iterations : int
@@ -303,7 +323,7 @@ def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int =
     inf
     >>> down = np.array([[0.886, 0.0, -1.023, 0.0]])  # facing -z: exit radiance 0.886 - 1.023 < 0
     >>> w, width = exit_window(c, down)
-    >>> bool((down @ w)[0] >= 0), round(width, 2)
+    >>> bool((down @ w)[0] >= -1e-6 * 0.886), round(width, 2)    # within the tolerance
     (True, 4.19)
     """
     c = np.asarray(coeffs, dtype=np.float64)
@@ -311,14 +331,24 @@ def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int =
     if not np.all(np.isfinite(c)):
         raise PrtkitError("coefficients contain NaN or infinite values")
     c2 = c.reshape(c.shape[0], -1)
-    P = _band_exit(c2, transfer, order)
-    if not np.all(np.isfinite(P)):
+    T = _rows3(transfer, order, c2.shape[1])
+    norms_t = _band_norms(np.asarray(T, dtype=np.float64), order)        # (n, k, order)
+    if not np.all(np.isfinite(norms_t)):
         raise PrtkitError("transfer contains NaN or infinite values")
-    P = P.reshape(-1, order)
+    norms_l = _band_norms(c2.T, order)                                   # (c, order)
+    ambient = np.asarray(T[:, :, 0], dtype=np.float64) * c2[0]            # (n, c): t_p0 L_0, every rotation
+    lower = ambient - (norms_t[:, 0, 1:] @ norms_l[:, 1:].T if norms_t.shape[1] == 1 else
+                       np.einsum("pkl,kl->pk", norms_t[:, :, 1:], norms_l[:, 1:]))
+    scale = max(float(ambient.max()), 0.0) if ambient.size else 0.0
+    at_risk = np.nonzero((lower < -tol * scale).any(axis=1))[0]
+    Tr = np.asarray(T[at_risk])
+    lights = [c2]
+    if rotations is not None:
+        lights = [c2 if R is None else np.asarray(rotate_sh(c2, R), dtype=np.float64) for R in rotations]
+    P = _band_exit(Tr, lights, order) if lights else np.zeros((0, order), np.float32)
 
     def ok(t):
-        e = P @ _hann_by_t(order, t)
-        return bool(e.size == 0 or e.min() >= -tol * max(float(e.max()), 0.0))
+        return bool(P.shape[0] == 0 or (P @ _hann_by_t(order, t).astype(np.float32)).min() >= -tol * scale)
 
     t = 0.0
     if not ok(0.0):
@@ -334,8 +364,8 @@ def exit_window(coeffs, transfer, tol: float = EXIT_TOLERANCE, iterations: int =
     return out, (1.0 / t if t > 0 else np.inf)
 
 
-def window_coefficients(coeffs, kind: str = "none", width: float | None = None,
-                        transfer=None) -> tuple[np.ndarray, dict]:
+def window_coefficients(coeffs, kind: str = "none", width: float | None = None, transfer=None,
+                        rotations=None) -> tuple[np.ndarray, dict]:
     """Window SH coefficients: the single entry point used by the CLI.
 
     Parameters
@@ -351,6 +381,8 @@ def window_coefficients(coeffs, kind: str = "none", width: float | None = None,
         Window width in bands for 'hanning' / 'lanczos'; default `order`.
     transfer : (n, order**2) or (n, k, order**2) array_like, optional
         Transfer rows of what is relit, for 'auto' (`exit_window`); ignored by the other kinds.
+    rotations : sequence of (3, 3), optional
+        With `transfer`: the light rotations it will be shown under (`exit_window`).
 
     Returns
     -------
@@ -375,7 +407,7 @@ def window_coefficients(coeffs, kind: str = "none", width: float | None = None,
     if kind == "none":
         return c.copy(), {"kind": "none", "width": None, "min_before": before, "min_after": before}
     if kind == "auto" and transfer is not None:
-        out, w = exit_window(c, transfer)
+        out, w = exit_window(c, transfer, rotations)
         w = float(w) if np.isfinite(w) else None
     elif kind == "auto":
         out, widths = auto_window(c)
