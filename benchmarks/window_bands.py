@@ -7,7 +7,8 @@ with 2 bounces and R rays; the order-3 transfer is its first 9 coefficients. For
 and 6 it prints, per band l, ||windowed_l|| / ||raw_l|| under the reconstruction criterion (the light itself
 non-negative, `auto_window`, no transfer) and the exit-radiance criterion (every relit sample non-negative,
 `exit_window` with the bake's rows), the lowest relit sample over the brightest, the samples with a negative
-channel under `--window none`, and the time of each window (projection included) with their ratio.
+channel under `--window none`, and the time of each window (projection included) with their ratio; then the
+exit-radiance window of the demo's own call (the light turned by yaw -60 and the 36 frames of its turntable).
 """
 
 from __future__ import annotations
@@ -61,6 +62,17 @@ def main():
             line.append(f"  none           {int((e0 < 0).any(axis=1).sum())} samples with a negative channel; "
                         f"time exit / reconstruction {times['exit'] / times['reconstruction']:.2f}")
             print("\n".join(line))
+    # the demo's own call: the light turned by yaw -60 and by the 36 frames of its turntable after that
+    from prtkit.render.relight import rotation_matrix
+
+    R = rotation_matrix((-60.0, 0.0, 0.0))
+    turns = [rotation_matrix((10.0 * k, 0.0, 0.0)) @ R for k in range(36)]
+    for name in ("uffizi", "grace"):
+        raw = relighting_coeffs(bundled_probe(name), 6, "none")
+        t = time.perf_counter()
+        w = relighting_coeffs(bundled_probe(name), 6, transfer=rows6, rotations=turns)
+        print(f"{name} order 6, the demo's 36 turntable rotations: bands "
+              f"{', '.join(f'{r:.3f}' for r in _ratios(w, raw, 6))}; {time.perf_counter() - t:.2f} s")
 
 
 if __name__ == "__main__":
