@@ -27,8 +27,11 @@ __all__ = ["sun_split", "sun_indirect_transfer", "sun_sh_scale", "SUN_INDIRECT_S
 SUN_INDIRECT_SET = "sunIndirect"
 
 
-def sun_split(probe, order: int, window: str = "auto") -> dict | None:
+def sun_split(probe, order: int, window: str = "auto", transfer=None) -> dict | None:
     """The page's split of a prtkit.lighting.Probe, or None when it has no sun to cut out.
+
+    `transfer` (rows of the bake, prtkit.render.window_transfer) makes the 'auto' window of the cut sky the
+    exit-radiance one, as for the whole probe (prtkit.lighting.relighting).
 
     Returns
     -------
@@ -55,7 +58,7 @@ def sun_split(probe, order: int, window: str = "auto") -> dict | None:
         cut, sun = remove_sun(probe)
     except PrtkitError:            # an overcast or indoor probe: the page's sun stays an added light
         return None
-    return {"sh": np.asarray(relighting_coeffs(cut, order, window), dtype=float).tolist(),
+    return {"sh": np.asarray(relighting_coeffs(cut, order, window, transfer=transfer), dtype=float).tolist(),
             "direction": np.asarray(sun.direction, dtype=float).tolist(),
             "irradiance": np.asarray(sun.irradiance, dtype=float).tolist(),
             "solidAngle": float(sun.solid_angle),
