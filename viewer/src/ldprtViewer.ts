@@ -48,7 +48,7 @@ export class LDPRTViewer {
   private dirty = false;
   private last = 0;
 
-  constructor(canvas: HTMLCanvasElement, base: URL, msaa: string | null, private readonly events: LDPRTEvents) {
+  constructor(canvas: HTMLCanvasElement, base: URL, msaa: string | null, protected readonly events: LDPRTEvents) {
     this.loader = new Loader(base);
     this.stage = new Stage(canvas, msaa);
     this.mixer = new THREE.AnimationMixer(this.root);

@@ -5,9 +5,11 @@
 //   viewer.ts (mesh, probes, light rotation)   sun.ts (sun + shadow map)  output.ts (background, tone map)
 //   ui.ts (panel, light drag, drop)            probeUpload.ts (.hdr upload)  stats.ts (info line, timings)
 //   ldprtUi.ts, ldprtViewer.ts (an LDPRT payload: the skinned glTF, its animations, full/table evaluation)
+//   paramsUi.ts, paramsViewer.ts (a .prtp: thickness-scale / amplitude slider, lobes made per vertex)
 // window.prtViewer = {ready, errors, viewer} is the page's scripting API (benchmarks and tests drive it).
 import { bindUi, panelEvents, showMessage } from './ui';
 import { isLDPRTManifest, startLDPRT } from './ldprtUi';
+import { isParamsManifest, startParams } from './paramsUi';
 import { Viewer } from './viewer';
 
 declare global { interface Window { prtViewer: { ready: boolean; errors: string[]; viewer: Viewer } } }
@@ -16,6 +18,7 @@ async function start() {
   const params = new URLSearchParams(location.search);
   const manifestUrl = params.get('data') ?? 'data/manifest.json';
   if (await isLDPRTManifest(manifestUrl)) return startLDPRT(params, manifestUrl, showMessage);   // ldprtUi.ts
+  if (await isParamsManifest(manifestUrl)) return startParams(params, manifestUrl, showMessage); // paramsUi.ts
   let viewer: Viewer | undefined;
   viewer = new Viewer(document.getElementById('view') as HTMLCanvasElement, new URL('.', location.href),
                       panelEvents(params.get('exposure'), () => viewer), params.get('msaa'));

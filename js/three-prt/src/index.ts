@@ -26,3 +26,6 @@ export {
 } from './LDPRTMaterial.js';
 export { LDPRTExtension, packLDPRTAttributes, type LDPRTAssetInfo, type LDPRTExtensionOptions } from './LDPRTExtension.js';
 export { LDPRT_GLSL } from './ldprtChunks.js';
+export {
+  ParamsLobes, thicknessTap, wrinkleTaps, type ParamsTable, type TranslucencyTable, type WrinkleTable,
+} from './ParamsMaterial.js';

@@ -204,11 +204,11 @@ def render_cmd(model_file, output, mesh, mm_per_unit, thickness_scale, thickness
     click.echo(f"wrote {output}")
 
 
-def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_file, n_frames, az, el, w, h, spp):
-    from ..lighting.analytic import cone_light
+def translucent_inputs(mesh, mm_per_unit, thickness_file):
+    """(vertices, faces, normals, thickness (V,) mm at scale 1) of --mesh / --mm-per-unit / --thickness (shared
+    by `prtkit params render` and `prtkit view X.prtp`)."""
     from ..params.thickness import inward_thickness
-    from ..render.camera import orbit
-    from ..render.params import render_samples, translucent_radiance, vertex_normals
+    from ..render.params import vertex_normals
 
     v, f = _mesh(mesh)
     scale = mm_per_unit or {"bunny": 1000.0, "leaf": 100.0}.get(mesh, 1.0)
@@ -223,42 +223,71 @@ def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_fil
                                      param_hint="--thickness")
     else:
         d = inward_thickness(v, f, v, n, rays=9) * scale
+    return v, f, n, d
+
+
+def view_direction(cam, bounds) -> np.ndarray:
+    """Unit vector from the mesh's centre to the camera."""
+    d = cam.eye - np.asarray(bounds).mean(0)
+    return d / np.linalg.norm(d)
+
+
+def params_view_payload(model_file, mesh, mm_per_unit, thickness_file, n_wrinkles, probes: list, az=0.0, el=10.0):
+    """The viewer payload of `prtkit view X.prtp` (prtkit.viewer.payload_params): the scene `prtkit params render`
+    draws (mesh, thickness or phase, the demo's light first, then `probes`), for the sliders of the page."""
+    from ..params.paramfile import load_params
+    from ..params.translucency import TranslucencyModel
+    from ..render.camera import orbit
+    from ..render.params import WRINKLE_ALBEDO, back_light, wrinkle_light, wrinkle_scene
+    from ..viewer.payload_params import build_params_payload
+
+    model = load_params(model_file)
+    name = Path(model_file).name
+    if isinstance(model, TranslucencyModel):
+        v, f, n, d = translucent_inputs(mesh, mm_per_unit, thickness_file)
+        bounds = np.stack([v.min(0), v.max(0)])
+        light = back_light(view_direction(orbit(az, el, bounds=bounds), bounds), model.order)
+        demo = {"id": "backlight", "label": "cone light behind the mesh", "sh": light}
+        return build_params_payload(model, v, f, n, [demo, *probes], thickness_mm=d, camera=(az, el), name=name)
+    sc = wrinkle_scene(n_wrinkles)
+    demo = {"id": "above", "label": "cone light above the forehead", "sh": wrinkle_light(0.0, model.order)}
+    return build_params_payload(model, sc.vertices, sc.faces, sc.normals, [demo, *probes], tangents=sc.tangents,
+                                phase=sc.phase, falloff=sc.falloff, albedo=WRINKLE_ALBEDO, camera=(az, el),
+                                name=name)
+
+
+def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_file, n_frames, az, el, w, h, spp):
+    from ..render.camera import orbit
+    from ..render.params import back_light, render_samples, translucent_radiance
+
+    v, f, n, d = translucent_inputs(mesh, mm_per_unit, thickness_file)
     d = d * thickness_scale
     bounds = np.stack([v.min(0), v.max(0)])
     cam = orbit(az, el, bounds=bounds, width=w, height=h)
-    view_dir = cam.eye - bounds.mean(0)
-    view_dir /= np.linalg.norm(view_dir)
+    view_dir = view_direction(cam, bounds)
     out = []
     for k in range(n_frames):
         # the light sits behind the mesh, opposite the camera, turning round it over the frames
-        a = 2 * np.pi * k / n_frames
-        back = -view_dir + 0.35 * np.array([np.cos(a), 0.6, np.sin(a)])
-        L = cone_light(back / np.linalg.norm(back), np.radians(12.0), 6.0, model.order)
-        L += cone_light([0.0, 1.0, 0.0], np.pi / 2, 0.05, model.order)
+        L = back_light(view_dir, model.order, 2 * np.pi * k / n_frames)
         out.append(render_samples(v, f, translucent_radiance(model, n, d, L), cam, spp))
     return out
 
 
 def _render_wrinkles(tex, amplitude, n_wrinkles, n_frames, az, el, w, h, spp):
-    from ..lighting.analytic import cone_light
     from ..render.camera import orbit
-    from ..render.params import breathing, forehead_mesh, render_samples, wrinkle_radiance
+    from ..render.params import WRINKLE_ALBEDO, breathing, render_samples, wrinkle_light, wrinkle_radiance, \
+        wrinkle_scene
 
-    v, f, n, t = forehead_mesh()
-    height = v[:, 1].max() - v[:, 1].min()
-    phase = np.mod((v[:, 1] - v[:, 1].min()) / height * n_wrinkles, 1.0)
-    across = np.clip(1.0 - (v[:, 0] / np.abs(v[:, 0]).max()) ** 2, 0.0, 1.0)   # deepest in the middle
+    sc = wrinkle_scene(n_wrinkles)
+    v = sc.vertices
     cam = orbit(az, el, bounds=np.stack([v.min(0), v.max(0)]), width=w, height=h)
     out = []
     for k in range(n_frames):
         A = amplitude if amplitude is not None else (tex.amplitude_max if n_frames == 1
                                                      else breathing(k / n_frames, tex.amplitude_max))
-        a = 2 * np.pi * k / n_frames
-        light = np.array([np.sin(a), 0.9 + 0.5 * np.cos(a), 0.6])     # turning above the forehead
-        L = cone_light(light / np.linalg.norm(light), np.radians(15.0), 3.0, tex.order)
-        L += cone_light([0.0, 0.0, 1.0], np.pi / 2, 0.1, tex.order)
-        rad = wrinkle_radiance(tex, phase, A * across, n, t, L, albedo=(1.0, 0.78, 0.66))
-        out.append(render_samples(v, f, rad, cam, spp))
+        L = wrinkle_light(2 * np.pi * k / n_frames, tex.order)         # turning above the forehead
+        rad = wrinkle_radiance(tex, sc.phase, A * sc.falloff, sc.normals, sc.tangents, L, albedo=WRINKLE_ALBEDO)
+        out.append(render_samples(v, sc.faces, rad, cam, spp))
     return out
 
 

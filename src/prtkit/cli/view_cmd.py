@@ -95,8 +95,17 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--verbose", is_flag=True, help="Log every request.")
 @window_option
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
-def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight):
-    """Serve FILE (.prt, .prtc, .ldprt, or a .prtm/.prtmc matrix bake) in the viewer on 127.0.0.1 until Ctrl-C.
+@click.option("--mesh", default="bunny", show_default=True,
+              help="A translucency .prtp: bunny, leaf or a mesh file (as `prtkit params render`).")
+@click.option("--mm-per-unit", type=float, default=None, help="A translucency .prtp: millimetres per scene unit.")
+@click.option("--thickness", "thickness_file", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              default=None, help="A translucency .prtp: painted thickness per vertex (.npy, mm).")
+@click.option("--wrinkles", "n_wrinkles", type=click.IntRange(1, 64), default=6, show_default=True,
+              help="A wrinkle .prtp: wrinkles across the forehead.")
+def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight, mesh,
+             mm_per_unit, thickness_file, n_wrinkles):
+    """Serve FILE (.prt, .prtc, .ldprt, .prtp, or a .prtm/.prtmc matrix bake) in the viewer on 127.0.0.1 until
+    Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
     """
@@ -104,7 +113,19 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
     from ..viewer.payload_ldprt import build_ldprt_payload, is_ldprt_file
     from ..viewer.server import PROBE_API
 
-    if is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
+    from ..params.paramfile import is_params_file
+
+    if is_params_file(file):    # a parameterised model: thickness / amplitude sliders (viewer/src/params*.ts)
+        from ..params.paramfile import load_params
+        from .params_cmd import params_view_payload
+
+        if mm_per_unit is not None and not (np.isfinite(mm_per_unit) and mm_per_unit > 0):
+            raise click.BadParameter(f"must be positive and finite, got {mm_per_unit}", param_hint="--mm-per-unit")
+        if port:
+            _check_port(port)
+        payload = params_view_payload(file, mesh, mm_per_unit, thickness_file, n_wrinkles,
+                                      _probes(load_params(file).order, probes, window))
+    elif is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
         from ..ldprt.model import load_ldprt
 
         model = load_ldprt(file)

@@ -16,7 +16,11 @@ from ..errors import PrtkitError
 from .renderer import View
 
 __all__ = ["leaf_mesh", "forehead_mesh", "vertex_normals", "shade_transfer", "render_samples",
-           "translucent_radiance", "wrinkle_radiance", "compression_amplitude", "breathing"]
+           "translucent_radiance", "wrinkle_radiance", "compression_amplitude", "breathing", "back_light",
+           "wrinkle_scene", "wrinkle_light", "WRINKLE_ALBEDO"]
+
+#: The forehead's skin colour (linear RGB) in the wrinkle demo (`prtkit params render`, the viewer).
+WRINKLE_ALBEDO = (1.0, 0.78, 0.66)
 
 
 def vertex_normals(vertices, faces) -> np.ndarray:
@@ -115,6 +119,37 @@ def wrinkle_radiance(texture, phase, amplitude, normals, tangents, light, albedo
     t /= np.linalg.norm(t, axis=1, keepdims=True)
     F = np.stack([t, n, np.cross(t, n)], axis=2)                   # columns t, n, t x n
     return shade_transfer(texture.transfer(phase, amplitude, F), light) * np.asarray(albedo, np.float64)
+
+
+def back_light(view_dir, order: int, turn: float = 0.0) -> np.ndarray:
+    """(order**2, 3) SH of the translucency demo's light: a small cone (12 degrees, 6 units) behind the mesh,
+    opposite the unit `view_dir` (mesh to camera), tilted up and turned round by `turn` radians, plus a dim sky."""
+    from ..lighting.analytic import cone_light
+
+    back = -np.asarray(view_dir, np.float64) + 0.35 * np.array([np.cos(turn), 0.6, np.sin(turn)])
+    L = cone_light(back / np.linalg.norm(back), np.radians(12.0), 6.0, order)
+    return L + cone_light([0.0, 1.0, 0.0], np.pi / 2, 0.05, order)
+
+
+def wrinkle_scene(n_wrinkles: int = 6) -> SimpleNamespace:
+    """The wrinkle demo: `forehead_mesh` with `n_wrinkles` wrinkles across it (phase from the height) and an
+    amplitude falloff, deepest in the middle, 0 at the sides. Fields vertices, faces, normals, tangents (V, 3),
+    phase, falloff (V,) float64."""
+    v, f, n, t = forehead_mesh()
+    height = v[:, 1].max() - v[:, 1].min()
+    phase = np.mod((v[:, 1] - v[:, 1].min()) / height * n_wrinkles, 1.0)
+    falloff = np.clip(1.0 - (v[:, 0] / np.abs(v[:, 0]).max()) ** 2, 0.0, 1.0)
+    return SimpleNamespace(vertices=v, faces=f, normals=n, tangents=t, phase=phase, falloff=falloff)
+
+
+def wrinkle_light(turn: float, order: int) -> np.ndarray:
+    """(order**2, 3) SH of the wrinkle demo's light: a cone (15 degrees, 3 units) above the forehead, turned by
+    `turn` radians, plus a dim fill from the front."""
+    from ..lighting.analytic import cone_light
+
+    light = np.array([np.sin(turn), 0.9 + 0.5 * np.cos(turn), 0.6])
+    L = cone_light(light / np.linalg.norm(light), np.radians(15.0), 3.0, order)
+    return L + cone_light([0.0, 0.0, 1.0], np.pi / 2, 0.1, order)
 
 
 def breathing(time, amplitude_max: float) -> float:
