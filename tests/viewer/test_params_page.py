@@ -39,6 +39,7 @@ return v.readLinear({W}, {H});"""}
 SLIDER = """
 const v = window.prtViewer.viewer, s = document.getElementById('paramsValue');
 s.value = '{pos}'; s.dispatchEvent(new Event('input'));
+await new Promise((r) => setTimeout(r, 300));        // the info line is written by the next frame
 return {{value: v.value, label: document.getElementById('paramsLabel').textContent,
          info: document.getElementById('info').textContent, ms: v.lobes.updateMs}};"""
 
@@ -79,12 +80,12 @@ def test_translucency_thickness_scale_matches_cpu(data_dir, tmp_path, drive, pag
 
     path = data_dir / "params" / "skin1_fitted.prtp"
     model = load_params(path)
-    payload = params_view_payload(path, "leaf", None, None, 6, [])
+    payload = params_view_payload(path, "leaf", None, None, 6, [], 0.0, 40.0)    # from above: the leaf's face
     m = payload.manifest
     assert m["format"] == "prtkit.view.params" and m["model"] == "translucency" and m["order"] == 6
     v, f, n, d = translucent_inputs("leaf", None, None)
     bounds = np.stack([v.min(0), v.max(0)])
-    cam = orbit(0.0, 10.0, bounds=bounds, width=W, height=H)
+    cam = orbit(0.0, 40.0, bounds=bounds, width=W, height=H)
     L = back_light(view_direction(cam, bounds), model.order)
     assert np.allclose(np.asarray(m["probes"][0]["sh"]), L)
 
@@ -93,7 +94,7 @@ def test_translucency_thickness_scale_matches_cpu(data_dir, tmp_path, drive, pag
     reference.cam = cam
     ui = _compare(drive, page_errors, decode_linear, cpu_ref, payload, [0.3, 4.0], reference,
                   [{"eval": SLIDER.format(pos=np.log10(2.0))}])
-    assert abs(ui[0]["value"] - 2.0) < 1e-9 and "x2.00" in ui[0]["label"] and "thickness scale 2.00" in ui[0]["info"]
+    assert abs(ui[0]["value"] - 10 ** 0.3) < 1e-9 and "x2.00" in ui[0]["label"] and "thickness scale 2.00" in ui[0]["info"]
 
 
 def test_wrinkle_amplitude_matches_cpu(data_dir, drive, page_errors, decode_linear, cpu_ref):

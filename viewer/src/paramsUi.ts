@@ -76,7 +76,7 @@ function bind(v: ParamsViewer, exposure: string | null) {
   v.bgMesh.visible = false;
   const value = $<HTMLInputElement>('paramsValue');
   if (v.params.model === 'wrinkles') value.max = String(v.range[1]);
-  value.oninput = () => { v.play(false); v.setValue(fromSlider(v, Number(value.value))); };
+  value.oninput = () => { const x = fromSlider(v, Number(value.value)); v.play(false); v.setValue(x); };
   const play = $<HTMLButtonElement>('paramsPlay');
   if (play) play.onclick = () => v.play(!v.playing);
   $<HTMLInputElement>('paramsSpin').onchange = (e) => v.spin((e.target as HTMLInputElement).checked);

@@ -99,7 +99,8 @@ export class ParamsLobes {
       geometry.setAttribute(`ldprtAxis${k}`, a);
       this.axes.push(a);
     }
-    this.material = new LDPRTMaterial(ldprtShading(this.model, 'full'), !wrinkles, parameters);
+    // no colour attribute: the albedo is `color` alone (PRTMaterial defaults to vertex colours)
+    this.material = new LDPRTMaterial(ldprtShading(this.model, 'full'), !wrinkles, { vertexColors: false, ...parameters });
   }
 
   /** Remake the lobes for a thickness scale (translucency) or an amplitude (wrinkles). */
