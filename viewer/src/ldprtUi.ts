@@ -48,10 +48,18 @@ export async function startLDPRT(params: URLSearchParams, manifestUrl: string,
   });
   const api = { ready: false, errors: [] as string[], viewer: v };
   (window as unknown as { prtViewer: typeof api }).prtViewer = api;
-  try {
+  await loadOrReport(api, showMessage, async () => {
     await v.load(manifestUrl, { probe: params.get('probe'), evaluation: params.get('evaluation'),
                                 animation: params.get('animation') });
     bind(v, params.get('exposure'));
+  });
+}
+
+/** Run `load`; then the page is ready, or its error is shown and kept in `api.errors` (for tests). */
+export async function loadOrReport(api: { ready: boolean; errors: string[] }, showMessage: (text: string) => void,
+                                   load: () => Promise<void>): Promise<void> {
+  try {
+    await load();
     api.ready = true;
   } catch (err) {
     const msg = `could not load the data: ${(err as Error).message}`;
@@ -73,15 +81,21 @@ function sync(v: LDPRTViewer) {
 
 function bind(v: LDPRTViewer, exposure: string | null) {
   const m: LDPRTManifest = v.manifest;
-  options($('probe'), m.probes.map((p) => [p.id, p.label]), v.probe.id);
   options($('ldprtAnim'), [['', 'rest pose'], ...m.animations.map((a): [string, string] => [a.name, `${a.name} (${a.duration.toFixed(2)} s)`])],
           v.animation ?? '');
   $<HTMLSelectElement>('ldprtEval').onchange = (e) => v.setEvaluation((e.target as HTMLSelectElement).value as LDPRTEvaluation);
-  $<HTMLSelectElement>('probe').onchange = (e) => { v.setProbe((e.target as HTMLSelectElement).value).catch(console.error); };
   $<HTMLSelectElement>('ldprtAnim').onchange = (e) => v.setAnimation((e.target as HTMLSelectElement).value || null);
   $<HTMLButtonElement>('ldprtPlay').onclick = () => v.play(!v.playing);
   $<HTMLInputElement>('ldprtTime').oninput = (e) => { v.play(false); v.setTime(Number((e.target as HTMLInputElement).value)); };
   $<HTMLInputElement>('ldprtSpin').onchange = (e) => v.spin((e.target as HTMLInputElement).checked);
+  bindLightPanel(v, exposure);
+  sync(v);
+}
+
+/** The panel's lighting controls (#probe, #background, #resetLight, #exposure), the light drag and resizing. */
+export function bindLightPanel(v: LDPRTViewer, exposure: string | null) {
+  options($('probe'), v.manifest.probes.map((p) => [p.id, p.label]), v.probe.id);
+  $<HTMLSelectElement>('probe').onchange = (e) => { v.setProbe((e.target as HTMLSelectElement).value).catch(console.error); };
   $<HTMLInputElement>('background').onchange = (e) => {
     v.bgMesh.visible = (e.target as HTMLInputElement).checked && !!v.probe.background;
     v.requestRender();
@@ -100,5 +114,4 @@ function bind(v: LDPRTViewer, exposure: string | null) {
   bindLightDrag(v);
   window.addEventListener('resize', () => v.resize());
   v.resize();
-  sync(v);
 }

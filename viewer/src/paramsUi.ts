@@ -1,7 +1,7 @@
 // The page of the parameterised-model viewer (prtkit view X.prtp): the slider (thickness scale, or amplitude
 // with play/pause of its time curve), lighting, exposure, light spin, and window.prtViewer for tests.
 import { ParamsViewer } from './paramsViewer';
-import { bindLightDrag } from './ui';
+import { bindLightPanel, loadOrReport } from './ldprtUi';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
@@ -24,7 +24,7 @@ function panel(model: string): string {
   <label>lighting <select id="probe"></select></label>
   <label>exposure <input id="exposure" type="range" min="-8" max="8" step="0.1" value="0"><span id="exposureValue"></span></label>
   <label>rotate the light <input id="paramsSpin" type="checkbox"></label>
-  <label>probe as background <input id="background" type="checkbox"></label>
+  <label>probe as background <input id="background" type="checkbox" checked></label>
   <button id="resetLight">reset light rotation</button>
   <div class="hint">${model}: lobes made from the parameter per vertex, LDPRT shading on the GPU · drag: orbit · shift+drag or right-drag: rotate the light</div>`;
 }
@@ -38,18 +38,12 @@ export async function startParams(params: URLSearchParams, manifestUrl: string,
   });
   const api = { ready: false, errors: [] as string[], viewer: v };
   (window as unknown as { prtViewer: typeof api }).prtViewer = api;
-  try {
+  await loadOrReport(api, showMessage, async () => {
     const m = await (await fetch(new URL(manifestUrl, location.href))).json() as { model: string };
     $('panel').innerHTML = panel(m.model);
     await v.load(manifestUrl, { probe: params.get('probe'), value: params.get('value') });
     bind(v, params.get('exposure'));
-    api.ready = true;
-  } catch (err) {
-    const msg = `could not load the data: ${(err as Error).message}`;
-    api.errors.push(msg);
-    showMessage(msg);
-    console.error(msg);
-  }
+  });
 }
 
 /** Slider position <-> value: log10 of the thickness scale, or the amplitude. */
@@ -66,36 +60,12 @@ function sync(v: ParamsViewer) {
 }
 
 function bind(v: ParamsViewer, exposure: string | null) {
-  const sel = $<HTMLSelectElement>('probe');
-  for (const p of v.params.probes) {
-    const o = document.createElement('option');
-    o.value = p.id; o.textContent = p.label; sel.appendChild(o);
-  }
-  sel.value = v.probe.id;
-  sel.onchange = () => { v.setProbe(sel.value).then(() => { v.bgMesh.visible &&= $<HTMLInputElement>('background').checked; }).catch(console.error); };
-  v.bgMesh.visible = false;
   const value = $<HTMLInputElement>('paramsValue');
   if (v.params.model === 'wrinkles') value.max = String(v.range[1]);
   value.oninput = () => { const x = fromSlider(v, Number(value.value)); v.play(false); v.setValue(x); };
   const play = $<HTMLButtonElement>('paramsPlay');
   if (play) play.onclick = () => v.play(!v.playing);
   $<HTMLInputElement>('paramsSpin').onchange = (e) => v.spin((e.target as HTMLInputElement).checked);
-  $<HTMLInputElement>('background').onchange = (e) => {
-    v.bgMesh.visible = (e.target as HTMLInputElement).checked && !!v.probe.background;
-    v.requestRender();
-  };
-  $<HTMLButtonElement>('resetLight').onclick = () => v.setLightRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]);
-  const ev = $<HTMLInputElement>('exposure');
-  ev.oninput = () => {
-    const e = Number(ev.value);
-    v.stage.outputUniforms.uExposure.value = Math.pow(2, e);
-    $('exposureValue').textContent = `${e >= 0 ? '+' : ''}${e.toFixed(1)} EV`;
-    v.requestRender();
-  };
-  ev.value = String(exposure !== null ? Number(exposure) : 0);
-  ev.dispatchEvent(new Event('input'));
-  bindLightDrag(v);
-  window.addEventListener('resize', () => v.resize());
-  v.resize();
+  bindLightPanel(v, exposure);
   sync(v);
 }
