@@ -135,15 +135,21 @@ return {a0, a1: v.value, t: v.time, playing, label, amax: v.range[1]};"""}
     assert abs(p["a0"] - breathing(0.1, 0.3)) < 1e-9 and abs(p["a1"] - breathing(p["t"], 0.3)) < 1e-9
 
 
-def test_view_cli_rejects_a_broken_prtp(tmp_path, capsys):
-    """`prtkit view X.prtp` on a file that is not a .prtp: one line naming it, exit 2, no server."""
+def test_view_cli_rejects_bad_input(tmp_path, capsys, data_dir):
+    """`prtkit view X.prtp` on a file that is not a .prtp, with a bad --mm-per-unit, or a painted thickness of the
+    wrong length: one line naming the file or option, exit 2, no server."""
     from prtkit.cli.main import main
 
     bad = tmp_path / "broken.prtp"
     bad.write_bytes(b"not an npz container")
-    assert main(["view", str(bad)]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "broken.prtp" in err[0]
+    painted = tmp_path / "painted.npy"
+    np.save(painted, np.ones(5))
+    skin = str(data_dir / "params" / "skin1_fitted.prtp")
+    for args, what in (([str(bad)], "broken.prtp"), ([skin, "--mm-per-unit", "-1"], "--mm-per-unit"),
+                       ([skin, "--mesh", "leaf", "--thickness", str(painted)], "painted.npy")):
+        assert main(["view", *args]) == 2, args
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and what in err[0], err
 
 
 def test_payload_rejects_missing_parameters(data_dir):

@@ -13,7 +13,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
-from .params import OUTPUT_DIR, OUTPUT_FILE
+from .params import OUTPUT_DIR, OUTPUT_FILE, FiniteFloat
 from .window_option import window_option
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
@@ -97,7 +97,8 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
 @click.option("--daylight", default=None, help=DAYLIGHT_HELP)
 @click.option("--mesh", default="bunny", show_default=True,
               help="A translucency .prtp: bunny, leaf or a mesh file (as `prtkit params render`).")
-@click.option("--mm-per-unit", type=float, default=None, help="A translucency .prtp: millimetres per scene unit.")
+@click.option("--mm-per-unit", type=FiniteFloat(0.0, min_open=True, unit="mm"), default=None,
+              help="A translucency .prtp: millimetres per scene unit (default: bunny 1000, leaf 100, files 1).")
 @click.option("--thickness", "thickness_file", type=click.Path(exists=True, dir_okay=False, path_type=Path),
               default=None, help="A translucency .prtp: painted thickness per vertex (.npy, mm).")
 @click.option("--wrinkles", "n_wrinkles", type=click.IntRange(1, 64), default=6, show_default=True,
@@ -119,8 +120,6 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
         from ..params.paramfile import load_params
         from .params_cmd import params_view_payload
 
-        if mm_per_unit is not None and not (np.isfinite(mm_per_unit) and mm_per_unit > 0):
-            raise click.BadParameter(f"must be positive and finite, got {mm_per_unit}", param_hint="--mm-per-unit")
         if port:
             _check_port(port)
         payload = params_view_payload(file, mesh, mm_per_unit, thickness_file, n_wrinkles,
