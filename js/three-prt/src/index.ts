@@ -37,3 +37,6 @@ export {
 } from './ProbeVolumeShading.js';
 export { ProbeQueryPass } from './ProbeQuery.js';
 export { BSplineVolume, type BSplineLevelData, type BSplineVolumeData } from './BSplineVolume.js';
+export {
+  ParamsLobes, thicknessTap, wrinkleTaps, type ParamsTable, type TranslucencyTable, type WrinkleTable,
+} from './ParamsMaterial.js';

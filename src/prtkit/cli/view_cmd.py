@@ -13,7 +13,7 @@ import click
 import numpy as np
 
 from ..errors import PrtkitError
-from .params import OUTPUT_DIR, OUTPUT_FILE
+from .params import OUTPUT_DIR, OUTPUT_FILE, FiniteFloat
 from .window_option import window_option
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
@@ -111,19 +111,37 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
               help="A moving object's own vertex bake (.prt or .prtc), dragged through the scene (needs --volume).")
 @click.option("--object-at", default=None, metavar="X,Y,Z", help="Where --object starts [default: low in the volume].")
 @click.option("--object-scale", default=1.0, show_default=True, type=float, help="--object's scale.")
+@click.option("--mesh", default="bunny", show_default=True,
+              help="A translucency .prtp: bunny, leaf or a mesh file (as `prtkit params render`).")
+@click.option("--mm-per-unit", type=FiniteFloat(0.0, min_open=True, unit="mm"), default=None,
+              help="A translucency .prtp: millimetres per scene unit (default: bunny 1000, leaf 100, files 1).")
+@click.option("--thickness", "thickness_file", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              default=None, help="A translucency .prtp: painted thickness per vertex (.npy, mm).")
+@click.option("--wrinkles", "n_wrinkles", type=click.IntRange(1, 64), default=6, show_default=True,
+              help="A wrinkle .prtp: wrinkles across the forehead.")
 def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight, volume_file,
-             object_file, object_at, object_scale):
-    """Serve FILE (.prt, .prtc, .ldprt, or a .prtm/.prtmc matrix bake) in the viewer on 127.0.0.1 until Ctrl-C.
+             object_file, object_at, object_scale, mesh, mm_per_unit, thickness_file, n_wrinkles):
+    """Serve FILE (.prt, .prtc, .ldprt, .prtp, or a .prtm/.prtmc matrix bake) in the viewer on 127.0.0.1 until
+    Ctrl-C.
 
     In the page: drag to orbit, shift+drag or right-drag to rotate the light, drop a .hdr to light with it.
     With --volume and --object: drag the object (or use the arrow keys, PageUp/PageDown) through the scene,
     lit by the volume (docs/volume.md).
     """
+    from ..params.paramfile import is_params_file
     from ..viewer import build_payload, make_server
     from ..viewer.payload_ldprt import build_ldprt_payload, is_ldprt_file
     from ..viewer.server import PROBE_API
 
-    if is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
+    if is_params_file(file):    # a parameterised model: thickness / amplitude sliders (viewer/src/params*.ts)
+        from ..params.paramfile import load_params
+        from .params_cmd import params_view_payload
+
+        if port:
+            _check_port(port)
+        payload = params_view_payload(file, mesh, mm_per_unit, thickness_file, n_wrinkles,
+                                      _probes(load_params(file).order, probes, window))
+    elif is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
         from ..ldprt.model import load_ldprt
 
         model = load_ldprt(file)
