@@ -155,20 +155,30 @@ def viewer_url(payload):
     srv.server_close()
 
 
-@pytest.fixture(scope="session")
-def static_site(bunny, probes, tmp_path_factory):
-    """(url, folder): `prtkit export --web` output of the fixture, served by a plain static server."""
+def _static_site(bunny, probes, tmp_path_factory, window: str):
     from prtkit.viewer import build_payload, write_web_bundle
 
     _, prt, prtc = bunny
     folder = tmp_path_factory.mktemp("site")
     write_web_bundle(build_payload(prt, name="bunny.prt", probes=probes, compressed_form=prtc,
-                                   show_progress=False), folder)
+                                   show_progress=False, window=window), folder)
     handler = partial(_QuietHandler, directory=str(folder))
     srv = ThreadingHTTPServer(("127.0.0.1", 0), handler)
     yield _serve(srv), folder
     srv.shutdown()
     srv.server_close()
+
+
+@pytest.fixture(scope="session")
+def static_site(bunny, probes, tmp_path_factory):
+    """(url, folder): `prtkit export --web` output of the fixture, served by a plain static server."""
+    yield from _static_site(bunny, probes, tmp_path_factory, "auto")
+
+
+@pytest.fixture(scope="session")
+def static_site_unwindowed(bunny, probes, tmp_path_factory):
+    """The same site exported with `--window none`: a dropped .hdr is projected without a window."""
+    yield from _static_site(bunny, probes, tmp_path_factory, "none")
 
 
 class _QuietHandler(SimpleHTTPRequestHandler):

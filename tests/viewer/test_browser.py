@@ -158,6 +158,24 @@ def test_static_export_page_projects_a_dropped_hdr(drive, static_site, data_dir,
     assert np.abs(np.array(res[2]) - light).max() < 2e-3 * np.abs(light[0]).max()
 
 
+def test_static_export_page_honours_window_none(drive, static_site_unwindowed, data_dir, page_errors):
+    """`export --web --window none`: the page projects a dropped .hdr without a window (the manifest carries the
+    spec); the windowed projection differs from it by far more than the tolerance, so the check can fail."""
+    from prtkit.lighting.relighting import relighting_coeffs
+
+    url, folder = static_site_unwindowed
+    assert json.loads((folder / "data" / "manifest.json").read_text())["window"] == "none"
+    hdr = data_dir / "probes" / "uffizi_latlong_256x128.hdr"
+    steps = [{"drop": {"path": str(hdr), "name": "uffizi.hdr"}},
+             {"eval": "const v = window.prtViewer.viewer; return v.probes[v.probes.length - 1].sh;"}]
+    out = drive({"url": url, "steps": steps})
+    assert page_errors(out) == []
+    got, raw = np.array(out["results"][1]), relighting_coeffs(hdr, 3, "none")
+    scale = np.abs(raw[0]).max()
+    assert np.abs(got - raw).max() < 2e-3 * scale
+    assert np.abs(relighting_coeffs(hdr, 3) - raw).max() > 20 * 2e-3 * scale
+
+
 def test_production_bundle_has_no_test_hooks():
     """The page's only global is the documented scripting API (window.prtViewer = {ready, errors, viewer});
     the SH, glTF and LightProbe checks run on three-prt's harness page (test_three_prt.py) instead."""

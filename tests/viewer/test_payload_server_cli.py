@@ -6,6 +6,7 @@ import json
 import socket
 import subprocess
 import sys
+import threading
 import urllib.error
 import urllib.request
 from dataclasses import replace
@@ -107,6 +108,41 @@ def test_server_routes_and_bad_requests(viewer_url, payload):
     except urllib.error.HTTPError as e:
         assert e.code == 400 and "cat.png: not a Radiance .hdr" in json.loads(e.read())["error"]
     assert _get(viewer_url + "data/manifest.json")[0] == 200       # still serving
+
+
+def _post_probe(srv, hdr) -> np.ndarray:
+    """The SH the server answers for the dropped file `hdr` (order 3), then the server is stopped."""
+    import re
+
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    try:
+        url = f"http://127.0.0.1:{srv.server_address[1]}/"
+        token = re.search(rb'name="prtkit-token" content="([^"]+)"', _get(url)[1]).group(1).decode()
+        req = urllib.request.Request(url + "api/probe?order=3&name=u.hdr", data=hdr.read_bytes(), method="POST",
+                                     headers={"Origin": url.rstrip("/"), "X-Prtkit-Token": token})
+        with urllib.request.urlopen(req, timeout=30) as r:
+            return np.array(json.loads(r.read())["sh"])
+    finally:
+        srv.shutdown()
+        srv.server_close()
+
+
+def test_server_windows_a_dropped_probe_as_the_manifest_says(payload, data_dir):
+    """`prtkit view --window W` reaches the server's projection of a dropped .hdr (manifest["window"])."""
+    from prtkit.lighting.relighting import relighting_coeffs
+    from prtkit.viewer import make_server
+
+    hdr = data_dir / "probes" / "uffizi_latlong_256x128.hdr"
+    got, before = {}, payload.manifest.get("window")
+    try:
+        for window in ("auto", "none"):
+            payload.manifest["window"] = window
+            got[window] = _post_probe(make_server(payload), hdr)
+    finally:
+        payload.manifest["window"] = before
+    for window in ("auto", "none"):
+        assert np.allclose(got[window], relighting_coeffs(hdr, 3, window), atol=1e-6), window
+    assert np.abs(got["auto"] - got["none"]).max() > 0.05 * np.abs(got["none"][0]).max()
 
 
 def test_port_in_use_is_a_clear_error(payload, bunny, capsys):

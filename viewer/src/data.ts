@@ -45,6 +45,8 @@ export interface Manifest {
   sets: TransferSet[]; defaultSet: string;
   probes: Probe[]; defaultProbe: string;
   server?: { probeApi: string };
+  /** How a dropped .hdr is windowed (`--window`: auto | none | hanning[:W] | lanczos[:W]); absent: auto. */
+  window?: string;
   daylight?: Daylight;
   /** The bake's bounces >= 1, lit by a probe's sun (prtkit.viewer.payload_sun); absent without bounce parts. */
   sunIndirect?: TransferSet;

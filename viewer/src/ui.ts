@@ -139,7 +139,8 @@ function bindDrop(v: Viewer) {
     guard((async () => {
       const bytes = new Uint8Array(await f.arrayBuffer());
       showMessage(`projecting ${f.name} ...`, false);
-      const up = await projectUpload(f.name, bytes, v.manifest.order, v.manifest.server?.probeApi ?? null);
+      const up = await projectUpload(f.name, bytes, v.manifest.order, v.manifest.server?.probeApi ?? null,
+                                     v.manifest.window);
       await v.addProbe(up.probe, up.image);
       showMessage('');
     })());

@@ -166,9 +166,11 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
         else:
             payload = build_payload(data, name=file.name, probes=_probes(data.order, probes, window,
                                                                          _rows(data, window)),
-                                    clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day)
+                                    clusters=clusters, vectors=vectors, server_api=PROBE_API, daylight=day,
+                                    window=window)
         if moving is not None:
             moving(payload)
+    payload.manifest.setdefault("window", window)   # how a dropped .hdr is windowed (every payload kind)
     srv = make_server(payload, port=port, quiet=not verbose)
     url = f"http://127.0.0.1:{srv.server_address[1]}/"
     click.echo(f"prtkit view: {file.name} at {url}  ({payload.total_bytes() / 2**20:.2f} MiB of data; "
@@ -266,7 +268,9 @@ def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl
         else:
             probes = _probes(data.order, (), window, _rows(data, window))
             payload = build_payload(data, name=file.name, probes=probes,
-                                    clusters=clusters, vectors=vectors, daylight=_daylight(daylight, data.order))
+                                    clusters=clusters, vectors=vectors, daylight=_daylight(daylight, data.order),
+                                    window=window)
+        payload.manifest.setdefault("window", window)   # the page windows a dropped .hdr the same way
         index = write_web_bundle(payload, web_dir)
         click.echo(f"prtkit export: viewer site in {web_dir} ({payload.total_bytes() / 2**20:.2f} MiB of data); "
                    f"serve it with any static server, e.g. `python -m http.server -d {web_dir}` ({index.name})")

@@ -132,7 +132,8 @@ def _total_label(prt: PRTData) -> str:
 
 def build_payload(data, name: str = "bake", probes: list[dict] | None = None, clusters: int = 64,
                   vectors: int = 8, compress: bool = True, server_api: str | None = None,
-                  show_progress: bool = True, compressed_form=None, daylight: dict | None = None) -> Payload:
+                  show_progress: bool = True, compressed_form=None, daylight: dict | None = None,
+                  window: str = "auto") -> Payload:
     """Build the viewer payload of a PRTData (.prt) or PRTCData (.prtc) vertex or texel bake, or of a matrix
     bake (.prtm, .prtmc: `prtkit.viewer.payload_glossy`).
 
@@ -153,6 +154,9 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         For a .prt: use this compression of it instead of compressing here.
     daylight : dict, optional
         From `prtkit.viewer.daylight.daylight_tables` at the bake's order: the page's time slider.
+    window : str
+        How a probe dropped on the page is windowed (`--window`: auto | none | hanning[:W] | lanczos[:W]), by
+        the server or, in a static export, by three-prt's `windowSH` in the page.
 
     Returns
     -------
@@ -163,8 +167,10 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
     if getattr(data, "order_out", None) is not None:      # a matrix bake (.prtm, .prtmc): glossy shading
         from .payload_glossy import glossy_payload
 
-        return glossy_payload(data, name=name, probes=probes, clusters=clusters, vectors=vectors,
-                              server_api=server_api, show_progress=show_progress, daylight=daylight)
+        p = glossy_payload(data, name=name, probes=probes, clusters=clusters, vectors=vectors,
+                           server_api=server_api, show_progress=show_progress, daylight=daylight)
+        p.manifest["window"] = window
+        return p
     is_prtc = isinstance(data, PRTCData)
     if not isinstance(data, (PRTData, PRTCData)):
         raise PrtkitError(f"{name}: not a PRT bake (got {type(data).__name__})")
@@ -279,6 +285,7 @@ def build_payload(data, name: str = "bake", probes: list[dict] | None = None, cl
         p.manifest["daylight"] = entry
     if server_api:
         p.manifest["server"] = {"probeApi": server_api}
+    p.manifest["window"] = window
     return p
 
 

@@ -60,7 +60,7 @@ def probe_from_file(path, order: int, probe_id: str | None = None, label: str | 
             "sunSplit": sun_split(probe, order, window, transfer=transfer)}
 
 
-def probe_from_bytes(data: bytes, name: str, order: int) -> dict:
+def probe_from_bytes(data: bytes, name: str, order: int, window: str = "auto") -> dict:
     """Viewer probe from the bytes of a dropped file; PrtkitError naming `name` if it is not an HDR image."""
     if not data.startswith(b"#?"):
         raise PrtkitError(f"{name}: not a Radiance .hdr image (it does not start with '#?RADIANCE')")
@@ -68,7 +68,7 @@ def probe_from_bytes(data: bytes, name: str, order: int) -> dict:
         path = Path(tmp) / "dropped.hdr"
         path.write_bytes(data)
         try:
-            p = probe_from_file(path, order, probe_id=f"user:{name}", label=name)
+            p = probe_from_file(path, order, probe_id=f"user:{name}", label=name, window=window)
         except PrtkitError as e:
             raise PrtkitError(str(e).replace(str(path), name)) from None
         except (ValueError, OSError) as e:

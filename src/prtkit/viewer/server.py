@@ -205,7 +205,7 @@ class _Handler(BaseHTTPRequestHandler):
             body = self.rfile.read(length)
             from .probes import probe_from_bytes
 
-            probe = probe_from_bytes(body, name, order)
+            probe = probe_from_bytes(body, name, order, window=self.payload.manifest.get("window", "auto"))
             k, ref = self._keep_background(np.asarray(probe["background"], np.float32))
             entry = {"id": f"{probe['id']}#{k}", "label": probe["label"], "sh": np.asarray(probe["sh"]).tolist(),
                      "background": ref}
