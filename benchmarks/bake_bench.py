@@ -41,7 +41,7 @@ def case_bunny() -> dict:
 
     from prtkit._util import n_threads
     from prtkit.bake import bake
-    from prtkit.bake.api import _World
+    from prtkit.bake.api import World
     from prtkit.bake.settings import BakeSettings, default_bounce_rays
     from prtkit.scene.offset import OFFSET_FRACTION
     from prtkit.bake.sampling import STREAM_SOURCES, cosine_pattern, generate_rays, sample_frames
@@ -58,7 +58,7 @@ def case_bunny() -> dict:
     m = prt.metadata
 
     # Embree alone: the very same rays, chunks, queries and threads, generated beforehand (not timed).
-    world = _World(scene, BakeSettings(order=order, rays=rays, bounces=bounces))
+    world = World(scene, BakeSettings(order=order, rays=rays, bounces=bounces))
     sources = world.sources()  # vertices and surface-cache points: the samples the bake casts rays from
     rb = default_bounce_rays(rays)
     caster = RayCaster(world.positions, world.faces)

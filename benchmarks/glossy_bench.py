@@ -35,7 +35,7 @@ def main():
     from threadpoolctl import threadpool_limits
 
     from prtkit._util import n_threads
-    from prtkit.bake.api import _World
+    from prtkit.bake.api import World
     from prtkit.bake.matrix import RAYS_PER_CHUNK, IncidentGather
     from prtkit.bake.settings import BakeSettings
     from prtkit.scene import load_scene
@@ -45,7 +45,7 @@ def main():
     scene = load_scene(ROOT / "tests" / "data" / "meshes" / "bunny.ply")
     s = BakeSettings(order=a.order, rays=a.rays, mode="shadowed")
     with threadpool_limits(1):
-        world = _World(scene, s)
+        world = World(scene, s)
         n = world.n_receiver_vertices
         origins = world.positions[:n] + OFFSET_FRACTION * world.diag * world.offset_dirs[:n]
         normals = world.normals[:n]

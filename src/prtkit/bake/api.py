@@ -575,8 +575,3 @@ def _settings_arg(settings):
         return settings
     raise PrtkitError(f"settings must be a BakeSettings (pass other settings by name, e.g. order=3), "
                       f"got {type(settings).__name__}")
-
-
-# The former private names, for branches written before the public ones (merge-time safety; remove once unused).
-_as_scene, _is_grey, _World, _Passes, _texel_samples, _receiver_geometry = (
-    as_scene, is_grey, World, Passes, texel_samples, receiver_geometry)

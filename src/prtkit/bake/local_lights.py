@@ -32,7 +32,7 @@ from ..io.lightmapfile import LightMapData
 from ..scene.local_lights import lights_outside, scene_lights
 from ..scene.offset import OFFSET_FRACTION
 from ..scene.raycast import parallel_chunks
-from .api import _as_scene, _receiver_geometry, _texel_samples, _World
+from .api import World, as_scene, receiver_geometry, texel_samples
 from .layout import texel_layout
 from .sampling import STREAM_SAMPLES, cosine_pattern, generate_rays, sample_frames
 from .settings import BakeSettings, MAX_BOUNCES
@@ -286,7 +286,7 @@ def bake_light_maps(scene, settings: LightMapSettings | None = None, *, points=N
     if not isinstance(s, LightMapSettings):
         raise PrtkitError(f"settings must be a LightMapSettings, got {type(s).__name__}")
     b = s.bake
-    scene = _as_scene(scene)
+    scene = as_scene(scene)
     t0 = time.perf_counter()
     lights, group_of, names = _groups(scene_lights(scene), s.lights)
     if not lights:
@@ -306,12 +306,12 @@ def bake_light_maps(scene, settings: LightMapSettings | None = None, *, points=N
 
                 scene = subdivide_receivers(scene, float(b.max_edge))
             scene, resolution, lightmap = texel_layout(scene, b)
-        world = _World(scene, b)
+        world = World(scene, b)
         sources = world.sources()
         if points is not None:
             samples = _point_samples(points, normals, albedo)
         elif resolution is not None:
-            samples, coords, n_inner, tnotes = _texel_samples(world, resolution)
+            samples, coords, n_inner, tnotes = texel_samples(world, resolution)
             notes += tnotes
         else:
             samples = None
@@ -377,7 +377,7 @@ def bake_light_maps(scene, settings: LightMapSettings | None = None, *, points=N
             "prtkit_version": __version__, "objects": [o.name for o in world.receivers],
             "surface_cache": world.cache.summary(world.cache_spacing, world.shading_normals)
             if b.interreflected else None, "lightmap": lightmap}
-    verts, faces, uvs, ids = _receiver_geometry(world) if world.receivers else (None, None, None, None)
+    verts, faces, uvs, ids = receiver_geometry(world) if world.receivers else (None, None, None, None)
     kind = "points" if points is not None else ("texels" if resolution is not None else "vertices")
     return LightMapData(order=1, sample_kind=kind, positions=samples.positions.astype(np.float32),
                         normals=samples.normals.astype(np.float32), albedo=samples.albedo.astype(np.float32),

@@ -328,6 +328,3 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
     done = parallel_chunks(work, len(ids), m, tracer.threads,
                            on_done=None if bar is None else (lambda k: bar.update(k * rb)))
     return out, int(sum(done))
-
-
-_corners = cache_corners   # the former private name (merge-time safety; remove once unused)
