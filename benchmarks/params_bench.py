@@ -4,7 +4,7 @@ minutes, its error over the simulated grid and at held-out (phase, amplitude) pa
 the gradient check; and the translucency models against a fresh slab simulation.
 
     .venv/bin/python benchmarks/params_bench.py [--rays 512] [--amplitudes 64] [--phases 255] [--texture 32]
-        [--cache sims.npz] [--save wrinkles.prtp] [--skip-translucency]
+        [--cache sims.npz] [--save wrinkles.prtp] [--skip-translucency] [--skip-wrinkles]
 
 Errors are relative RMS of the transfer vectors (and of the exit radiance under the Uffizi probe turned into the
 wrinkle frame); times are wall-clock on this machine, printed with the load average.
@@ -35,24 +35,13 @@ def radiance_error(T, model, L):
     return relative_rms(T @ L, model @ L)
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--rays", type=int, default=512)
-    ap.add_argument("--amplitudes", type=int, default=64)
-    ap.add_argument("--phases", type=int, default=255)
-    ap.add_argument("--texture", type=int, default=32)
-    ap.add_argument("--max-iter", type=int, default=600)
-    ap.add_argument("--cache", type=Path, default=None, help="npz to keep the simulations in between runs")
-    ap.add_argument("--skip-translucency", action="store_true")
-    ap.add_argument("--save", type=Path, default=None, help="write the fitted texture (.prtp)")
-    args = ap.parse_args()
+def bench_wrinkles(args):
     s = WrinkleSettings(amplitudes=args.amplitudes, phases=args.phases, texture=(args.texture, args.texture),
                         rays=args.rays, max_iter=args.max_iter)
     ph, am = grid_phases(s.phases), grid_amplitudes(s.amplitudes, s.amplitude_max)
     # held out: amplitudes halfway between every 4th pair of simulated ones, phases halfway between all
     ho_am = 0.5 * (am[:-1] + am[1:])[::4]
     ho_ph = (np.arange(s.phases) + 0.5) / s.phases
-    print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores")
     if args.cache is not None and args.cache.exists():
         z = np.load(args.cache)
         T, T_ho = z["T"], z["T_ho"]
@@ -103,6 +92,23 @@ def main():
     full = s.order ** 2 * 4
     print(f"bytes per sample: full PRT (order {s.order}, mono, float32) {full}; wrinkle model: phase + amplitude "
           f"as float16 = 4 (the texture, {tex.linear.size + tex.lobes.size} numbers, is shared)")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rays", type=int, default=512)
+    ap.add_argument("--amplitudes", type=int, default=64)
+    ap.add_argument("--phases", type=int, default=255)
+    ap.add_argument("--texture", type=int, default=32)
+    ap.add_argument("--max-iter", type=int, default=600)
+    ap.add_argument("--cache", type=Path, default=None, help="npz to keep the simulations in between runs")
+    ap.add_argument("--skip-translucency", action="store_true")
+    ap.add_argument("--skip-wrinkles", action="store_true", help="only the translucency models")
+    ap.add_argument("--save", type=Path, default=None, help="write the fitted texture (.prtp)")
+    args = ap.parse_args()
+    print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores")
+    if not args.skip_wrinkles:
+        bench_wrinkles(args)
     if not args.skip_translucency:
         from prtkit.params.translucency import TranslucencySettings, adhoc_model, compare_models, fit_translucency
 

@@ -25,7 +25,15 @@ simulated transfer functions, with g(mu) = (fraction of the incident power leavi
     z_l(d) = 2 pi int_0^1 g_d(mu) Y_l0(mu) dmu                                                          (3)
 
 front (reflected) and back (transmitted), per channel; the model is the table of z over a log-spaced thickness
-grid, interpolated linearly in log d and held constant beyond its ends. `compare_models` measures both models
+grid, interpolated linearly in log d and held constant beyond its ends.
+
+*Both models' lobes are non-negative functions*: each lobe is replaced by the nearest order-N zonal lobe that is
+non-negative over the whole sphere (`prtkit.params.nonnegative.nonnegative_zh`, an NNLS projection). The plain
+projection of eq. (3), like the clamped cosine's at order 6, rings below zero past the horizon; relit by the
+demo's small bright back light that ringing showed as negative (blue-green) radiance on a fifth of the bunny's
+vertices. A non-negative band-limited lobe under any non-negative light shades non-negatively, at every light
+rotation and every thickness (the table's interpolation is a convex combination), with no window on the light.
+`compare_models` measures both models
 against a fresh simulation at thicknesses between the grid's (relative L2 error of the transfer function over
 the sphere).
 """
@@ -39,6 +47,7 @@ import numpy as np
 from .._util import progress
 from ..errors import PrtkitError
 from ..sh import clamped_cosine_zh
+from .nonnegative import nonnegative_zh
 from .slab import simulate_slab
 
 __all__ = ["TranslucencySettings", "TranslucencyModel", "simulate_translucency", "fit_translucency",
@@ -94,7 +103,8 @@ class TranslucencyModel:
     ----------
     thickness_mm : (k,) float64, increasing
     front, back : (k, c, order) float64
-        ZH coefficients of eq. (1) at each thickness, c channels (3: RGB).
+        ZH coefficients of eq. (1) at each thickness, c channels (3: RGB); non-negative lobes (module docstring)
+        for the models made here.
     kind : {"fitted", "ad-hoc"}
     metadata : dict
 
@@ -201,18 +211,22 @@ def _project(g: np.ndarray, mu: np.ndarray, order: int) -> np.ndarray:
 
 def fit_translucency(settings: TranslucencySettings = TranslucencySettings(),
                      show_progress: bool = False) -> TranslucencyModel:
-    """The fitted model: slabs simulated on the log-spaced thickness grid, projected to ZH (eq. 3)."""
+    """The fitted model: slabs simulated on the log-spaced thickness grid, projected to ZH (eq. 3), each lobe then
+    the nearest non-negative one (`nonnegative_zh`)."""
     s = settings.check()
     d = np.geomspace(*[float(x) for x in s.thickness_range], int(s.thicknesses))
     mu, gf, gb = simulate_translucency(s.material, d, s.cosines, s.photons, s.seed, show_progress)
     mat = _material(s.material)
-    return TranslucencyModel(d, _project(gf, mu, s.order), _project(gb, mu, s.order), "fitted",
+    front, back = nonnegative_zh(_project(gf, mu, s.order)), nonnegative_zh(_project(gb, mu, s.order))
+    return TranslucencyModel(d, front, back, "fitted",
                              {"material": mat.describe(), "cosines": int(s.cosines), "photons": int(s.photons),
-                              "seed": int(s.seed), "simulation": "Monte Carlo slab, reduced medium, eta = 1"})
+                              "seed": int(s.seed), "simulation": "Monte Carlo slab, reduced medium, eta = 1",
+                              "lobes": "nearest non-negative ZH (NNLS)"})
 
 
 def adhoc_model(material, order: int = 6, thickness_mm=None) -> TranslucencyModel:
-    """The ad-hoc model of eq. (2) on a thickness grid (default 0.05..20 mm, 24 steps)."""
+    """The ad-hoc model of eq. (2) on a thickness grid (default 0.05..20 mm, 24 steps); its clamped cosine is the
+    nearest non-negative order-N lobe to it (`nonnegative_zh`: the plain projection rings from order 5 on)."""
     from ..bake.subsurface.dipole import single_scattering_albedo, total_diffuse_reflectance
 
     mat = _material(material)
@@ -221,12 +235,13 @@ def adhoc_model(material, order: int = 6, thickness_mm=None) -> TranslucencyMode
     alpha = mat.sigma_s_prime / sig_t
     rho = total_diffuse_reflectance(alpha, 1.0) + single_scattering_albedo(alpha, 1.0)
     sigma_tr = np.sqrt(3.0 * mat.sigma_a * sig_t)
-    h = clamped_cosine_zh(order) / np.pi
+    h = nonnegative_zh(clamped_cosine_zh(order)) / np.pi
     front = np.broadcast_to(rho[None, :, None] * h, (len(d), 3, order)).copy()
     back = front * np.exp(-sigma_tr[None, :] * d[:, None])[:, :, None]
     return TranslucencyModel(d, front, back, "ad-hoc",
                              {"material": mat.describe(), "rho": [float(x) for x in rho],
-                              "sigma_tr_per_mm": [float(x) for x in sigma_tr]})
+                              "sigma_tr_per_mm": [float(x) for x in sigma_tr],
+                              "lobes": "nearest non-negative ZH (NNLS)"})
 
 
 def transfer_function(front: np.ndarray, back: np.ndarray, x: np.ndarray) -> np.ndarray:
@@ -238,7 +253,8 @@ def transfer_function(front: np.ndarray, back: np.ndarray, x: np.ndarray) -> np.
 
 def compare_models(models, material, thickness_mm, cosines: int = 16, photons: int = 20000, seed: int = 12345):
     """Relative L2 error over the sphere of each model's transfer function against a new simulation at
-    `thickness_mm`, all channels together: {model.kind: (total error, (k,) error per thickness)}.
+    `thickness_mm`, all channels together: {model.kind: (total error, (k,) error per thickness)}, with two
+    floors beside them: the simulation's own projection to the models' order and its nearest non-negative lobes.
 
     The simulated function is known at the Gauss nodes +-mu; the error integral uses them as its quadrature.
     """
@@ -247,7 +263,10 @@ def compare_models(models, material, thickness_mm, cosines: int = 16, photons: i
     out = {}
     order = models[0].order
     # The simulation's own projection to the models' order: the floor any order-n model has (SH truncation)
-    floor = [("SH projection of the simulation", _project(gf, mu, order), _project(gb, mu, order))]
+    pf, pb = _project(gf, mu, order), _project(gb, mu, order)
+    # ... and its nearest non-negative lobes: the floor of any order-n model that cannot shade negatively
+    floor = [("SH projection of the simulation", pf, pb),
+             ("its nearest non-negative lobes", nonnegative_zh(pf), nonnegative_zh(pb))]
     for kind, f, b in floor + [(m.kind, *m.lobes(thickness_mm)) for m in models]:
         # x = +mu: the front hemisphere (simulated gf), x = -mu: the back one (simulated gb)
         ef = transfer_function(f, b, mu) - gf
