@@ -44,11 +44,11 @@ return {{value: v.value, label: document.getElementById('paramsLabel').textConte
          info: document.getElementById('info').textContent, ms: v.lobes.updateMs}};"""
 
 
-def _compare(drive, page_errors, decode_linear, cpu_ref, payload, values, reference, extra_steps):
+def _compare(drive, page_errors, decode_linear, cpu_ref, payload, values, reference, extra_steps, read=_read):
     srv, url = _serve(payload)
     try:
         out = drive({"url": url, "width": 360, "height": 360,
-                     "steps": [_read(x, reference.cam) for x in values] + extra_steps})
+                     "steps": [read(x, reference.cam) for x in values] + extra_steps})
     finally:
         srv.shutdown()
         srv.server_close()
@@ -133,6 +133,63 @@ return {a0, a1: v.value, t: v.time, playing, label, amax: v.range[1]};"""}
 
     assert p["playing"] and p["label"] == "pause" and p["t"] != 0.1
     assert abs(p["a0"] - breathing(0.1, 0.3)) < 1e-9 and abs(p["a1"] - breathing(p["t"], 0.3)) < 1e-9
+
+
+def _read_compressed(time: float, cam) -> dict:
+    return {"eval": f"""
+const v = window.prtViewer.viewer;
+v.bgMesh.visible = false;
+v.setDrive('compression');
+v.setTime({time});
+v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
+return v.readLinear({W}, {H});"""}
+
+
+def test_wrinkle_compression_drive_matches_cpu(data_dir, drive, page_errors, decode_linear, cpu_ref):
+    """`prtkit view wrinkles.prtp --amplitude-from compression`: the skinned forehead (its brow raised by the
+    rig's animation) deforms on the page and each vertex's amplitude is its local compression; at t = 0.25 and
+    0.5 (keyframes) against `prtkit params render --amplitude-from compression`'s radiance on the posed mesh
+    (`posed_wrinkles`); back on the slider the mesh returns to rest; the panel's select switches the drive."""
+    from prtkit.cli.params_cmd import params_view_payload
+    from prtkit.params.paramfile import load_params
+    from prtkit.render.camera import orbit
+    from prtkit.render.params import (WRINKLE_ALBEDO, WrinkleDrive, posed_wrinkles, render_samples, wrinkle_light,
+                                      wrinkle_radiance, wrinkle_scene)
+
+    path = data_dir / "params" / "wrinkles_fitted.prtp"
+    tex = load_params(path)
+    dr = WrinkleDrive(amplitude_from="compression")
+    payload = params_view_payload(path, "bunny", None, None, 6, [], drive=dr)
+    deform = payload.manifest["params"]["deform"]
+    assert deform["frames"] == 16 and deform["amplitude"]["shape"] == [16, payload.manifest["nVertices"]]
+    sc = wrinkle_scene(6, dr)
+    cam = orbit(0.0, 10.0, bounds=np.stack([sc.vertices.min(0), sc.vertices.max(0)]), width=W, height=H)
+    L = wrinkle_light(0.0, tex.order)
+
+    def reference(t):
+        posed, A = posed_wrinkles(sc, t, tex.amplitude_max)
+        assert A.max() > 0.4 * tex.amplitude_max                    # compressed: wrinkles appear
+        rad = wrinkle_radiance(tex, sc.phase, A, sc.normals, sc.tangents, L, albedo=WRINKLE_ALBEDO)
+        return render_samples(posed, sc.faces, rad, cam, spp=1)
+    reference.cam = cam
+    back = {"eval": """
+const v = window.prtViewer.viewer, wait = (ms) => new Promise((r) => setTimeout(r, ms));
+v.setTime(0.5);
+const lifted = v.mesh.geometry.getAttribute('position').array[1];
+v.setDrive('slider');
+const rest = v.mesh.geometry.getAttribute('position').array[1], drive0 = v.drive;
+const s = document.getElementById('paramsDrive');
+s.value = 'compression'; s.dispatchEvent(new Event('change'));
+await wait(600);
+const out = {lifted, rest, drive0, drive1: v.drive, playing: v.playing, info: document.getElementById('info').textContent};
+v.play(false);
+return out;"""}
+    ui = _compare(drive, page_errors, decode_linear, cpu_ref, payload, [0.25, 0.5], reference, [back],
+                  read=_read_compressed)
+    r = ui[0]
+    assert r["drive0"] == "slider" and r["drive1"] == "compression" and r["playing"]
+    assert abs(r["rest"] - sc.vertices[0, 1]) < 1e-6 and r["lifted"] > r["rest"] + 0.05      # vertex 0: the brow
+    assert "skin compression" in r["info"]
 
 
 def test_view_cli_rejects_bad_input(tmp_path, capsys, data_dir):

@@ -15,10 +15,14 @@ export async function isParamsManifest(url: string): Promise<boolean> {
   }
 }
 
-function panel(model: string): string {
+function panel(model: string, compress: boolean): string {
+  const drive = compress
+    ? `<label>amplitude from <select id="paramsDrive"><option value="slider">the slider</option><option value="compression">skin compression (brow raised)</option></select></label>`
+    : '';
   const slider = model === 'translucency'
     ? `<label>thickness scale <input id="paramsValue" type="range" min="-1" max="1" step="0.01" value="0"><span id="paramsLabel"></span></label>`
     : `<label>amplitude <input id="paramsValue" type="range" min="0" max="1" step="0.001" value="1"><span id="paramsLabel"></span></label>
+  ${drive}
   <label><button id="paramsPlay">play</button> deepen and relax</label>`;
   return `${slider}
   <label>lighting <select id="probe"></select></label>
@@ -39,9 +43,9 @@ export async function startParams(params: URLSearchParams, manifestUrl: string,
   const api = { ready: false, errors: [] as string[], viewer: v };
   (window as unknown as { prtViewer: typeof api }).prtViewer = api;
   await loadOrReport(api, showMessage, async () => {
-    const m = await (await fetch(new URL(manifestUrl, location.href))).json() as { model: string };
-    $('panel').innerHTML = panel(m.model);
-    await v.load(manifestUrl, { probe: params.get('probe'), value: params.get('value') });
+    const m = await (await fetch(new URL(manifestUrl, location.href))).json() as { model: string; params: { deform?: unknown } };
+    $('panel').innerHTML = panel(m.model, !!m.params.deform);
+    await v.load(manifestUrl, { probe: params.get('probe'), value: params.get('value'), drive: params.get('drive') });
     bind(v, params.get('exposure'));
   });
 }
@@ -56,6 +60,8 @@ function sync(v: ParamsViewer) {
   $('paramsLabel').textContent = v.params.model === 'translucency' ? ` x${v.value.toFixed(2)}` : ` ${v.value.toFixed(3)}`;
   const play = $<HTMLButtonElement>('paramsPlay');
   if (play) play.textContent = v.playing ? 'pause' : 'play';
+  const drive = $<HTMLSelectElement>('paramsDrive');
+  if (drive) drive.value = v.drive;
   $<HTMLInputElement>('paramsSpin').checked = v.spinning;
 }
 
@@ -65,6 +71,8 @@ function bind(v: ParamsViewer, exposure: string | null) {
   value.oninput = () => { const x = fromSlider(v, Number(value.value)); v.play(false); v.setValue(x); };
   const play = $<HTMLButtonElement>('paramsPlay');
   if (play) play.onclick = () => v.play(!v.playing);
+  const drive = $<HTMLSelectElement>('paramsDrive');
+  if (drive) drive.onchange = () => { v.setDrive(drive.value as 'slider' | 'compression'); if (drive.value === 'compression') v.play(true); };
   $<HTMLInputElement>('paramsSpin').onchange = (e) => v.spin((e.target as HTMLInputElement).checked);
   bindLightPanel(v, exposure);
   sync(v);

@@ -110,9 +110,31 @@ export class ParamsLobes {
     const coef = this.material.prt.uniforms.uCoef.value as THREE.DataTexture;
     const out = coef.image.data as Float32Array;
     if (this.table.kind === 'translucency') this.translucency(this.table, value, out);
-    else this.wrinkles(this.table, value, out);
+    else { const fall = this.inputs.falloff!; this.wrinkles(this.table, (v) => value * fall[v], out); }
     coef.needsUpdate = true;
     this.value = value;
+    this.updateMs = performance.now() - t0;
+  }
+
+  /**
+   * Wrinkles: remake the lobes for one amplitude per vertex (wavelengths; e.g. from how much a deforming mesh
+   * compresses locally, prtkit compression_amplitude), in place of the slider value times the falloff.
+   * `value` becomes the largest of them.
+   */
+  setAmplitudes(amplitudes: ArrayLike<number>): void {
+    if (this.table.kind !== 'wrinkles') throw new Error('three-prt: per-vertex amplitudes are for a wrinkle table');
+    if (amplitudes.length !== this.model.vertices) throw new Error(`three-prt: ${amplitudes.length} amplitudes for ${this.model.vertices} vertices`);
+    const t0 = performance.now();
+    const coef = this.material.prt.uniforms.uCoef.value as THREE.DataTexture;
+    let top = 0;
+    for (let v = 0; v < amplitudes.length; v++) {
+      const a = amplitudes[v];
+      if (!Number.isFinite(a) || a < 0) throw new Error(`three-prt: amplitude ${a} at vertex ${v} must be finite and >= 0`);
+      top = Math.max(top, a);
+    }
+    this.wrinkles(this.table, (v) => amplitudes[v], coef.image.data as Float32Array);
+    coef.needsUpdate = true;
+    this.value = top;
     this.updateMs = performance.now() - t0;
   }
 
@@ -131,12 +153,12 @@ export class ParamsLobes {
     }
   }
 
-  private wrinkles(t: WrinkleTable, amplitude: number, out: Float32Array) {
+  private wrinkles(t: WrinkleTable, amplitude: (v: number) => number, out: Float32Array) {
     const { order, lobes: N } = t, NJ = Math.ceil(order / 4), NT = N * NJ + 1, P = 2 + order;
-    const ph = this.inputs.phase!, fall = this.inputs.falloff!;
+    const ph = this.inputs.phase!;
     const lin = [0, 0, 0, 0], par = new Float64Array(N * P);
     for (let v = 0; v < this.model.vertices; v++) {
-      const [idx, wt] = wrinkleTaps(t, ph[v], amplitude * fall[v]);
+      const [idx, wt] = wrinkleTaps(t, ph[v], amplitude(v));
       lin.fill(0); par.fill(0);
       for (let q = 0; q < 4; q++) {
         const s = idx[q], w = wt[q];

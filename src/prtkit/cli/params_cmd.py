@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import click
@@ -10,7 +11,47 @@ import numpy as np
 from ..errors import PrtkitError
 from .params import FiniteFloat, OUTPUT_FILE
 
-__all__ = ["COMMANDS", "params_group"]
+__all__ = ["COMMANDS", "params_group", "wrinkle_drive_options"]
+
+#: Keyframes of the skinned forehead's animation in the viewer payload (`prtkit view wrinkles.prtp
+#: --amplitude-from compression`); the page blends linearly between them.
+DEFORM_FRAMES = 16
+
+
+def wrinkle_drive_options(command):
+    """The options of a `prtkit.render.params.WrinkleDrive` (--phase, --phase-scale, --phase-offset,
+    --amplitude-from), handed to `command` as one argument, `drive` (used by `params render` and `view`)."""
+
+    @functools.wraps(command)
+    def run(*args, phase, phase_scale, phase_offset, amplitude_from, **kwargs):
+        from ..render.params import WrinkleDrive
+
+        if phase not in ("height", "uv:u", "uv:v"):
+            if not phase.endswith(".npy"):
+                raise click.BadParameter(f"expected height, uv:u, uv:v or FILE.npy, got {phase!r}",
+                                         param_hint="--phase")
+            if not Path(phase).is_file():
+                raise click.BadParameter(f"{phase}: no such file", param_hint="--phase")
+        return command(*args, drive=WrinkleDrive(phase, phase_scale, phase_offset, amplitude_from), **kwargs)
+
+    options = [
+        click.option("--phase", default="height", show_default=True,
+                     help="Wrinkles: the coordinate across the wrinkles: height (up the forehead, 0..1), uv:u or "
+                          "uv:v (the forehead's texture coordinates), or a painted per-vertex attribute "
+                          "(FILE.npy, values in [0, 1]); phase = (coordinate x scale + offset) mod 1."),
+        click.option("--phase-scale", type=FiniteFloat(), default=None,
+                     help="Wrinkles: wrinkles per unit of the --phase coordinate [default: --wrinkles, or 1 for "
+                          "a painted FILE.npy]."),
+        click.option("--phase-offset", type=FiniteFloat(), default=0.0, show_default=True,
+                     help="Wrinkles: added to the phase (shifts the wrinkles across)."),
+        click.option("--amplitude-from", type=click.Choice(["time", "compression"]), default="time",
+                     show_default=True,
+                     help="Wrinkles: the amplitude from the time curve (deepening and relaxing) times a falloff, "
+                          "or from how much the skinned forehead compresses locally while its brow is raised."),
+    ]
+    for option in reversed(options):
+        run = option(run)
+    return run
 
 
 @click.group("params")
@@ -169,8 +210,9 @@ def _frames_images(frames, exposure):
 @click.option("--height", type=click.IntRange(16, 8192), default=480, show_default=True)
 @click.option("--spp", type=click.IntRange(1, 64), default=4, show_default=True)
 @click.option("--fps", type=FiniteFloat(0.0, min_open=True), default=12.0, show_default=True)
+@wrinkle_drive_options
 def render_cmd(model_file, output, mesh, mm_per_unit, thickness_scale, thickness_file, amplitude, n_wrinkles,
-               frames, camera, width, height, spp, fps):
+               frames, camera, width, height, spp, fps, drive):
     """Render a .prtp model on the CPU: a translucent mesh lit from behind, or wrinkles on a forehead."""
     from ..params.paramfile import load_params
     from ..params.translucency import TranslucencyModel
@@ -195,7 +237,10 @@ def render_cmd(model_file, output, mesh, mm_per_unit, thickness_scale, thickness
         if amplitude is not None and not 0 <= amplitude <= model.amplitude_max:
             raise click.BadParameter(f"{amplitude:g} is outside the texture's range [0, {model.amplitude_max:g}]",
                                      param_hint="--amplitude")
-        imgs = _render_wrinkles(model, amplitude, n_wrinkles, frames or 1, az, el, width, height, spp)
+        if amplitude is not None and drive.amplitude_from == "compression":
+            raise click.BadParameter("--amplitude and --amplitude-from compression exclude each other",
+                                     param_hint="--amplitude")
+        imgs = _render_wrinkles(model, amplitude, n_wrinkles, frames or 1, az, el, width, height, spp, drive)
     rgb8 = _frames_images(imgs, None)
     if frames:
         save_animation(output, rgb8, fps)
@@ -232,13 +277,17 @@ def view_direction(cam, bounds) -> np.ndarray:
     return d / np.linalg.norm(d)
 
 
-def params_view_payload(model_file, mesh, mm_per_unit, thickness_file, n_wrinkles, probes: list, az=0.0, el=10.0):
+def params_view_payload(model_file, mesh, mm_per_unit, thickness_file, n_wrinkles, probes: list, az=0.0, el=10.0,
+                        drive=None):
     """The viewer payload of `prtkit view X.prtp` (prtkit.viewer.payload_params): the scene `prtkit params render`
-    draws (mesh, thickness or phase, the demo's light first, then `probes`), for the sliders of the page."""
+    draws (mesh, thickness or phase, the demo's light first, then `probes`), for the sliders of the page; with
+    `drive` (a WrinkleDrive) amplitude_from "compression", the skinned forehead's posed vertices and compression
+    amplitudes at DEFORM_FRAMES keyframes of its animation."""
     from ..params.paramfile import load_params
     from ..params.translucency import TranslucencyModel
     from ..render.camera import orbit
-    from ..render.params import WRINKLE_ALBEDO, back_light, wrinkle_light, wrinkle_scene
+    from ..render.params import WRINKLE_ALBEDO, WrinkleDrive, back_light, posed_wrinkles, wrinkle_light, \
+        wrinkle_scene
     from ..viewer.payload_params import build_params_payload
 
     model = load_params(model_file)
@@ -249,11 +298,15 @@ def params_view_payload(model_file, mesh, mm_per_unit, thickness_file, n_wrinkle
         light = back_light(view_direction(orbit(az, el, bounds=bounds), bounds), model.order)
         demo = {"id": "backlight", "label": "cone light behind the mesh", "sh": light}
         return build_params_payload(model, v, f, n, [demo, *probes], thickness_mm=d, camera=(az, el), name=name)
-    sc = wrinkle_scene(n_wrinkles)
+    sc = wrinkle_scene(n_wrinkles, drive or WrinkleDrive())
     demo = {"id": "above", "label": "cone light above the forehead", "sh": wrinkle_light(0.0, model.order)}
+    deform = None
+    if sc.rig is not None:
+        posed = [posed_wrinkles(sc, k / DEFORM_FRAMES, model.amplitude_max) for k in range(DEFORM_FRAMES)]
+        deform = {"positions": np.stack([p for p, _ in posed]), "amplitude": np.stack([a for _, a in posed])}
     return build_params_payload(model, sc.vertices, sc.faces, sc.normals, [demo, *probes], tangents=sc.tangents,
                                 phase=sc.phase, falloff=sc.falloff, albedo=WRINKLE_ALBEDO, camera=(az, el),
-                                name=name)
+                                name=name, deform=deform)
 
 
 def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_file, n_frames, az, el, w, h, spp):
@@ -273,20 +326,25 @@ def _render_translucent(model, mesh, mm_per_unit, thickness_scale, thickness_fil
     return out
 
 
-def _render_wrinkles(tex, amplitude, n_wrinkles, n_frames, az, el, w, h, spp):
+def _render_wrinkles(tex, amplitude, n_wrinkles, n_frames, az, el, w, h, spp, drive=None):
     from ..render.camera import orbit
-    from ..render.params import WRINKLE_ALBEDO, breathing, render_samples, wrinkle_light, wrinkle_radiance, \
-        wrinkle_scene
+    from ..render.params import WRINKLE_ALBEDO, WrinkleDrive, breathing, posed_wrinkles, render_samples, \
+        wrinkle_light, wrinkle_radiance, wrinkle_scene
 
-    sc = wrinkle_scene(n_wrinkles)
+    sc = wrinkle_scene(n_wrinkles, drive or WrinkleDrive())
     v = sc.vertices
     cam = orbit(az, el, bounds=np.stack([v.min(0), v.max(0)]), width=w, height=h)
     out = []
     for k in range(n_frames):
-        A = amplitude if amplitude is not None else (tex.amplitude_max if n_frames == 1
-                                                     else breathing(k / n_frames, tex.amplitude_max))
+        if sc.rig is not None:
+            # the skinned forehead: its brow raised and let down over the frames (one image: raised the most)
+            v, A = posed_wrinkles(sc, k / n_frames if n_frames > 1 else 0.5, tex.amplitude_max)
+        else:
+            A = amplitude if amplitude is not None else (tex.amplitude_max if n_frames == 1
+                                                         else breathing(k / n_frames, tex.amplitude_max))
+            A = A * sc.falloff
         L = wrinkle_light(2 * np.pi * k / n_frames, tex.order)         # turning above the forehead
-        rad = wrinkle_radiance(tex, sc.phase, A * sc.falloff, sc.normals, sc.tangents, L, albedo=WRINKLE_ALBEDO)
+        rad = wrinkle_radiance(tex, sc.phase, A, sc.normals, sc.tangents, L, albedo=WRINKLE_ALBEDO)
         out.append(render_samples(v, sc.faces, rad, cam, spp))
     return out
 

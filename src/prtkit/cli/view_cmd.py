@@ -14,6 +14,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 from .params import OUTPUT_DIR, OUTPUT_FILE, FiniteFloat
+from .params_cmd import wrinkle_drive_options
 from .window_option import window_option
 
 __all__ = ["COMMANDS", "view_cmd", "export_cmd", "resolve_lighting"]
@@ -119,8 +120,9 @@ def _check_port(port: int, host: str = "127.0.0.1") -> None:
               default=None, help="A translucency .prtp: painted thickness per vertex (.npy, mm).")
 @click.option("--wrinkles", "n_wrinkles", type=click.IntRange(1, 64), default=6, show_default=True,
               help="A wrinkle .prtp: wrinkles across the forehead.")
+@wrinkle_drive_options
 def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose, window, daylight, volume_file,
-             object_file, object_at, object_scale, mesh, mm_per_unit, thickness_file, n_wrinkles):
+             object_file, object_at, object_scale, mesh, mm_per_unit, thickness_file, n_wrinkles, drive):
     """Serve FILE (.prt, .prtc, .ldprt, .prtp, or a .prtm/.prtmc matrix bake) in the viewer on 127.0.0.1 until
     Ctrl-C.
 
@@ -140,7 +142,7 @@ def view_cmd(file: Path, port, probes, clusters, vectors, open_browser, verbose,
         if port:
             _check_port(port)
         payload = params_view_payload(file, mesh, mm_per_unit, thickness_file, n_wrinkles,
-                                      _probes(load_params(file).order, probes, window))
+                                      _probes(load_params(file).order, probes, window), drive=drive)
     elif is_ldprt_file(file):     # LDPRT: the glTF with its skin and animations (viewer/src/ldprt*.ts)
         from ..ldprt.model import load_ldprt
 

@@ -8,6 +8,8 @@ The meshes are the flat base: wrinkles are shading only, as normal maps are.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -15,7 +17,8 @@ import numpy as np
 from ..errors import PrtkitError
 from .renderer import View
 
-__all__ = ["leaf_mesh", "forehead_mesh", "vertex_normals", "shade_transfer", "render_samples",
+__all__ = ["leaf_mesh", "forehead_mesh", "forehead_uv", "vertex_normals", "WrinkleDrive", "vertex_phase",
+           "coordinate_tangents", "forehead_rig", "posed_wrinkles", "shade_transfer", "render_samples",
            "translucent_radiance", "wrinkle_radiance", "compression_amplitude", "breathing", "back_light",
            "wrinkle_scene", "wrinkle_light", "WRINKLE_ALBEDO"]
 
@@ -131,15 +134,172 @@ def back_light(view_dir, order: int, turn: float = 0.0) -> np.ndarray:
     return L + cone_light([0.0, 1.0, 0.0], np.pi / 2, 0.05, order)
 
 
-def wrinkle_scene(n_wrinkles: int = 6) -> SimpleNamespace:
-    """The wrinkle demo: `forehead_mesh` with `n_wrinkles` wrinkles across it (phase from the height) and an
-    amplitude falloff, deepest in the middle, 0 at the sides. Fields vertices, faces, normals, tangents (V, 3),
-    phase, falloff (V,) float64."""
+def forehead_uv(n: int = 160) -> np.ndarray:
+    """(V, 2) float64 texture coordinates of `forehead_mesh(n)`: u around the cylinder (0 at the -X side, 1 at
+    +X), v up it (0 at the bottom, 1 at the top)."""
+    u, v = np.meshgrid(np.linspace(0.0, 1.0, n + 1), np.linspace(0.0, 1.0, n + 1), indexing="ij")
+    return np.stack([u, v], -1).reshape(-1, 2)
+
+
+@dataclass(frozen=True)
+class WrinkleDrive:
+    """Where a wrinkled surface's parameters come from (`wrinkle_scene`; `prtkit params render` and `prtkit view`
+    options --phase, --phase-scale, --phase-offset, --amplitude-from).
+
+    Attributes
+    ----------
+    phase : str
+        "height" (the height up the forehead, 0..1), "uv:u" or "uv:v" (a texture coordinate), or the path of a
+        painted per-vertex attribute (.npy, V values in [0, 1]).
+    phase_scale : float or None
+        Wrinkles per unit of that coordinate: phase = (coordinate x scale + offset) mod 1. None: the scene's
+        wrinkle count for height and UVs, 1 for a painted attribute (its values are the phase).
+    phase_offset : float
+    amplitude_from : {"time", "compression"}
+        The `breathing` time curve times a falloff across the forehead, or the local compression of the skinned
+        forehead (`forehead_rig`, `compression_amplitude`).
+    """
+
+    phase: str = "height"
+    phase_scale: float | None = None
+    phase_offset: float = 0.0
+    amplitude_from: str = "time"
+
+    def check(self) -> "WrinkleDrive":
+        if self.amplitude_from not in ("time", "compression"):
+            raise PrtkitError(f"--amplitude-from must be time or compression, got {self.amplitude_from!r}")
+        for name in ("phase_scale", "phase_offset"):
+            x = getattr(self, name)
+            if x is not None and not np.isfinite(x):
+                raise PrtkitError(f"--{name.replace('_', '-')} must be finite, got {x}")
+        if self.phase not in ("height", "uv:u", "uv:v") and not self.phase.endswith(".npy"):
+            raise PrtkitError(f"--phase must be height, uv:u, uv:v or a painted attribute FILE.npy, got "
+                              f"{self.phase!r}")
+        return self
+
+
+def vertex_phase(drive: WrinkleDrive, height01, uv, n_wrinkles: int) -> tuple[np.ndarray, np.ndarray]:
+    """(phase (V,) in [0, 1), coordinate (V,)) of a `WrinkleDrive` on a mesh: coordinate = the height (V,) in
+    [0, 1], a column of uv (V, 2) or the painted attribute read from the .npy, phase = (coordinate x scale +
+    offset) mod 1. A painted attribute of the wrong length, not finite or outside [0, 1] is a PrtkitError
+    naming the file."""
+    h = np.asarray(height01, np.float64)
+    scale = drive.phase_scale
+    if drive.phase == "height":
+        coord = h
+    elif drive.phase in ("uv:u", "uv:v"):
+        coord = np.asarray(uv, np.float64)[:, 0 if drive.phase == "uv:u" else 1]
+    else:
+        path = Path(drive.phase)
+        try:
+            coord = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as e:
+            raise PrtkitError(f"{path}: not a readable .npy array ({e})") from None
+        if not np.issubdtype(coord.dtype, np.number) or coord.size != len(h):
+            raise PrtkitError(f"{path}: {coord.size} values for {len(h)} vertices (a painted phase is one number "
+                              "per vertex)")
+        coord = coord.astype(np.float64).ravel()
+        if not np.all(np.isfinite(coord)):
+            raise PrtkitError(f"{path}: the painted phase contains NaN or infinite values")
+        if coord.min() < 0.0 or coord.max() > 1.0:
+            raise PrtkitError(f"{path}: the painted phase must lie in [0, 1], got {coord.min():g}..{coord.max():g}")
+        scale = 1.0 if scale is None else scale
+    scale = float(n_wrinkles) if scale is None else float(scale)
+    return np.mod(coord * scale + float(drive.phase_offset), 1.0), coord * scale
+
+
+def coordinate_tangents(vertices, faces, normals, coord, fallback=(0.0, 1.0, 0.0)) -> np.ndarray:
+    """(V, 3) float64 unit direction of increasing `coord` (V,) in each vertex's tangent plane: the gradient of
+    the piecewise-linear coordinate per face (area-weighted at the vertices), projected off the normal; `fallback`
+    where it vanishes (the wrinkle frame's t: the direction of increasing phase).
+
+    Examples
+    --------
+    >>> v = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]); f = np.array([[0, 1, 2]]); n = np.tile([0, 0, 1.0], (3, 1))
+    >>> coordinate_tangents(v, f, n, v[:, 1] * 3).round(6).tolist()[0]        # coord grows along +y
+    [0.0, 1.0, 0.0]
+    """
+    v = np.asarray(vertices, np.float64)
+    f = np.asarray(faces, np.int64)
+    c = np.asarray(coord, np.float64)
+    e1, e2 = v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]
+    fn = np.cross(e1, e2)                                            # 2 x area x unit normal
+    area2 = np.maximum(np.sum(fn * fn, axis=1), 1e-300)
+    # grad c of the linear interpolant = ((c1 - c0) (fn x e2)... ) standard formula: sum_i c_i (fn x e_opp_i) / |fn|^2
+    d1, d2 = (c[f[:, 1]] - c[f[:, 0]])[:, None], (c[f[:, 2]] - c[f[:, 0]])[:, None]
+    g = (d1 * np.cross(e2, fn) + d2 * np.cross(fn, e1)) / area2[:, None]   # |fn| g: area-weighted below
+    g *= np.sqrt(area2)[:, None]
+    acc = np.zeros_like(v)
+    for k in range(3):
+        np.add.at(acc, f[:, k], g)
+    n = np.asarray(normals, np.float64)
+    acc -= np.sum(acc * n, axis=1, keepdims=True) * n
+    length = np.linalg.norm(acc, axis=1, keepdims=True)
+    return np.where(length > 1e-12, acc / np.maximum(length, 1e-300), np.asarray(fallback, np.float64))
+
+
+def forehead_rig(vertices, lift: float = 0.2, duration: float = 1.0):
+    """A two-joint skin for the forehead (`prtkit.ldprt.gltfskin.Skin`): joint 0, the scalp, holds the top;
+    joint 1, the brow, the bottom, with weights blending by a smoothstep of the height. Its animation "raise"
+    lifts the brow by `lift` x the forehead's height and lets it down over `duration` (LINEAR translation keys
+    at 0, duration/2, duration): the skin between compresses across the wrinkles, most at mid-height
+    (1.5 x lift, since the smoothstep's slope peaks at 1.5), not at all at the top and bottom rows."""
+    from ..ldprt.gltfskin import Channel, Skin
+
+    v = np.asarray(vertices, np.float64)
+    lo, hi = v[:, 1].min(), v[:, 1].max()
+    x = np.clip((v[:, 1] - lo) / (hi - lo), 0.0, 1.0)
+    w1 = 1.0 - x * x * (3.0 - 2.0 * x)                               # brow: 1 at the bottom, 0 at the top
+    joints = np.zeros((len(v), 4), np.int64)
+    joints[:, 1] = 1
+    weights = np.zeros((len(v), 4))
+    weights[:, 0], weights[:, 1] = 1.0 - w1, w1
+    brow = np.array([0.0, lo, 0.0])
+    ibm = np.stack([np.eye(4), np.eye(4)])
+    ibm[1, :3, 3] = -brow
+    up = np.array([0.0, float(lift) * (hi - lo), 0.0])
+    keys = np.stack([brow, brow + up, brow])
+    return Skin(parent=np.array([-1, -1]), rest_t=np.stack([np.zeros(3), brow]),
+                rest_r=np.tile([0.0, 0, 0, 1], (2, 1)), rest_s=np.ones((2, 3)), rest_matrix=np.stack([np.eye(4)] * 2),
+                has_matrix=np.zeros(2, bool), joints=np.array([0, 1]), inverse_bind=ibm, vertex_joints=joints,
+                vertex_weights=weights, bind_vertices=v,
+                animations={"raise": [Channel(1, "translation", "LINEAR",
+                                              np.array([0.0, 0.5 * duration, duration]), keys)]})
+
+
+def posed_wrinkles(scene, time: float, amplitude_max: float) -> tuple[np.ndarray, np.ndarray]:
+    """(posed vertices (V, 3), amplitude (V,)) of a compression-driven `wrinkle_scene` at `time` of its rig's
+    animation: linear blend skinning (`prtkit.ldprt.gltfskin.skin_points`), then `compression_amplitude` of the
+    posed against the rest mesh along the rest tangents. (The rig only translates, so normals and tangents keep
+    their rest values.)"""
+    from ..ldprt.gltfskin import skin_points
+
+    if scene.rig is None:
+        raise PrtkitError("this wrinkle scene has no skin (use --amplitude-from compression)")
+    D = scene.rig.vertex_matrices("raise", float(time)) @ np.linalg.inv(scene.rig.vertex_matrices(None))
+    posed = skin_points(D, scene.vertices)
+    return posed, compression_amplitude(scene.vertices, posed, scene.faces, scene.tangents, amplitude_max)
+
+
+def wrinkle_scene(n_wrinkles: int = 6, drive: WrinkleDrive = WrinkleDrive()) -> SimpleNamespace:
+    """The wrinkle demo: `forehead_mesh` with `n_wrinkles` wrinkles across it and, for the time curve, an
+    amplitude falloff, deepest in the middle, 0 at the sides; for the compression drive, its skin
+    (`forehead_rig`). Fields vertices, faces, normals, tangents (V, 3), uv (V, 2), phase, falloff (V,) float64,
+    rig (a Skin or None), drive.
+
+    The phase comes from `drive` (`vertex_phase`); the tangent, the direction of increasing phase, is +Y for the
+    height and otherwise the surface gradient of the coordinate (`coordinate_tangents`)."""
+    drive = drive.check()
     v, f, n, t = forehead_mesh()
+    uv = forehead_uv()
     height = v[:, 1].max() - v[:, 1].min()
-    phase = np.mod((v[:, 1] - v[:, 1].min()) / height * n_wrinkles, 1.0)
+    phase, coord = vertex_phase(drive, (v[:, 1] - v[:, 1].min()) / height, uv, n_wrinkles)
+    if drive.phase != "height":
+        t = coordinate_tangents(v, f, n, coord)
     falloff = np.clip(1.0 - (v[:, 0] / np.abs(v[:, 0]).max()) ** 2, 0.0, 1.0)
-    return SimpleNamespace(vertices=v, faces=f, normals=n, tangents=t, phase=phase, falloff=falloff)
+    rig = forehead_rig(v) if drive.amplitude_from == "compression" else None
+    return SimpleNamespace(vertices=v, faces=f, normals=n, tangents=t, uv=uv, phase=phase, falloff=falloff,
+                           rig=rig, drive=drive)
 
 
 def wrinkle_light(turn: float, order: int) -> np.ndarray:

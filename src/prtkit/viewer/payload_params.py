@@ -15,7 +15,8 @@ implementation of the lobe formula.
 Manifest (format "prtkit.view.params"): name, model ("translucency" or "wrinkles"), order, nVertices, nFaces,
 bounds, camera {az, el} (the view the payload's light was placed for), albedo (linear RGB, multiplied on the
 page; the translucency table holds its albedo), geometry {positions, normals, indices, tangents?} and params
-{thickness? | phase?, falloff?} (array references), table {thicknessMm, front, back} or {linear, lobes,
+{thickness? | phase?, falloff?, deform? {frames, positions, amplitude}} (array references; deform: the skinned
+forehead's keyframes for the compression drive), table {thicknessMm, front, back} or {linear, lobes,
 amplitudeMax}, probes and defaultProbe as in `payload.build_payload`.
 """
 
@@ -34,7 +35,7 @@ PARAMS_FORMAT = "prtkit.view.params"
 
 def build_params_payload(model, vertices, faces, normals, probes: list[dict], *, thickness_mm=None,
                          tangents=None, phase=None, falloff=None, albedo=(1.0, 1.0, 1.0), camera=(0.0, 10.0),
-                         name: str = "model") -> Payload:
+                         name: str = "model", deform=None) -> Payload:
     """Payload of a TranslucencyModel (with `thickness_mm`) or a WrinkleTexture (with `tangents`, `phase`,
     `falloff`) on a mesh.
 
@@ -55,6 +56,10 @@ def build_params_payload(model, vertices, faces, normals, probes: list[dict], *,
         Linear RGB the page multiplies the radiance by.
     camera : (az, el) degrees
         The orbit view the page starts in.
+    deform : dict, optional, wrinkles
+        A deforming mesh driving the amplitude: {"positions": (K, V, 3), "amplitude": (K, V)} float64, the posed
+        vertices and their compression amplitude at K keyframes evenly spread over one unit of time (frame k at
+        k / K, looping); the page blends linearly between keyframes.
 
     Examples
     --------
@@ -101,6 +106,14 @@ def build_params_payload(model, vertices, faces, normals, probes: list[dict], *,
         table = {"linear": p.add_array("table/linear.bin", np.asarray(model.linear, np.float32)),
                  "lobes": p.add_array("table/lobes.bin", np.asarray(model.lobes, np.float32)),
                  "amplitudeMax": float(model.amplitude_max)}
+        if deform is not None:
+            P, A = np.asarray(deform["positions"], np.float64), np.asarray(deform["amplitude"], np.float64)
+            if P.ndim != 3 or P.shape[1:] != (nv, 3) or A.shape != P.shape[:2] or not (
+                    np.all(np.isfinite(P)) and np.all(np.isfinite(A))):
+                raise PrtkitError(f"{name}: deform needs finite positions (K, {nv}, 3) and amplitude (K, {nv})")
+            params["deform"] = {"frames": int(P.shape[0]),
+                                "positions": p.add_array("params/deform_positions.bin", P.astype(np.float32)),
+                                "amplitude": p.add_array("params/deform_amplitude.bin", A.astype(np.float32))}
     else:
         raise PrtkitError(f"{name}: not a parameterised model ({type(model).__name__})")
     entries = add_probes(p, probes, model.order)
