@@ -35,6 +35,17 @@ v.renderOnce(); v.renderOnce();
 return {updateMs: s / SETS, frameMs: v.benchFrames(5), vertices: v.params.nVertices};
 """
 
+# the compression drive: each time step blends the skinned forehead's keyframes (positions, amplitudes) and remakes
+# the lobes from per-vertex amplitudes
+BENCH_COMPRESS_JS = """
+const v = window.prtViewer.viewer;
+v.setDrive('compression');
+let s = 0;
+for (let i = 0; i < SETS; i++) { const t0 = performance.now(); v.setTime((i + 0.5) / SETS); s += performance.now() - t0; }
+v.renderOnce(); v.renderOnce();
+return {updateMs: s / SETS, frameMs: v.benchFrames(5), vertices: v.params.nVertices};
+"""
+
 
 def _drive(payload, steps, width=640, height=400, query=""):
     from prtkit.viewer import make_server
@@ -56,9 +67,12 @@ def _drive(payload, steps, width=640, height=400, query=""):
 
 def _payloads():
     from prtkit.cli.params_cmd import params_view_payload
+    from prtkit.render.params import WrinkleDrive
 
     return {"translucency": params_view_payload(DATA / "skin1_fitted.prtp", "bunny", None, None, 6, []),
-            "wrinkles": params_view_payload(DATA / "wrinkles_fitted.prtp", "bunny", None, None, 6, [])}
+            "wrinkles": params_view_payload(DATA / "wrinkles_fitted.prtp", "bunny", None, None, 6, []),
+            "compression": params_view_payload(DATA / "wrinkles_fitted.prtp", "bunny", None, None, 6, [],
+                                               drive=WrinkleDrive(amplitude_from="compression"))}
 
 
 def _cpu_ms(kind, sets):
@@ -96,28 +110,33 @@ def main() -> None:
     payloads = _payloads()
     print(f"params viewer benchmark: load average {os.getloadavg()[0]:.1f}, canvas 640x400, {args.sets} slider sets")
     for kind, p in payloads.items():
-        res = _drive(p, [{"eval": BENCH_JS.replace("SETS", str(args.sets))}])[0]
+        js = BENCH_COMPRESS_JS if kind == "compression" else BENCH_JS
+        res = _drive(p, [{"eval": js.replace("SETS", str(args.sets))}])[0]
         if "evalError" in res:
             raise SystemExit(res["evalError"])
-        cpu = _cpu_ms(kind, args.sets)
+        cpu = _cpu_ms("wrinkles" if kind == "compression" else kind, args.sets)
         print(f"  {kind}: {res['vertices']:,} vertices; lobes remade on the page {res['updateMs']:.1f} ms per slider "
               f"move, prtkit NumPy lobes {cpu:.1f} ms (page / NumPy {res['updateMs'] / cpu:.2f}x); "
               f"frame {res['frameMs']:.1f} ms")
 
 
 def picture(out: Path) -> None:
-    """Three screenshots of the page side by side: bunny at thickness scale 0.4 and 3, wrinkles at 0.3."""
+    """Four screenshots of the page side by side: bunny at thickness scale 0.4 and 3, wrinkles at 0.3, and the
+    wrinkles driven by the skinned forehead's compression with its brow raised the most (t = 0.5)."""
     from PIL import Image
 
     payloads = _payloads()
     shots = []
     with tempfile.TemporaryDirectory() as tmp:
-        for kind, value, exposure in (("translucency", 0.4, 1.0), ("translucency", 3.0, 1.0), ("wrinkles", 0.3, -0.5)):
+        for kind, value, exposure in (("translucency", 0.4, 1.0), ("translucency", 3.0, 1.0), ("wrinkles", 0.3, -0.5),
+                                      ("compression", 0.3, -0.5)):
             shot = Path(tmp) / f"{kind}{value}.png"
             js = ("document.getElementById('panel').style.display = 'none';"     # the picture, not the controls
-                  "await new Promise((r) => setTimeout(r, 300)); return 0;")
+                  + ("window.prtViewer.viewer.setTime(0.5);" if kind == "compression" else "")
+                  + "await new Promise((r) => setTimeout(r, 300)); return 0;")
+            drive = "&drive=compression" if kind == "compression" else ""
             _drive(payloads[kind], [{"eval": js}, {"screenshot": str(shot)}], 520, 420,
-                   f"?value={value}&exposure={exposure}")
+                   f"?value={value}&exposure={exposure}{drive}")
             shots.append(Image.open(shot).convert("RGB"))
     canvas = Image.new("RGB", (sum(s.width for s in shots), max(s.height for s in shots)), (17, 17, 17))
     x = 0

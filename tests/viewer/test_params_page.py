@@ -203,7 +203,9 @@ def test_view_cli_rejects_bad_input(tmp_path, capsys, data_dir):
     np.save(painted, np.ones(5))
     skin = str(data_dir / "params" / "skin1_fitted.prtp")
     for args, what in (([str(bad)], "broken.prtp"), ([skin, "--mm-per-unit", "-1"], "--mm-per-unit"),
-                       ([skin, "--mesh", "leaf", "--thickness", str(painted)], "painted.npy")):
+                       ([skin, "--mesh", "leaf", "--thickness", str(painted)], "painted.npy"),
+                       ([str(data_dir / "params" / "wrinkles_fitted.prtp"), "--phase", "uv:w"], "--phase"),
+                       ([str(data_dir / "params" / "wrinkles_fitted.prtp"), "--phase", str(painted)], "painted.npy")):
         assert main(["view", *args]) == 2, args
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and what in err[0], err

@@ -223,12 +223,12 @@ def coordinate_tangents(vertices, faces, normals, coord, fallback=(0.0, 1.0, 0.0
     f = np.asarray(faces, np.int64)
     c = np.asarray(coord, np.float64)
     e1, e2 = v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]
-    fn = np.cross(e1, e2)                                            # 2 x area x unit normal
-    area2 = np.maximum(np.sum(fn * fn, axis=1), 1e-300)
-    # grad c of the linear interpolant = ((c1 - c0) (fn x e2)... ) standard formula: sum_i c_i (fn x e_opp_i) / |fn|^2
+    fn = np.cross(e1, e2)                                            # N: 2 x area x unit normal
+    area2 = np.maximum(np.sum(fn * fn, axis=1), 1e-300)             # |N|^2
+    # the linear interpolant's gradient in the face's plane, grad c = (d1 (e2 x N) + d2 (N x e1)) / |N|^2 with
+    # d_i = c_i - c_0, times |N| (twice the face's area) to weight the faces by area at their vertices
     d1, d2 = (c[f[:, 1]] - c[f[:, 0]])[:, None], (c[f[:, 2]] - c[f[:, 0]])[:, None]
-    g = (d1 * np.cross(e2, fn) + d2 * np.cross(fn, e1)) / area2[:, None]   # |fn| g: area-weighted below
-    g *= np.sqrt(area2)[:, None]
+    g = (d1 * np.cross(e2, fn) + d2 * np.cross(fn, e1)) / np.sqrt(area2)[:, None]
     acc = np.zeros_like(v)
     for k in range(3):
         np.add.at(acc, f[:, k], g)
