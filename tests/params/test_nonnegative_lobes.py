@@ -16,10 +16,10 @@ def test_nearest_nonnegative_lobe_matches_a_general_qp_solver():
     and a random ringing lobe: the same minimiser; an already non-negative lobe is returned unchanged."""
     from scipy.optimize import minimize
 
-    from prtkit.params.nonnegative import NODES, _y_l0
+    from prtkit.params.nonnegative import NODES, zonal_basis
 
     x = -np.cos(np.pi * np.arange(NODES) / (NODES - 1))
-    A = _y_l0(x, 6)
+    A = zonal_basis(x, 6)
     rng = np.random.default_rng(3)
     for z0 in (clamped_cosine_zh(6), np.r_[1.0, 0.3 * rng.standard_normal(5)]):
         assert zonal_minimum(z0) < 0

@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import nnls
 
-__all__ = ["nonnegative_zh", "zonal_minimum"]
+__all__ = ["nonnegative_zh", "zonal_minimum", "zonal_basis"]
 
 #: The lobe's minimum on the fine grid is lifted to MARGIN x its peak, so that the dips between grid points
 #: (1e-9 of the peak) stay above 0: a bias far below the SH truncation error (several %).
@@ -37,8 +37,8 @@ MARGIN = 1e-6
 NODES = 513
 
 
-def _y_l0(x: np.ndarray, order: int) -> np.ndarray:
-    """(len(x), order) Y_l0(x) = sqrt((2l+1)/(4 pi)) P_l(x)."""
+def zonal_basis(x, order: int) -> np.ndarray:
+    """(len(x), order) float64 Y_l0(x) = sqrt((2l+1)/(4 pi)) P_l(x), the zonal harmonics at cosines x."""
     p = np.polynomial.legendre.legvander(np.asarray(x, np.float64), order - 1)
     return p * np.sqrt((2 * np.arange(order) + 1) / (4.0 * np.pi))
 
@@ -54,7 +54,7 @@ def zonal_minimum(z, samples: int = 8193) -> np.ndarray:
     True
     """
     z = np.asarray(z, np.float64)
-    return (z @ _y_l0(np.linspace(-1.0, 1.0, samples), z.shape[-1]).T).min(axis=-1)
+    return (z @ zonal_basis(np.linspace(-1.0, 1.0, samples), z.shape[-1]).T).min(axis=-1)
 
 
 def nonnegative_zh(z0) -> np.ndarray:
@@ -84,8 +84,8 @@ def nonnegative_zh(z0) -> np.ndarray:
     order = z0.shape[-1]
     flat = z0.reshape(-1, order)
     x = -np.cos(np.pi * np.arange(NODES) / (NODES - 1))
-    A = _y_l0(x, order)                                               # (K, order)
-    fine = _y_l0(np.linspace(-1.0, 1.0, 16 * NODES), order)
+    A = zonal_basis(x, order)                                               # (K, order)
+    fine = zonal_basis(np.linspace(-1.0, 1.0, 16 * NODES), order)
     out = flat.copy()
     for i, z in enumerate(flat):
         if (fine @ z).min() >= 0.0:
@@ -95,6 +95,6 @@ def nonnegative_zh(z0) -> np.ndarray:
         f = fine @ zi
         floor = MARGIN * f.max()
         if f.min() < floor:                                           # between nodes: lift by the constant band
-            zi[0] += (floor - f.min()) / _y_l0(np.zeros(1), 1)[0, 0]
+            zi[0] += (floor - f.min()) / zonal_basis(np.zeros(1), 1)[0, 0]
         out[i] = zi
     return out.reshape(z0.shape)

@@ -47,7 +47,7 @@ import numpy as np
 from .._util import progress
 from ..errors import PrtkitError
 from ..sh import clamped_cosine_zh
-from .nonnegative import nonnegative_zh
+from .nonnegative import nonnegative_zh, zonal_basis
 from .slab import simulate_slab
 
 __all__ = ["TranslucencySettings", "TranslucencyModel", "simulate_translucency", "fit_translucency",
@@ -173,8 +173,7 @@ def _gauss01(k: int) -> tuple[np.ndarray, np.ndarray]:
 
 def _y_l0(mu: np.ndarray, order: int) -> np.ndarray:
     """(order, k) Y_l0(mu) = sqrt((2l+1)/(4 pi)) P_l(mu)."""
-    p = np.polynomial.legendre.legvander(np.asarray(mu, np.float64), order - 1).T
-    return p * np.sqrt((2 * np.arange(order) + 1) / (4.0 * np.pi))[:, None]
+    return zonal_basis(mu, order).T
 
 
 def simulate_translucency(material, thickness_mm, cosines: int = 16, photons: int = 20000, seed: int = 0,
