@@ -71,6 +71,8 @@ export class ParamsLobes {
   /** Milliseconds the last `set` took. */
   updateMs = 0;
   private readonly axes: THREE.BufferAttribute[] = [];
+  /** Wrinkles: the slider value times the falloff, per vertex (reused between moves). */
+  private amplitudes: Float32Array | null = null;
 
   constructor(readonly table: ParamsTable, readonly geometry: THREE.BufferGeometry,
               readonly inputs: { thickness?: ArrayLike<number>; phase?: ArrayLike<number>; falloff?: ArrayLike<number>; tangents?: ArrayLike<number> },
@@ -110,7 +112,11 @@ export class ParamsLobes {
     const coef = this.material.prt.uniforms.uCoef.value as THREE.DataTexture;
     const out = coef.image.data as Float32Array;
     if (this.table.kind === 'translucency') this.translucency(this.table, value, out);
-    else { const fall = this.inputs.falloff!; this.wrinkles(this.table, (v) => value * fall[v], out); }
+    else {
+      const fall = this.inputs.falloff!, amp = this.amplitudes ??= new Float32Array(this.model.vertices);
+      for (let v = 0; v < amp.length; v++) amp[v] = value * fall[v];
+      this.wrinkles(this.table, amp, out);
+    }
     coef.needsUpdate = true;
     this.value = value;
     this.updateMs = performance.now() - t0;
@@ -132,7 +138,7 @@ export class ParamsLobes {
       if (!Number.isFinite(a) || a < 0) throw new Error(`three-prt: amplitude ${a} at vertex ${v} must be finite and >= 0`);
       top = Math.max(top, a);
     }
-    this.wrinkles(this.table, (v) => amplitudes[v], coef.image.data as Float32Array);
+    this.wrinkles(this.table, amplitudes, coef.image.data as Float32Array);
     coef.needsUpdate = true;
     this.value = top;
     this.updateMs = performance.now() - t0;
@@ -153,12 +159,12 @@ export class ParamsLobes {
     }
   }
 
-  private wrinkles(t: WrinkleTable, amplitude: (v: number) => number, out: Float32Array) {
+  private wrinkles(t: WrinkleTable, amplitude: ArrayLike<number>, out: Float32Array) {
     const { order, lobes: N } = t, NJ = Math.ceil(order / 4), NT = N * NJ + 1, P = 2 + order;
     const ph = this.inputs.phase!;
     const lin = [0, 0, 0, 0], par = new Float64Array(N * P);
     for (let v = 0; v < this.model.vertices; v++) {
-      const [idx, wt] = wrinkleTaps(t, ph[v], amplitude(v));
+      const [idx, wt] = wrinkleTaps(t, ph[v], amplitude[v]);
       lin.fill(0); par.fill(0);
       for (let q = 0; q < 4; q++) {
         const s = idx[q], w = wt[q];
