@@ -10,11 +10,16 @@ Cases:
           tetrahedral lookup (scipy), for 200,000 random points; per-query ns.
 - memory: bytes per probe in the bake (transfer order 3 -> 3 RGB, depth moments, gradients).
 - quantisation: irradiance error of L1 / L2 probes under each storage scheme (prtkit.volume.quantize).
-- plot:   interpolated irradiance against samples at the query points, error against probe spacing (disk scene),
-          written to docs/gallery/volume_error_vs_spacing.png.
-- hermite (--hermite): the same error table for trilinear and the Hermite-like blend, with the central-difference
-          step at spacing / 8 (the default), / 4 and / 2, plain and guarded (falling back towards trilinear where
-          the gradients disagree; prtkit.volume.interpolate); every row from the same volumes in one run.
+- plot:   interpolated irradiance against the sample evaluated at the query points with many rays (disk scene),
+          error against probe spacing, written to docs/gallery/volume_error_vs_spacing.png.
+- hermite (--hermite): trilinear against the Hermite-like blend at the same probes, for 2048 and 8192 rays per
+          probe: the default gradients (step spacing / 8, the probes' rays), guarded, 4x rays for the gradient
+          stencil, and step spacing / 4; then the clamped region. Query points lie in the box every grid covers
+          (none is clamped); the reference is the sample at the point with 32768 rays, two seeds other than the
+          probes', whose own noise is printed, as is each probe ray count's noise (the sample at the point).
+- gradient noise (--gradient-noise): the gradients' error against fourth-order differences of a 131072-ray
+          reference (two seeds), for 2048 / 8192 / 32768 rays and steps 0.025 / 0.05 / 0.1, and with an
+          independent ray pattern at x - h s instead of the shared one (what common random numbers buy).
 """
 
 from __future__ import annotations
@@ -113,46 +118,95 @@ def quantisation(vol):
               f"{100 * row[4]:7.3f}%")
 
 
-def plot():
-    import matplotlib
+#: The disk case of the plot and the Hermite table: the grids' bounds, the probes' rays (2048: the old figures;
+#: 8192: probe noise well below the interpolation error at every spacing), the reference's rays (two seeds).
+DISK_BOUNDS = ((-0.8, 0.15, -0.8), (0.8, 1.35, 0.8))
+SPACINGS = [0.8, 0.6, 0.4, 0.3, 0.2]
+PROBE_RAYS = (2048, 8192)
+REFERENCE_RAYS = 32768
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+
+def _disk_case(n=300):
+    """The red disk (tests/volume/conftest.py), its sky, the query points and the high-ray reference there.
+
+    The grid is centred on DISK_BOUNDS and its box shrinks to whole cells, so at coarse spacing part of
+    DISK_BOUNDS lies outside the probes (queries there are clamped onto the box, not interpolated). The query
+    points are uniform in the box every grid covers (the intersection of the probe boxes over SPACINGS), so each
+    spacing interpolates the same points. `outside` are uniform in DISK_BOUNDS, for the clamped region.
+
+    The reference is the sample evaluated at the point with REFERENCE_RAYS rays, the mean of two seeds other than
+    the probes' (so it does not share their ray pattern); `ref_noise` is its own relative RMS noise, from the two
+    seeds' difference (/ 2: the noise of their mean).
+    """
     from volume.conftest import DISK_ALBEDO, DISK_RADIUS, sky_coeffs
 
     from prtkit.bake.exitance import exit_transfer
     from prtkit.scene import Scene, object_from_arrays
     from prtkit.scene.shapes import disk_mesh
-    from prtkit.volume import bake_volume, volume_samples
+    from prtkit.volume import probe_grid, volume_samples
     from prtkit.volume.volume import irradiance_from_incident
 
     v, f, _ = disk_mesh(DISK_RADIUS, 128, facing=1.0)
     ex = exit_transfer(Scene([object_from_arrays("disk", v, f, albedo=DISK_ALBEDO)]), mode="shadowed", order=3,
                        rays=256, progress=False)
     light = sky_coeffs(3)
-    b = ((-0.8, 0.15, -0.8), (0.8, 1.35, 0.8))
+    boxes = np.stack([probe_grid(DISK_BOUNDS, spacing=h).bounds for h in SPACINGS])
+    common = np.stack([boxes[:, 0].max(axis=0), boxes[:, 1].min(axis=0)])
     rng = np.random.default_rng(4)
-    q = rng.uniform(b[0], b[1], (300, 3))
-    nrm = rng.normal(size=(300, 3))
-    R = 2048
-    truth = irradiance_from_incident(volume_samples(ex, q, 3, 3, R, progress=False).radiance(light), nrm)
-    hs = [0.8, 0.6, 0.4, 0.3, 0.2]
+    q = rng.uniform(common[0], common[1], (n, 3))
+    nrm = rng.normal(size=(n, 3))
+    outside = rng.uniform(DISK_BOUNDS[0], DISK_BOUNDS[1], (n, 3))
+    nrm_out = rng.normal(size=(n, 3))
+
+    def sample(pts, normals, rays, seed):
+        return irradiance_from_incident(volume_samples(ex, pts, 3, 3, rays, seed=seed, progress=False)
+                                        .radiance(light), normals)
+
+    r1, r2 = sample(q, nrm, REFERENCE_RAYS, 11), sample(q, nrm, REFERENCE_RAYS, 12)
+    ref = 0.5 * (r1 + r2)
+    o1, o2 = sample(outside, nrm_out, REFERENCE_RAYS, 11), sample(outside, nrm_out, REFERENCE_RAYS, 12)
+    return dict(ex=ex, light=light, q=q, nrm=nrm, ref=ref, ref_noise=0.5 * _rel(r1, r2), box=common,
+                outside=outside, nrm_out=nrm_out, ref_out=0.5 * (o1 + o2),
+                at_point={R: _rel(sample(q, nrm, R, 0), ref) for R in PROBE_RAYS})
+
+
+def _rel(e, t):
+    """Relative RMS error of e against t."""
+    return float(np.sqrt(np.mean((e - t) ** 2) / np.mean(t ** 2)))
+
+
+def plot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from prtkit.volume import bake_volume
+
+    c = _disk_case()
+    ex, light, q, nrm, ref = c["ex"], c["light"], c["q"], c["nrm"], c["ref"]
+    R = PROBE_RAYS[-1]
+    print(f"plot: reference {REFERENCE_RAYS} rays, two seeds, its noise {100 * c['ref_noise']:.4f}%; the sample at "
+          f"the point with {R} rays (the probes' noise floor) {100 * c['at_point'][R]:.3f}%")
     rows = {"trilinear": [], "gradients (3), Hermite-like": [], "gradients (1, vertical)": []}
-    for h in hs:
-        v3 = bake_volume(None, exitance=ex, bounds=b, spacing=h, rays=R, gradients=3, progress=False)
-        v1 = bake_volume(None, exitance=ex, bounds=b, spacing=h, rays=R, gradients=1, progress=False)
+    for h in SPACINGS:
+        v3 = bake_volume(None, exitance=ex, bounds=DISK_BOUNDS, spacing=h, rays=R, gradients=3, progress=False)
+        v1 = bake_volume(None, exitance=ex, bounds=DISK_BOUNDS, spacing=h, rays=R, gradients=1, progress=False)
         for key, vol, kw in (("trilinear", v3, dict(gradients=False)), ("gradients (3), Hermite-like", v3, {}),
                              ("gradients (1, vertical)", v1, {})):
-            e = vol.irradiance_at(q, nrm, light, visibility=False, **kw)
-            rows[key].append(np.sqrt(np.mean((e - truth) ** 2) / np.mean(truth ** 2)))
-        print(f"plot: spacing {h}: " + ", ".join(f"{k} {100 * r[-1]:.3f}%" for k, r in rows.items()))
+            rows[key].append(_rel(vol.irradiance_at(q, nrm, light, visibility=False, **kw), ref))
+        print(f"plot: spacing {h}: " + ", ".join(f"{k} {100 * r[-1]:.3f}%" for k, r in rows.items())
+              + f", ratio trilinear / Hermite {rows['trilinear'][-1] / rows['gradients (3), Hermite-like'][-1]:.1f}x",
+              flush=True)
     fig, ax = plt.subplots(figsize=(5.5, 3.8), dpi=110)
     for k, r in rows.items():
-        ax.loglog(hs, np.array(r) * 100, "o-", label=k)
-    ax.loglog(hs, 100 * rows["trilinear"][0] * (np.array(hs) / hs[0]) ** 2, "k:", lw=0.8, label="O(h^2)")
+        ax.loglog(SPACINGS, np.array(r) * 100, "o-", label=k)
+    ax.loglog(SPACINGS, 100 * rows["trilinear"][0] * (np.array(SPACINGS) / SPACINGS[0]) ** 2, "k:", lw=0.8,
+              label="O(h^2)")
+    ax.axhline(100 * c["at_point"][R], color="gray", ls="--", lw=0.8, label=f"probe noise ({R} rays)")
     ax.set_xlabel("probe spacing h (disk radius 1)")
     ax.set_ylabel("irradiance rel. RMS error (%)")
-    ax.set_title("interpolated vs sampled at the point (red disk, order 3)", fontsize=9)
+    ax.set_title(f"interpolated vs sampled at the point ({REFERENCE_RAYS} rays; red disk, order 3)", fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
@@ -162,61 +216,93 @@ def plot():
 
 
 def hermite_table():
-    from volume.conftest import DISK_ALBEDO, DISK_RADIUS, sky_coeffs
+    from prtkit.volume import bake_volume
 
-    from prtkit.bake.exitance import exit_transfer
-    from prtkit.scene import Scene, object_from_arrays
-    from prtkit.scene.shapes import disk_mesh
-    from prtkit.volume import bake_volume, volume_samples
-    from prtkit.volume.volume import irradiance_from_incident
+    c = _disk_case()
+    ex, light, q, nrm, ref = c["ex"], c["light"], c["q"], c["nrm"], c["ref"]
+    print(f"hermite: {len(q)} query points uniform in the box every grid covers, {np.round(c['box'], 3).tolist()}")
+    print(f"hermite: reference {REFERENCE_RAYS} rays, mean of two seeds: its noise {100 * c['ref_noise']:.4f}%")
+    for R in PROBE_RAYS:
+        print(f"hermite: the sample at the point with {R} rays (seed 0, the probes' noise floor) "
+              f"{100 * c['at_point'][R]:.3f}%")
 
-    v, f, _ = disk_mesh(DISK_RADIUS, 128, facing=1.0)
-    ex = exit_transfer(Scene([object_from_arrays("disk", v, f, albedo=DISK_ALBEDO)]), mode="shadowed", order=3,
-                       rays=256, progress=False)
-    light = sky_coeffs(3)
-    b = ((-0.8, 0.15, -0.8), (0.8, 1.35, 0.8))                 # the plot's set-up: same points, rays, spacings
-    rng = np.random.default_rng(4)
-    q = rng.uniform(b[0], b[1], (300, 3))
-    nrm = rng.normal(size=(300, 3))
-    R = 2048
-    truth = irradiance_from_incident(volume_samples(ex, q, 3, 3, R, progress=False).radiance(light), nrm)
+    def err(vol, pts, normals, truth, **kw):
+        return _rel(vol.irradiance_at(pts, normals, light, visibility=False, **kw), truth)
 
-    def err(vol, inside=False, **kw):
-        e = vol.irradiance_at(q, nrm, light, visibility=False, **kw)
-        m = np.all((q >= vol.bounds[0]) & (q <= vol.bounds[1]), axis=1) if inside else np.ones(len(q), bool)
-        return float(np.sqrt(np.mean((e[m] - truth[m]) ** 2) / np.mean(truth[m] ** 2)))
+    cols = ["trilinear", "Hermite", "guarded", "Hermite, 4x gradient rays", "Hermite, step h/4"]
+    table, clamped = {}, {}
+    for R in PROBE_RAYS:
+        for h in SPACINGS:
+            row = {}
+            for label, kw in (("", {}), ("Hermite, 4x gradient rays", dict(gradient_rays=4 * R)),
+                              ("Hermite, step h/4", dict(gradient_step=h / 4))):
+                vol = bake_volume(None, exitance=ex, bounds=DISK_BOUNDS, spacing=h, rays=R, gradients=3,
+                                  progress=False, **kw)
+                if label:
+                    row[label] = err(vol, q, nrm, ref)
+                    continue
+                row["trilinear"] = err(vol, q, nrm, ref, gradients=False)
+                row["Hermite"] = err(vol, q, nrm, ref)
+                row["guarded"] = err(vol, q, nrm, ref, guard=True)
+                if R == PROBE_RAYS[-1]:   # the points of DISK_BOUNDS outside this grid's box: clamped onto it
+                    b = vol.bounds
+                    out = ~np.all((c["outside"] >= b[0]) & (c["outside"] <= b[1]), axis=1)
+                    if out.any():
+                        o = (c["outside"][out], c["nrm_out"][out], c["ref_out"][out])
+                        clamped[h] = (out.mean(), err(vol, *o, gradients=False), err(vol, *o))
+            table[R, h] = row
+            print(f"hermite: {R} rays, spacing {h}: " + ", ".join(f"{k} {100 * row[k]:.3f}%" for k in cols),
+                  flush=True)
+    for R in PROBE_RAYS:
+        print(f"\n{R} rays per probe (gradients: default step h/8, same rays, unless named):\n")
+        print("| spacing | " + " | ".join(cols) + " |\n|---|" + "---|" * len(cols))
+        for h in SPACINGS:
+            row = table[R, h]
+            tri = row["trilinear"]
+            print(f"| {h} | {100 * tri:.3f}% | " + " | ".join(
+                f"{100 * row[k]:.3f}% ({tri / row[k]:.1f}x)" for k in cols[1:]) + " |")
+    print(f"\nclamped region ({PROBE_RAYS[-1]} rays): points of the bounds outside the grid's box\n")
+    print("| spacing | share of the bounds | trilinear | Hermite |\n|---|---|---|---|")
+    for h, (share, tri, her) in clamped.items():
+        print(f"| {h} | {100 * share:.0f}% | {100 * tri:.2f}% | {100 * her:.2f}% |")
 
-    hs = [0.8, 0.6, 0.4, 0.3, 0.2]
-    steps = (8, 4, 2)
-    cols = ["trilinear"] + [f"{kind} h/{k}" for k in steps for kind in ("Hermite", "guarded")]
-    rows = []
-    for h in hs:
-        row = {}
-        for k in steps:
-            vol = bake_volume(None, exitance=ex, bounds=b, spacing=h, rays=R, gradients=3, gradient_step=h / k,
-                              progress=False)
-            row.setdefault("trilinear", err(vol, gradients=False))
-            row[f"Hermite h/{k}"] = err(vol)
-            row[f"guarded h/{k}"] = err(vol, guard=True)
-            if k == 8:   # the points inside the probes' box only: the others are clamped onto it, not interpolated
-                row["in box: trilinear"] = err(vol, True, gradients=False)
-                row["in box: Hermite h/8"] = err(vol, True)
-                row["in box: guarded h/8"] = err(vol, True, guard=True)
-                row["in box"] = float(np.all((q >= vol.bounds[0]) & (q <= vol.bounds[1]), axis=1).mean())
-        rows.append(row)
-        print(f"hermite: spacing {h}: " + ", ".join(f"{c} {100 * row[c]:.3f}%" for c in cols), flush=True)
-    print("\n| spacing | " + " | ".join(cols) + " |")
-    print("|---|" + "---|" * len(cols))
-    for h, row in zip(hs, rows):
-        tri = row["trilinear"]
-        print(f"| {h} | {100 * tri:.2f}% | " + " | ".join(
-            f"{100 * row[c]:.2f}% ({tri / row[c]:.1f}x)" for c in cols[1:]) + " |")
-    print("\nthe query points inside the probes' box (the rest are clamped onto it):\n")
-    print("| spacing | points in the box | trilinear | Hermite h/8 | guarded h/8 |\n|---|---|---|---|---|")
-    for h, row in zip(hs, rows):
-        tri = row["in box: trilinear"]
-        print(f"| {h} | {100 * row['in box']:.0f}% | {100 * tri:.2f}% | " + " | ".join(
-            f"{100 * row[c]:.2f}% ({tri / row[c]:.1f}x)" for c in ("in box: Hermite h/8", "in box: guarded h/8")) + " |")
+
+def gradient_noise():
+    """The gradients' error against central differences of a high-ray reference (the mean of two seeds, step
+    0.08, fourth order), at 40 points in the query box of the Hermite table: shared ray pattern (common random numbers) at
+    several steps and ray counts, against an independent pattern at x - h s."""
+    from prtkit.volume import volume_samples
+    from prtkit.volume.gradients import central_difference, central_difference_points, gradient_directions
+
+    c = _disk_case(40)
+    ex, light = c["ex"], c["light"]
+    x = c["q"]
+    dirs = gradient_directions(3)
+
+    def grad(rays, step, seed=0, independent=False):
+        pts = central_difference_points(x, dirs, step)
+        t = volume_samples(ex, pts, 3, 3, rays, seed=seed, progress=False).transfer
+        if independent:   # x - h s from another ray pattern: two independent estimates
+            minus = np.concatenate([np.arange((2 * a + 1) * len(x), (2 * a + 2) * len(x)) for a in range(3)])
+            t[minus] = volume_samples(ex, pts[minus], 3, 3, rays, seed=seed + 100, progress=False).transfer
+        g = central_difference(t, len(x), 3, step)
+        return np.einsum("nacoi,ic->naoc", g, light)     # the radiance SH's derivative under the sky
+
+    # the reference: fourth-order differences (8 (f(h) - f(-h)) - (f(2h) - f(-2h))) / 12h, truncation O(h^4), so
+    # its step can be long (its noise falls as 1 / step); two seeds of many rays
+    R_ref, step_ref = 131072, 0.08
+
+    def grad4(seed):
+        return (8 * grad(R_ref, step_ref, seed) - 2 * grad(R_ref, 2 * step_ref, seed)) / 6
+
+    g1, g2 = grad4(21), grad4(22)
+    ref = 0.5 * (g1 + g2)
+    print(f"gradient noise: reference {R_ref} rays, fourth-order differences of step {step_ref}, two seeds: one "
+          f"seed's noise {100 * _rel(g1, g2) / np.sqrt(2):.2f}%, the mean's {100 * _rel(g1, g2) / 2:.2f}%")
+    for R in (2048, 8192, 32768):
+        row = [f"step {st}: {100 * _rel(grad(R, st), ref):.2f}%" for st in (0.025, 0.05, 0.1)]
+        row.append(f"independent pattern at x - h s, step 0.05: {100 * _rel(grad(R, 0.05, independent=True), ref):.2f}%")
+        print(f"gradient noise: {R} rays: " + ", ".join(row), flush=True)
 
 
 def zdm2(spacing: float, rays: int):
@@ -242,10 +328,14 @@ def main():
     ap.add_argument("--rays", type=int, default=256)
     ap.add_argument("--skip-plot", action="store_true")
     ap.add_argument("--hermite", action="store_true", help="only the Hermite table (trilinear, steps, guarded)")
+    ap.add_argument("--gradient-noise", action="store_true", help="only the gradients' noise against a reference")
     a = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f}, {os.cpu_count()} cores")
     if a.hermite:
         hermite_table()
+        return
+    if a.gradient_noise:
+        gradient_noise()
         return
     if a.zdm2:
         zdm2(a.spacing, a.rays)

@@ -63,31 +63,71 @@ def test_taylor_error_shrinks_as_h_squared(disk_exitance):
 
 @pytest.fixture(scope="module")
 def disk_truth(disk_exitance):
+    """Random points and normals in the volume's box and the irradiance sampled there with 16384 rays: the mean of
+    two seeds other than the probes' (no shared ray pattern), and its own relative noise (the seeds' difference,
+    / 2 for their mean)."""
     rng = np.random.default_rng(8)
     q = rng.uniform([-0.8, 0.15, -0.8], [0.8, 1.35, 0.8], (150, 3))
     nrm = rng.normal(size=(150, 3))
     light = sky_coeffs(3)
-    truth = irradiance_from_incident(volume_samples(disk_exitance, q, 3, 3, 2048, progress=False).radiance(light),
-                                     nrm)
-    return q, nrm, light, truth
+    e1, e2 = (irradiance_from_incident(volume_samples(disk_exitance, q, 3, 3, 16384, seed=s, progress=False)
+                                       .radiance(light), nrm) for s in (1, 2))
+    noise = 0.5 * np.sqrt(np.mean((e1 - e2) ** 2) / np.mean(e1 ** 2))
+    return q, nrm, light, 0.5 * (e1 + e2), noise
 
 
 def _err(vol, truth_set, **kw):
-    q, nrm, light, truth = truth_set
+    q, nrm, light, truth, _ = truth_set
     e = vol.irradiance_at(q, nrm, light, visibility=False, **kw)
     return np.sqrt(np.mean((e - truth) ** 2) / np.mean(truth ** 2))
 
 
 def test_gradient_interpolation_beats_trilinear(disk_exitance, disk_truth):
-    """Same probes: the Hermite-like blend with 3 gradients is >= 2x more accurate than trilinear; 1 gradient
-    (vertical) helps less but still helps."""
+    """Same probes (2048 rays; at spacing 0.4 the grid's box is the whole query box, nothing is clamped): the
+    Hermite-like blend with 3 gradients is >= 2x more accurate than trilinear against the high-ray reference,
+    whose own noise is well below both errors; 1 gradient (vertical) helps less but still helps."""
     b = ((-0.8, 0.15, -0.8), (0.8, 1.35, 0.8))
     vol = bake_volume(None, exitance=disk_exitance, bounds=b, spacing=0.4, rays=2048, gradients=3, progress=False)
+    assert np.allclose(vol.bounds, b)
     e_tri = _err(vol, disk_truth, gradients=False)
     e_grad = _err(vol, disk_truth)
+    assert disk_truth[4] < e_grad / 4, (disk_truth[4], e_grad)
     assert e_grad < e_tri / 2, (e_tri, e_grad)
     one = bake_volume(None, exitance=disk_exitance, bounds=b, spacing=0.4, rays=2048, gradients=1, progress=False)
     assert _err(one, disk_truth) < e_tri
+
+
+def _vertical_gradient_error(ex, height, step, rays, gradient_rays=None):
+    """The bake's vertical gradient of one probe above the disk centre (constant sky) against the analytic one."""
+    vol = bake_volume(None, exitance=ex, bounds=((0, height, 0), (0, height, 0)), spacing=1.0, rays=rays, gradients=1,
+                      gradient_step=step, gradient_rays=gradient_rays, progress=False)
+    light = np.zeros((9, 3))
+    light[0] = np.sqrt(4 * np.pi)
+    got = np.einsum("coi,ic->oc", vol.samples.gradients[0, 0].astype(np.float64), light)
+    ref = (_disk_cap(height + 1e-5) - _disk_cap(height - 1e-5)) / 2e-5
+    return np.sqrt(np.mean((got - ref) ** 2) / np.mean(ref ** 2))
+
+
+def test_gradient_rays_cut_the_stencils_noise(disk_exitance):
+    """A short step (0.02) at 0.5 above the disk is noise-limited: with the probes' 1024 rays the gradient is 41%
+    off the analytic derivative (whole rays flip at the rim within the step), with 16384 stencil rays 1.8%."""
+    few = _vertical_gradient_error(disk_exitance, 0.5, 0.02, 1024)
+    many = _vertical_gradient_error(disk_exitance, 0.5, 0.02, 1024, gradient_rays=16384)
+    assert many < 0.03 and many < few / 4, (few, many)
+
+
+def test_stencil_stays_on_the_probes_side_of_surfaces(disk_exitance):
+    """A probe 0.1 above the disk with a step of 0.15: x - h s would lie below the disk (the plain central
+    difference is 500% off); the bake shortens the step to half the free distance and matches the analytic
+    derivative within 1%."""
+    pts = central_difference_points([[0.0, 0.1, 0.0]], gradient_directions(1), 0.15)
+    t = volume_samples(disk_exitance, pts, 3, 3, 16384, progress=False).transfer
+    light = np.zeros((9, 3))
+    light[0] = np.sqrt(4 * np.pi)
+    plain = np.einsum("coi,ic->oc", central_difference(t, 1, 1, 0.15)[0, 0], light)
+    ref = (_disk_cap(0.1 + 1e-5) - _disk_cap(0.1 - 1e-5)) / 2e-5
+    assert np.sqrt(np.mean((plain - ref) ** 2) / np.mean(ref ** 2)) > 1.0
+    assert _vertical_gradient_error(disk_exitance, 0.1, 0.15, 1024, gradient_rays=16384) < 0.01
 
 
 def test_midrange_light_gradient_error_falls_quadratically():

@@ -42,6 +42,8 @@ def volume_group():
 @click.option("--rays", type=int, default=1024, show_default=True, help="Rays per probe over the sphere.")
 @click.option("--gradients", type=click.IntRange(0, 3), default=0, show_default=True,
               help="SH gradient directions per probe (1: vertical, 2: horizontal, 3: all).")
+@click.option("--gradient-rays", type=int, default=None,
+              help="Rays per point of the gradients' central differences [default: --rays].")
 @click.option("--relocate", is_flag=True, help="Move probes inside geometry out through their nearest back face.")
 @click.option("--surface-mode", type=click.Choice(("unshadowed", "shadowed", "interreflected")),
               default="interreflected", show_default=True, help="How the scene's surfaces are baked.")
@@ -49,9 +51,8 @@ def volume_group():
 @click.option("--surface-rays", type=int, default=256, show_default=True, help="Rays per surface sample.")
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars, no summary.")
-def bake_cmd(scene, output, spacing, probes, bounds, adaptive, order_in, order_out, rays, gradients, relocate,
-             surface_mode,
-             bounces, surface_rays, seed, quiet):
+def bake_cmd(scene, output, spacing, probes, bounds, adaptive, order_in, order_out, rays, gradients, gradient_rays,
+             relocate, surface_mode, bounces, surface_rays, seed, quiet):
     """Bake volume samples (transfer matrices from the distant light to the incident radiance) for SCENE."""
     import time
 
@@ -65,8 +66,8 @@ def bake_cmd(scene, output, spacing, probes, bounds, adaptive, order_in, order_o
     b = None if bounds is None else tuple(map(tuple, (lambda v: (v[:3], v[3:]))(_numbers(bounds, 6, "--bounds"))))
     surface = BakeSettings(order=order_in, rays=surface_rays, mode=surface_mode, bounces=bounces, seed=seed)
     s = VolumeSettings(order_in=order_in, order_out=order_out, rays=rays, spacing=spacing, probes=probes, bounds=b,
-                       adaptive=adaptive, gradients=gradients, relocate=relocate, surface=surface,
-                       seed=seed)
+                       adaptive=adaptive, gradients=gradients, gradient_rays=gradient_rays, relocate=relocate,
+                       surface=surface, seed=seed)
     t0 = time.perf_counter()
     vol = bake_volume(load_scene(scene), s, progress=not quiet)
     dt = time.perf_counter() - t0

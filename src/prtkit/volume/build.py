@@ -14,7 +14,7 @@ import numpy as np
 from ..bake.exitance import exit_transfer
 from ..bake.settings import BakeSettings
 from ..errors import PrtkitError
-from .gradients import central_difference, central_difference_points, gradient_directions
+from .gradients import central_difference, central_difference_points, gradient_directions, stencil_steps
 from .grid import probe_grid
 from .leaks import BACKFACE_LIMIT, dilate, invalid_probes, relocate
 from .samples import DEPTH_RESOLUTION, volume_samples
@@ -45,7 +45,14 @@ class VolumeSettings:
     gradients : {0, 1, 2, 3}
         SH gradient directions stored per probe (prtkit.volume.gradients.GRADIENT_AXES).
     gradient_step : float, optional
-        Central-difference step h (default: spacing / 8).
+        Central-difference step h (default: spacing / 8), shortened per probe where a surface is nearer than 2 h
+        along a gradient direction (prtkit.volume.gradients.stencil_steps).
+    gradient_rays : int, optional
+        Rays per point of the central-difference stencil (default: `rays`). The stencil's two points share one
+        ray pattern (common random numbers), so the difference is the estimator's own derivative; what remains is
+        the rays that flip between hit and miss at silhouettes within the step, noise of about
+        1 / (gradient_rays^(3/4) h) (docs/volume.md, "SH gradients"). More rays here cut it without the cost of
+        more rays at every probe.
     backface_limit : float
         Probes with more back-face hits count as inside geometry.
     relocate : bool
@@ -66,6 +73,7 @@ class VolumeSettings:
     threshold: float = 0.25
     gradients: int = 0
     gradient_step: float | None = None
+    gradient_rays: int | None = None
     backface_limit: float = BACKFACE_LIMIT
     relocate: bool = False
     surface: BakeSettings = field(default_factory=lambda: BakeSettings(order=3, rays=256, bounces=1))
@@ -78,6 +86,9 @@ class VolumeSettings:
                 raise PrtkitError(f"{name} must be an integer from 1 to 8, got {v!r}")
         if not isinstance(self.rays, (int, np.integer)) or not 16 <= self.rays <= 1 << 16:
             raise PrtkitError(f"rays must be an integer from 16 to 65536, got {self.rays!r}")
+        if self.gradient_rays is not None and (not isinstance(self.gradient_rays, (int, np.integer))
+                                               or not 16 <= self.gradient_rays <= 1 << 18):
+            raise PrtkitError(f"gradient_rays must be an integer from 16 to 262144, got {self.gradient_rays!r}")
         if self.gradients not in (0, 1, 2, 3):
             raise PrtkitError(f"gradients must be 0, 1, 2 or 3, got {self.gradients!r}")
         if self.spacing is not None and self.probes is not None:
@@ -180,9 +191,9 @@ def bake_volume(scene, settings: VolumeSettings | None = None, *, progress: bool
         samples.transfer = dilate(samples.transfer, samples.positions, samples.valid, 1.01 * np.sqrt(3) * h)
     if s.gradients:
         dirs = gradient_directions(s.gradients)
-        step = s.gradient_step or h / 8
+        step = stencil_steps(world.caster, samples.positions, dirs, s.gradient_step or h / 8)   # (n, g)
         pts = central_difference_points(samples.positions, dirs, step)
-        diff = volume_samples(ex, pts, **kw)
+        diff = volume_samples(ex, pts, **{**kw, "rays": s.gradient_rays or s.rays})
         samples.gradients = central_difference(diff.transfer, samples.n, len(dirs), step).astype(np.float32)
         samples.gradient_dirs = dirs
     samples.metadata.update({"volume_settings": s.metadata(), "invalid_probes": n_invalid, "relocated_probes": n_moved,

@@ -1,9 +1,16 @@
 """SH gradients of volume samples (Annen et al. 2004, "Spherical harmonic gradients for mid-range illumination").
 
 The spatial derivative of the transfer along a unit direction s, by central differences of the estimator with the
-same rays (the pattern is shared, so the difference carries no independent noise):
+same rays (common random numbers: the pattern is shared, so the difference is the derivative of one estimator,
+not the difference of two independent noisy ones):
 
     d T / d s (x)  ~=  (T(x + h s) - T(x - h s)) / (2 h)        error O(h^2) (tests/volume/test_gradients.py)
+
+What noise remains comes from whole rays that flip between hit and miss at silhouettes within the step, about
+1 / (R^(3/4) h); the stencil may cast more rays than the probes (`VolumeSettings.gradient_rays`).
+
+A stencil must not cross a surface: x - h s behind a floor the probe hovers over differences two different
+spaces. `stencil_steps` shortens h per probe and direction to half the free distance along +-s.
 
 The talk: "using N gradient directions requires N times more work" (here 2N extra sample sets). `GRADIENT_AXES`
 gives the directions for 1, 2 or 3 gradients: 1 is vertical (light changes most with height under a sky: floor
@@ -16,7 +23,11 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["GRADIENT_AXES", "gradient_directions", "central_difference_points", "central_difference"]
+__all__ = ["GRADIENT_AXES", "gradient_directions", "stencil_steps", "central_difference_points",
+           "central_difference"]
+
+#: A stencil point stays within this fraction of the free distance to the nearest surface along +-s.
+STENCIL_CLEARANCE = 0.5
 
 GRADIENT_AXES = {1: ((0.0, 1.0, 0.0),), 2: ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
                  3: ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))}
@@ -35,15 +46,44 @@ def gradient_directions(count: int) -> np.ndarray:
     return np.array(GRADIENT_AXES[count], np.float64)
 
 
-def central_difference_points(points, directions, step: float) -> np.ndarray:
-    """(2 g n, 3): x + h s_a then x - h s_a for each direction a (in that order)."""
+def stencil_steps(caster, points, directions, step: float) -> np.ndarray:
+    """(n, g) float64 central-difference steps: `step`, shortened to STENCIL_CLEARANCE of the distance to the
+    first surface along +s or -s, so that x +- h s stays on the probe's side of every surface.
+
+    Parameters
+    ----------
+    caster : prtkit.scene.raycast.RayCaster or None (nothing to cross: every step is `step`)
+    points : (n, 3) float, directions : (g, 3) float unit vectors, step : float
+
+    Examples
+    --------
+    >>> from prtkit.scene.raycast import RayCaster
+    >>> floor = RayCaster([[-1, 0, -1], [1, 0, -1], [0, 0, 1]], [[0, 2, 1]])
+    >>> stencil_steps(floor, [[0.0, 0.05, 0.0]], gradient_directions(3), 0.1).round(6).tolist()   # 0.05 above
+    [[0.1, 0.025, 0.1]]
+    """
+    p = np.asarray(points, np.float64).reshape(-1, 3)
+    d = np.asarray(directions, np.float64).reshape(-1, 3)
+    h = np.full((len(p), len(d)), float(step))
+    if caster is None or len(p) == 0:
+        return h
+    both = np.concatenate([d, -d])                                              # (2g, 3): +s then -s
+    o = np.repeat(p, len(both), axis=0)
+    t = caster.intersect(o, np.tile(both, (len(p), 1)), tmax=step / STENCIL_CLEARANCE)
+    free = np.where(t.hit, t.t, np.inf).reshape(len(p), 2, len(d)).min(axis=1)
+    return np.minimum(h, STENCIL_CLEARANCE * free)
+
+
+def central_difference_points(points, directions, step) -> np.ndarray:
+    """(2 g n, 3): x + h s_a then x - h s_a for each direction a (in that order); `step` a float or (n, g)."""
     p = np.asarray(points, np.float64)
     d = np.asarray(directions, np.float64)
-    return np.concatenate([np.concatenate([p + step * s, p - step * s]) for s in d])
+    h = np.broadcast_to(np.asarray(step, np.float64), (len(p), len(d)))
+    return np.concatenate([np.concatenate([p + h[:, a:a + 1] * s, p - h[:, a:a + 1] * s]) for a, s in enumerate(d)])
 
 
-def central_difference(values: np.ndarray, n: int, g: int, step: float) -> np.ndarray:
-    """(n, g, ...) derivatives from the (2 g n, ...) values at `central_difference_points`.
+def central_difference(values: np.ndarray, n: int, g: int, step) -> np.ndarray:
+    """(n, g, ...) derivatives from the (2 g n, ...) values at `central_difference_points` (same `step`).
 
     Examples
     --------
@@ -53,4 +93,5 @@ def central_difference(values: np.ndarray, n: int, g: int, step: float) -> np.nd
     [[3.0]]
     """
     v = np.asarray(values).reshape((g, 2, n) + np.shape(values)[1:])
-    return np.moveaxis((v[:, 0] - v[:, 1]) / (2.0 * step), 0, 1)
+    h = np.broadcast_to(np.asarray(step, np.float64), (n, g)).T.reshape((g, n) + (1,) * (v.ndim - 3))
+    return np.moveaxis((v[:, 0] - v[:, 1]) / (2.0 * h), 0, 1)
