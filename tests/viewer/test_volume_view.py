@@ -141,9 +141,10 @@ return {visible: m.probes.visible, count: m.probes.count};"""
 
 
 def test_glsl_query_matches_the_python_volume(drive, volume_url, room, page_errors):
-    """three-prt's GLSL `incidentSH` (read back from a float target) against prtkit.volume.Volume at random
-    points, some outside the box (clamped) and some next to probes inside walls: the Hermite-like blend with
-    visibility weights, and the blended gradients; then the same with the visibility test off."""
+    """three-prt's GLSL `incidentSH` (read back from a float target), and ProbeGrid.query (the same on the CPU,
+    which lights the moving object once per frame), against prtkit.volume.Volume at random points, some outside
+    the box (clamped) and some next to probes inside walls: the Hermite-like blend with visibility weights, and
+    the blended gradients; then the same with the visibility test off."""
     from prtkit.volume import radiance_probes
 
     url, payload = volume_url
@@ -165,8 +166,16 @@ for (const vis of [true, false]) {{
   for (let i = 0; i < {n2 * (1 + g)}; i++) k.push(Array.from(pass.read(i)));
   out[vis ? 'vis' : 'plain'] = k;
   pass.dispose();
+  // the same query on the CPU (what the moving object's shading passes as uniforms, once per frame)
+  const L = new Float32Array({n2 * 3}), dL = new Float32Array({g * n2 * 3}), pts = {pts.reshape(-1).tolist()}, c = [];
+  for (let q = 0; q < pts.length / 3; q++) {{
+    m.grid.query(pts.slice(3 * q, 3 * q + 3), L, dL);
+    c.push(Array.from(L).concat(Array.from(dL)));
+  }}
+  out[vis ? 'cpuVis' : 'cpuPlain'] = c;
 }}
 m.setVisibility(true);
+out.perVertexQuery = m.shading.perVertexQuery;
 return out;"""
     out = drive({"url": url, "width": 320, "height": 240, "steps": [{"eval": js}]})
     assert page_errors(out) == []
@@ -180,6 +189,11 @@ return out;"""
         err = np.abs(page - ref).max() / np.abs(ref).max()
         print(f"GLSL query vs prtkit.volume ({key}): max abs error {err:.2e} of the largest value")
         assert err < 2e-4, (key, err)
+        cpu = np.asarray(res["cpuVis" if vis else "cpuPlain"]).reshape(len(pts), 1 + g, n2, 3)
+        err = np.abs(cpu - ref).max() / np.abs(ref).max()
+        print(f"three-prt CPU query vs prtkit.volume ({key}): max abs error {err:.2e} of the largest value")
+        assert err < 2e-4, (key, err)
+    assert res["perVertexQuery"] is False          # the grid lights the object from the CPU query's uniforms
     # the visibility test changes the answer near the walls, so the comparison above sees it
     assert np.abs(np.asarray(res["vis"]) - np.asarray(res["plain"])).max() > 0.01 * np.abs(ref).max()
 

@@ -47,6 +47,9 @@ export class VolumeMode {
     this.object.scale.setScalar(entry.scale);
     this.object.frustumCulled = false;
     this.object.castShadow = true;
+    // one volume query per frame at the centre (three-prt queries a grid on the CPU and passes it as uniforms;
+    // a PRV's vertex shader queries it itself): refreshed before the object draws, so every change shows
+    this.object.onBeforeRender = () => this.shading.refresh();
     viewer.stage.scene.add(this.object);
     viewer.lighting.add(this.object);
     if (grid instanceof ProbeGrid) this.probes = this.probeSpheres(grid);

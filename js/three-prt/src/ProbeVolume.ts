@@ -11,6 +11,9 @@
 //   dL(x) = sum_c w_c dL_c/ds_a                                          (the blended gradients)
 // `ProbeSource` is the interface a shading variant needs: GLSL that defines incidentSH, its uniforms and a
 // relight hook, so other sources of light in space (a B-spline radiance volume) can stand in for the grid.
+// A source may also answer the same query on the CPU (`query`; the grid does, from its relit probes): a moving
+// object is lit from one point per frame, so its shading asks once there and passes the result as uniforms
+// instead of repeating the query in every vertex.
 import * as THREE from 'three';
 import { FETCH_GLSL, makeDataTexture } from './dataTexture.js';
 
@@ -33,6 +36,11 @@ export interface ProbeSource {
   readonly uniforms: Record<string, THREE.IUniform>;
   /** Relight every probe for the distant light (order^2 * 3, SH index major, RGB minor; extra bands ignored). */
   relight(light: ArrayLike<number>): void;
+  /**
+   * Optional: `incidentSH` at x on the CPU, from the last relight (the same clamping, weights and blend):
+   * L (n_out^2 * 3, RGB minor) and dL (max(g, 1) * n_out^2 * 3, direction a at a * n_out^2 * 3).
+   */
+  query?(x: ArrayLike<number>, L: Float32Array, dL: Float32Array): void;
   dispose(): void;
 }
 
@@ -241,6 +249,81 @@ export class ProbeGrid implements ProbeSource {
     }
     this.shTex.needsUpdate = true;
     this.relights++;
+  }
+
+  /**
+   * `incidentSH` at x on the CPU (module comment; the GLSL's steps in the same order, in double precision) from
+   * the probes' last relight: L (n_out^2 * 3) and dL (max(g, 1) * n_out^2 * 3), RGB minor.
+   */
+  query(x: ArrayLike<number>, L: Float32Array, dL: Float32Array): void {
+    const { origin, spacing, shape, positions, valid } = this.data;
+    const no2 = this.orderOut * this.orderOut, g = this.gradientCount, B = (1 + g) * no2, inc = this.incident;
+    L.fill(0);
+    dL.fill(0);
+    const xq = [0, 0, 0], base = [0, 0, 0], fr = [0, 0, 0];
+    for (let a = 0; a < 3; a++) {                                              // clamp onto the box
+      const hi = shape[a] - 1, t = Math.min(Math.max((x[a] - origin[a]) / spacing[a], 0), hi);
+      xq[a] = origin[a] + t * spacing[a];
+      base[a] = Math.min(Math.floor(t), Math.max(hi - 1, 0));
+      fr[a] = hi > 0 ? t - base[a] : 0;
+    }
+    const idx = [0, 0, 0, 0, 0, 0, 0, 0], w = idx.slice(), ww = idx.slice();
+    let sum = 0;
+    for (let c = 0; c < 8; c++) {
+      const o = [c >> 2, (c >> 1) & 1, c & 1];
+      const ijk = o.map((v, a) => Math.min(base[a] + v, shape[a] - 1));
+      idx[c] = (ijk[0] * shape[1] + ijk[1]) * shape[2] + ijk[2];
+      w[c] = o.reduce((acc, v, a) => acc * (v ? fr[a] : 1 - fr[a]), 1);
+      ww[c] = w[c] * (valid[idx[c]] ? 1 : 0) * (this.visibility ? this.visibilityAt(idx[c], xq) : 1);
+      sum += ww[c];
+    }
+    if (sum <= 1e-12) { sum = 1; for (let c = 0; c < 8; c++) ww[c] = w[c]; }
+    const s = new Array(Math.max(g, 1)).fill(0), dirs = this.gradientDirs;
+    for (let c = 0; c < 8; c++) {
+      const wc = ww[c] / sum, p = idx[c];
+      if (wc === 0) continue;
+      for (let a = 0; a < g; a++) {
+        s[a] = 0;
+        for (let k = 0; k < 3; k++) s[a] += 0.5 * (xq[k] - positions[3 * p + k]) * dirs[3 * a + k];
+      }
+      for (let i = 0; i < no2; i++) {
+        for (let k = 0; k < 3; k++) {
+          let v = inc[(p * B + i) * 3 + k];
+          for (let a = 0; a < g; a++) {
+            const gr = inc[(p * B + (1 + a) * no2 + i) * 3 + k];
+            v += s[a] * gr;
+            dL[(a * no2 + i) * 3 + k] += wc * gr;
+          }
+          L[i * 3 + k] += wc * v;
+        }
+      }
+    }
+  }
+
+  /** Chebyshev visibility of x from probe p (the GLSL `pvVisibility`: bilinear in the clamped octahedral map). */
+  private visibilityAt(p: number, x: number[]): number {
+    const depth = this.data.depth;
+    if (!depth) return 1;
+    const R = this.data.depthResolution, pos = this.data.positions;
+    const dv = [x[0] - pos[3 * p], x[1] - pos[3 * p + 1], x[2] - pos[3 * p + 2]];
+    const d = Math.hypot(dv[0], dv[1], dv[2]);
+    if (d < 1e-12) return 1;
+    // octahedral map, +Y at the centre (prtkit.volume.octahedral)
+    const n = Math.abs(dv[0]) + Math.abs(dv[1]) + Math.abs(dv[2]);
+    let u = dv[0] / n, v = dv[2] / n;
+    if (dv[1] < 0) [u, v] = [(1 - Math.abs(v)) * (u >= 0 ? 1 : -1), (1 - Math.abs(u)) * (v >= 0 ? 1 : -1)];
+    const tx = Math.min(Math.max((u + 1) * 0.5 * R - 0.5, 0), R - 1);
+    const ty = Math.min(Math.max((v + 1) * 0.5 * R - 0.5, 0), R - 1);
+    const i0 = R > 1 ? Math.min(Math.floor(tx), R - 2) : 0, j0 = R > 1 ? Math.min(Math.floor(ty), R - 2) : 0;
+    const i1 = Math.min(i0 + 1, R - 1), j1 = Math.min(j0 + 1, R - 1), fx = tx - i0, fy = ty - j0;
+    const m = [0, 1].map((e) => {
+      const at = (i: number, j: number) => depth[(p * R * R + j * R + i) * 2 + e];
+      return (at(i0, j0) * (1 - fx) + at(i1, j0) * fx) * (1 - fy) + (at(i0, j1) * (1 - fx) + at(i1, j1) * fx) * fy;
+    });
+    if (d <= m[0]) return 1;
+    const variance = Math.max(m[1] - m[0] * m[0], VARIANCE_FLOOR * d * d);
+    const wv = variance / (variance + (d - m[0]) * (d - m[0]));
+    return wv * wv * wv;
   }
 
   dispose(): void { this.shTex.dispose(); this.probeTex.dispose(); }

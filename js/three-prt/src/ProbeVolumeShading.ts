@@ -4,6 +4,9 @@
 //     L(v)     = L(c) + sum_a ((v - c) . s_a) dL/ds_a(c)     the volume at the centre, its gradient across
 //     L_obj(v) = rotate_sh(L(v), R^T)                        into the object's frame: f_obj(d) = f(R d)
 //     B(v)     = t_v . L_obj(v)                              the object's own transfer
+//   L(c) and dL/ds_a(c) are one query per frame: on the CPU when the source has `query` (the grid: its relit
+//   probes, the GLSL's steps), passed as uniforms; otherwise (or `perVertexQuery`) the vertex shader repeats the
+//   GLSL `incidentSH` at c in every vertex.
 //   probeDisplayShading: each probe of a grid as a small sphere with the irradiance of its own SH,
 //     E(n) / pi = sum_lm A_l L_lm Y_lm(n) / pi (Ramamoorthi and Hanrahan 2001, eq. 7); invalid probes magenta.
 // The volume is relit (one pass over every probe) in the shading's `update`, i.e. once per light change.
@@ -52,14 +55,25 @@ export interface MovingObjectShading extends PRTShading {
   /** Light across the object with the volume's gradients (true) or from its centre only. */
   gradients: boolean;
   readonly source: ProbeSource;
+  /** Whether the vertex shader queries the volume itself (false: once per frame on the CPU, as uniforms). */
+  readonly perVertexQuery: boolean;
+  /**
+   * Query the volume at the centre again (CPU query only; setPose and update do): call once per frame (the
+   * viewer does, before the object renders), so a change of the source's settings (its visibility test) shows.
+   */
+  refresh(): void;
 }
 
 /**
  * A rigid object's vertex PRT (`t`: the viewer's full packing, samples = vertices) lit by `source` at its pose.
  * The mesh's model matrix must put the object's centre (the point `setPose` names) at its origin's image.
  */
-export function movingObjectShading(t: FullTransfer, source: ProbeSource): MovingObjectShading {
+export function movingObjectShading(t: FullTransfer, source: ProbeSource,
+                                    { perVertexQuery = false }: { perVertexQuery?: boolean } = {}): MovingObjectShading {
   const S = t.texelsPerVertex, n2 = t.order * t.order, no = source.orderOut, no2 = no * no;
+  const onCPU = !perVertexQuery && typeof source.query === 'function';
+  // the query at the centre, once per frame: L(c) and the blended gradients dL/ds_a(c), RGB minor
+  const objL = new Float32Array(no2 * 3), objDL = new Float32Array(Math.max(source.gradientCount, 1) * no2 * 3);
   const K = Math.min(n2, no2);
   const tex = makeDataTexture(t.samples * S, t.transfer);
   const rot = new Float32Array(Array.from({ length: no }, (_, l) => (2 * l + 1) ** 2).reduce((a, b) => a + b, 0));
@@ -67,18 +81,25 @@ export function movingObjectShading(t: FullTransfer, source: ProbeSource): Movin
   const centre = new THREE.Vector3();
   const useGrad = { value: 1 };
   const ch = (k: number) => (t.channels === 3 ? k * n2 : 0);
+  const query = onCPU
+    ? /* glsl */ `vec3 L[PV_NO2]; vec3 dL[PV_NG];
+  for (int i = 0; i < PV_NO2; i++) L[i] = uObjL[i];
+  for (int i = 0; i < PV_NG; i++) dL[i] = uObjDL[i];`
+    : `vec3 L[PV_NO2]; vec3 dL[PV_NG];
+  incidentSH(uObjCentre, L, dL);`;
+  const refresh = () => { if (onCPU) source.query!([centre.x, centre.y, centre.z], objL, objDL); };
   const sh: MovingObjectShading = {
-    kind: 'moving-object', order: Math.max(t.order, source.orderIn), key: `moving-object:${S}:${t.channels}:${source.key}`,
+    kind: 'moving-object', order: Math.max(t.order, source.orderIn),
+    key: `moving-object:${S}:${t.channels}:${source.key}:${onCPU ? 'cpu' : 'gpu'}-query`,
     gpuBytes: (tex.image.data as Float32Array).byteLength,
-    source,
+    source, perVertexQuery: !onCPU,
     uniforms: { ...source.uniforms, uPrtTransfer: { value: tex }, uPvRot: { value: rot }, uObjCentre: { value: centre },
-                uObjGradients: useGrad },
+                uObjGradients: useGrad, uObjL: { value: objL }, uObjDL: { value: objDL } },
     vertexHead: `${source.glsl}\n${rotateGLSL(no)}\nuniform highp sampler2D uPrtTransfer;\nuniform vec3 uObjCentre;
-uniform float uObjGradients;\n${VERTEX_OUT}${FETCH_GLSL}
+uniform float uObjGradients;\nuniform vec3 uObjL[PV_NO2];\nuniform vec3 uObjDL[PV_NG];\n${VERTEX_OUT}${FETCH_GLSL}
 float objTransfer(int base, int j) { return prtFetch(uPrtTransfer, base + j / 4)[j % 4]; }`,
     vertexBody: /* glsl */ `{
-  vec3 L[PV_NO2]; vec3 dL[PV_NG];
-  incidentSH(uObjCentre, L, dL);
+  ${query}
 #if PV_G > 0
   vec3 dv = (modelMatrix * vec4(transformed, 1.0)).xyz - uObjCentre;
   for (int a = 0; a < PV_G; a++) {
@@ -95,12 +116,14 @@ float objTransfer(int base, int j) { return prtFetch(uPrtTransfer, base + j / 4)
   vPrtRadiance = c;
 }`,
     fragmentHead: FRAGMENT_VERTEX_RADIANCE,
-    update(light) { source.relight(light); },
+    update(light) { source.relight(light); refresh(); },
     setPose(c, R) {
       centre.set(c[0], c[1], c[2]);
       // rotate_sh(L, R^T): the object's frame sees f(R d)
       rotationBlocks([R[0], R[3], R[6], R[1], R[4], R[7], R[2], R[5], R[8]], no, rot);
+      refresh();
     },
+    refresh,
     get gradients() { return useGrad.value > 0.5; },
     set gradients(on: boolean) { useGrad.value = on ? 1 : 0; },
     dispose() { tex.dispose(); },
