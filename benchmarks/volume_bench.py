@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/volume_bench.py                       # rate, query, memory, quantisation, plot
     .venv/bin/python benchmarks/volume_bench.py --zdm2 --spacing 1.0  # bake time for godot_zdm2.glb (shared data)
+    .venv/bin/python benchmarks/volume_bench.py --hermite | --gradient-noise | --plot    # one case only
 
 Cases:
 - rate:   probes per second on the two-rooms test scene (tests/volume/conftest.py), 1024 rays per probe, against
@@ -329,6 +330,7 @@ def main():
     ap.add_argument("--skip-plot", action="store_true")
     ap.add_argument("--hermite", action="store_true", help="only the Hermite table (trilinear, steps, guarded)")
     ap.add_argument("--gradient-noise", action="store_true", help="only the gradients' noise against a reference")
+    ap.add_argument("--plot", action="store_true", help="only the error-against-spacing plot")
     a = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f}, {os.cpu_count()} cores")
     if a.hermite:
@@ -336,6 +338,9 @@ def main():
         return
     if a.gradient_noise:
         gradient_noise()
+        return
+    if a.plot:
+        plot()
         return
     if a.zdm2:
         zdm2(a.spacing, a.rays)

@@ -17,7 +17,12 @@ level, the value and its analytic gradient along x, y, z, control points lit onc
 same pass on a second page served in the same run; its coarse level alone as a second variant. numba: the PRV
 lit once (`PRV.relight`) and queried with its gradient (`transfer_and_gradient_at`).
 
-Run: .venv/bin/python benchmarks/volume_glsl_bench.py [--queries N] [--reps R]   (needs node, chromium,
+Object (--object): the moving object's frame in the viewer (the room hidden, the bunny at 0.1 scale in view), lit
+from one CPU query per frame passed as uniforms (three-prt ProbeGrid.query; the default) against the same object
+whose vertex shader repeats the GLSL query in every vertex; ms per frame, the difference per vertex, and the CPU
+query's own time.
+
+Run: .venv/bin/python benchmarks/volume_glsl_bench.py [--queries N] [--reps R] [--object]   (needs node, chromium,
 viewer/node_modules: make browser-deps)
 """
 
@@ -68,14 +73,25 @@ coarse.dispose();
 return out;"""
 
 
-def glsl(prt, vol, obj, queries: int, reps: int, rounds: int, prv=None) -> dict:
+#: The object page's timing: the bunny filling the view, the room hidden.
+OBJECT_BENCH = """
+const m = window.prtViewer.volume, c = [0.0, 1.5, 10.0];
+m.setPosition(c);
+v.setCamera([c[0], c[1] + 0.3, c[2] + 2.2], c, [0, 1, 0], 35);
+return m.benchObjectFrame(REPS, ROUNDS);"""
+
+
+def glsl(prt, vol, obj, queries: int, reps: int, rounds: int, prv=None, bench: str | None = None) -> dict:
     from prtkit.viewer import build_payload, make_server
     from prtkit.viewer.payload_prv import add_prv
     from prtkit.viewer.payload_volume import add_volume
     from prtkit.viewer.probes import analytic_sky
 
     p = build_payload(prt, name="room.prt", probes=[analytic_sky(3)], compress=False, show_progress=False)
-    if prv is None:
+    if bench is not None:
+        add_volume(p, vol, obj, scale=0.1)
+        bench = bench.replace("REPS", str(reps)).replace("ROUNDS", str(rounds))
+    elif prv is None:
         add_volume(p, vol, obj, scale=0.1)
         bench = f"return window.prtViewer.volume.benchQuery({queries}, {reps}, {rounds});"
     else:
@@ -163,6 +179,7 @@ def main():
     ap.add_argument("--reps", type=int, default=2, help="timed passes per variant and round")
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (the best is kept)")
     ap.add_argument("--prv-levels", type=int, default=2, help="levels of the PRV fitted to the room's samples")
+    ap.add_argument("--object", action="store_true", help="only the moving object's frame: CPU query vs per vertex")
     a = ap.parse_args()
     from prtkit.viewer.probes import analytic_sky
 
@@ -170,6 +187,14 @@ def main():
     prt, vol, obj = bake_room()
     print(f"living room volume: {vol.samples.n} probes {vol.layout.shape}, 3 gradients, "
           f"{int((~vol.samples.valid).sum())} inside geometry (baked in {time.perf_counter() - t0:.1f} s)")
+    if a.object:
+        o = glsl(prt, vol, obj, 0, a.reps, a.rounds, bench=OBJECT_BENCH)
+        print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; WebGL renderer: {o['renderer']}")
+        print(f"moving object ({o['vertices']:,} vertices, 320 x 240): one CPU query per frame as uniforms "
+              f"{o['cpuQueryFrameMs']:.1f} ms a frame, the GLSL query in every vertex {o['perVertexFrameMs']:.1f} ms "
+              f"({o['perVertexFrameMs'] / o['cpuQueryFrameMs']:.1f}x; {o['perVertexUs']:.1f} us per vertex); the "
+              f"CPU query itself {o['cpuQueryUs']:.1f} us")
+        return
     from prtkit.volume.prv import fit_prv
 
     t0 = time.perf_counter()

@@ -8,7 +8,7 @@
 import * as THREE from 'three';
 import {
   PRTMaterial, ProbeGrid, ProbeQueryPass, movingObjectShading, probeDisplayShading, type BSplineVolume,
-  type MovingObjectShading, type ProbeSource,
+  type FullTransfer, type MovingObjectShading, type ProbeSource,
 } from 'three-prt';
 import type { ArrayRef, Loader } from './data';
 import { loadPrv, type PrvEntry } from './prvMode';
@@ -38,11 +38,13 @@ export class VolumeMode {
   /** Object -> world rotation (row-major). */
   rotation: number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   private dragging: { plane: THREE.Plane; offset: THREE.Vector3 } | null = null;
+  private readonly objectTransfer: FullTransfer;
 
   constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | BSplineVolume,
               readonly entry: ObjectEntry, geometry: THREE.BufferGeometry, transfer: Float32Array) {
-    this.shading = movingObjectShading({ order: entry.order, channels: entry.channels,
-                                         texelsPerVertex: entry.texelsPerVertex, samples: entry.nVertices, transfer }, grid);
+    this.objectTransfer = { order: entry.order, channels: entry.channels, texelsPerVertex: entry.texelsPerVertex,
+                            samples: entry.nVertices, transfer };
+    this.shading = movingObjectShading(this.objectTransfer, grid);
     this.object = new THREE.Mesh(geometry, new PRTMaterial(this.shading, entry.albedoApplied));
     this.object.scale.setScalar(entry.scale);
     this.object.frustumCulled = false;
@@ -158,6 +160,46 @@ export class VolumeMode {
     }
     for (const [, pass] of passes) pass.dispose();
     return out;
+  }
+
+  /**
+   * Frame cost of lighting the object (benchmarks/volume_glsl_bench.py --object): frames with the object lit from
+   * the CPU query's uniforms (one query per frame) against the same object whose vertex shader repeats the GLSL
+   * query in every vertex, interleaved over `rounds` rounds of `reps` frames (each synced by a 1-pixel readback),
+   * the best round of each kept. ms per frame, us per vertex of the difference, and the CPU query's own us.
+   */
+  benchObjectFrame(reps: number, rounds = 3) {
+    const mine = this.object.material as PRTMaterial;
+    const perVertex = movingObjectShading(this.objectTransfer, this.grid, { perVertexQuery: true });
+    const other = new PRTMaterial(perVertex, this.entry.albedoApplied);
+    perVertex.update(this.viewer.lighting.rotated(perVertex.order));
+    perVertex.setPose(this.position, this.rotation);
+    const gl = this.viewer.stage.renderer.getContext(), px = new Uint8Array(4);
+    const frames = (m: PRTMaterial, k: number) => {
+      this.object.material = m;
+      const t0 = performance.now();
+      for (let r = 0; r < k; r++) {
+        this.viewer.renderOnce();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);           // waits for the GPU
+      }
+      return (performance.now() - t0) / k;
+    };
+    frames(mine, 1);                                                          // compile both outside the timing
+    frames(other, 1);
+    let cpu = Infinity, gpu = Infinity;
+    for (let r = 0; r < rounds; r++) {
+      cpu = Math.min(cpu, frames(mine, reps));
+      gpu = Math.min(gpu, frames(other, reps));
+    }
+    this.object.material = mine;
+    const t0 = performance.now();
+    for (let i = 0; i < 1000; i++) this.shading.refresh();
+    const queryUs = performance.now() - t0;                                   // ms for 1000 = us for one
+    other.dispose();
+    perVertex.dispose();
+    const n = this.entry.nVertices;
+    return { vertices: n, cpuQueryFrameMs: cpu, perVertexFrameMs: gpu, perVertexUs: ((gpu - cpu) * 1000) / n,
+             cpuQueryUs: queryUs };
   }
 
   /** Pointer drag on the object (horizontal plane through its centre) and the arrow keys. */

@@ -10,8 +10,9 @@ with F_i(x, w) = Y_i(w) when the ray x + t w escapes (the sky), the surface's ex
 it hits a back face (the inside of a closed object is black; the back-face fraction flags probes in geometry,
 prtkit.volume.leaks). The R directions w_j are one stratified pattern over the whole sphere (scrambled Sobol,
 mapped area-preservingly by z = 1 - 2u, phi = 2 pi v) shared by every probe, so the sum over a chunk of m probes
-is ONE GEMM,  (n_out^2, R) @ (R, m c n_in^2),  and the estimator's error is the same smooth function at
-neighbouring probes (interpolation and finite-difference gradients see no per-probe noise).
+is ONE GEMM,  (n_out^2, R) @ (R, m c n_in^2),  and a gradient's central difference is that of one estimator
+(common random numbers; prtkit.volume.gradients). Its error is not smooth in space where whole rays flip between
+hit and miss at silhouettes, so neighbouring probes still see independent noise (docs/volume.md, "SH gradients").
 
 The same rays give each probe's depth moments (mean distance and mean squared distance to the nearest surface,
 capped at `max_depth`) in a small octahedral map, for DDGI-style Chebyshev visibility at interpolation time
