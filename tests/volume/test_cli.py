@@ -32,7 +32,7 @@ def baked(tmp_path_factory):
     scene.write_text(SCENE)
     out = d / "scene.vol"
     rc = main(["volume", "bake", str(scene), "-o", str(out), "--spacing", "0.5", "--bounds", "-1,0.05,-1,1,1.05,1",
-               "--rays", "256", "--surface-rays", "64", "--gradients", "2", "-q"])
+               "--rays", "256", "--surface-rays", "64", "--gradients", "2", "--gradient-rays", "512", "-q"])
     assert rc == 0
     return scene, out
 
@@ -42,6 +42,7 @@ def test_bake_writes_a_volume_that_reads_back(baked):
     vol = load_volume(out)
     assert vol.layout.shape == (5, 3, 5) and vol.samples.gradients.shape[:2] == (75, 2)
     assert vol.samples.transfer.shape == (75, 3, 9, 9)
+    assert vol.metadata["volume_settings"]["gradient_rays"] == 512
     # exactly two probes, (0, 0.05, 0) and (0, 0.55, 0), lie inside the ball (y from 0 to 0.6)
     p = vol.samples.positions
     inside = np.isclose(p[:, 0], 0) & np.isclose(p[:, 2], 0) & (p[:, 1] < 0.6)
@@ -70,6 +71,7 @@ def test_info_query_export(baked, capsys, tmp_path):
     (["--spacing", "-1"], "spacing must be > 0"),
     (["--bounds", "1,2,3"], "expected 6 comma-separated numbers"),
     (["--order-in", "9"], "order_in must be"),
+    (["--gradients", "1", "--gradient-rays", "8"], "gradient_rays must be"),
 ])
 def test_bad_input_is_one_line_and_exit_2(baked, tmp_path, capsys, args, message):
     scene, _ = baked

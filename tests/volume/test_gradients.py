@@ -119,7 +119,7 @@ def test_gradient_rays_cut_the_stencils_noise(disk_exitance):
 def test_stencil_stays_on_the_probes_side_of_surfaces(disk_exitance):
     """A probe 0.1 above the disk with a step of 0.15: x - h s would lie below the disk (the plain central
     difference is 500% off); the bake shortens the step to half the free distance and matches the analytic
-    derivative within 1%."""
+    derivative within 1% (measured 0.46%). Right above the disk it differences one-sidedly."""
     pts = central_difference_points([[0.0, 0.1, 0.0]], gradient_directions(1), 0.15)
     t = volume_samples(disk_exitance, pts, 3, 3, 16384, progress=False).transfer
     light = np.zeros((9, 3))
@@ -128,6 +128,8 @@ def test_stencil_stays_on_the_probes_side_of_surfaces(disk_exitance):
     ref = (_disk_cap(0.1 + 1e-5) - _disk_cap(0.1 - 1e-5)) / 2e-5
     assert np.sqrt(np.mean((plain - ref) ** 2) / np.mean(ref ** 2)) > 1.0
     assert _vertical_gradient_error(disk_exitance, 0.1, 0.15, 1024, gradient_rays=16384) < 0.01
+    # 0.005 above it a symmetric step would be 0.0025 (noise-dominated): one-sided into the free side, 5.7%
+    assert _vertical_gradient_error(disk_exitance, 0.005, 0.1, 1024, gradient_rays=16384) < 0.1
 
 
 def test_midrange_light_gradient_error_falls_quadratically():

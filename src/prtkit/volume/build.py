@@ -191,7 +191,7 @@ def bake_volume(scene, settings: VolumeSettings | None = None, *, progress: bool
         samples.transfer = dilate(samples.transfer, samples.positions, samples.valid, 1.01 * np.sqrt(3) * h)
     if s.gradients:
         dirs = gradient_directions(s.gradients)
-        step = stencil_steps(world.caster, samples.positions, dirs, s.gradient_step or h / 8)   # (n, g)
+        step = stencil_steps(world.caster, samples.positions, dirs, s.gradient_step or h / 8)   # (2, n, g)
         pts = central_difference_points(samples.positions, dirs, step)
         diff = volume_samples(ex, pts, **{**kw, "rays": s.gradient_rays or s.rays})
         samples.gradients = central_difference(diff.transfer, samples.n, len(dirs), step).astype(np.float32)
