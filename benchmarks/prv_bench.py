@@ -3,6 +3,7 @@ interpolation of the same samples, real scenes. Prints figures and same-run rati
 
     .venv/bin/python benchmarks/prv_bench.py                  # rd (error against bytes, plot), query, knn
     .venv/bin/python benchmarks/prv_bench.py --case real      # godot_occlusion_room.glb and godot_zdm2.glb
+    .venv/bin/python benchmarks/prv_bench.py --quick          # the ball scene's 2% search only (about a minute)
 
 Cases:
 - rd:    the coloured two-rooms scene (tests/volume/conftest.py, the lit room's floor red). Reference: volume
@@ -10,6 +11,7 @@ Cases:
          brighter overhead. Dense probe grids of transfer matrices (order 3 -> 3, float32, trilinear with the
          Chebyshev visibility of docs/volume.md) at several spacings, against PRVs fitted to the finest grid's
          samples with every option. Relative RMS irradiance error and bytes; docs/gallery/prv_error_vs_bytes.png.
+         The dense grids' float16 column is measured too (their transfer rounded to float16 and back).
 - query: cost per query (numba, 50,000 points): the probe grid's trilinear blend, the PRV's transfer, its
          transfer with the analytic gradient, and the relit PRV (one sky folded in: radiance only).
 - knn:   K-nearest-neighbour (inverse distance, k = 8, scipy cKDTree) and radial-basis (scipy RBFInterpolator,
@@ -100,20 +102,24 @@ def rd(args, scene):
     light = sky()
     rows = []
     vols = {}
-    for h in (0.4, 0.3, 0.2, 0.15, 0.1) if scene == "rooms" else (0.8, 0.6, 0.4, 0.3, 0.2, 0.15, 0.1, 0.075):
+    spacings = (0.4, 0.3, 0.2, 0.15, 0.1) if scene == "rooms" else (0.8, 0.6, 0.4, 0.3, 0.2, 0.15, 0.1, 0.075)
+    if args.quick:
+        spacings = (0.8, 0.6, 0.4, 0.3, 0.2, 0.075)
+    for h in spacings:
         t = time.perf_counter()
         vol = bake_volume(None, exitance=ex, spacing=h, bounds=BOUNDS, rays=rays, progress=False)
         dt = time.perf_counter() - t
         vols[h] = vol
         e = irradiance_error(vol, p, T, light, n)
+        e16 = irradiance_error(half_grid(vol), p, T, light, n)     # measured, not assumed
         b = vol.samples.transfer.nbytes
         rows.append(("grid", f"dense grid h={h}", b, e, dt))
-        rows.append(("grid16", f"dense grid h={h}, float16", b // 2, e, dt))
+        rows.append(("grid16", f"dense grid h={h}, float16", b // 2, e16, dt))
         print(f"  dense h={h}: {vol.samples.n} probes, {b / 1e3:.0f} kB, irradiance error {100 * e:.2f}% "
-              f"(bake {dt:.1f} s)", flush=True)
+              f"(float16: {100 * e16:.2f}%; bake {dt:.1f} s)", flush=True)
     finest = min(vols)
     src = vols[finest].samples
-    opts = [
+    opts = SEARCH if args.quick else SEARCH + [
         ("prv", "L=1 c=8", dict(levels=1, coarse=8)),
         ("half", "L=1 c=8 f16", dict(levels=1, coarse=8, precision="float16")),
         ("half", "L=1 c=4 f16", dict(levels=1, coarse=4, precision="float16")),
@@ -147,7 +153,19 @@ def rd(args, scene):
         ("order", "L=3 c=4 T=0.02 luma f16 order 2", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
                                                           precision="float16", order_out=2)),
     ]
+    for h in (0.4, 0.3) if 0.4 in vols else ():           # the same PCA code on the grid's probes, for reference
+        for N in (16, 20):
+            b, e = grid_pca(vols[h], src, N, p, T, light, n)
+            rows.append(("gridpca", f"dense grid h={h} + PCA 1,{N} from the samples, float16", b, e, 0.0))
+            print(f"  dense h={h} coded with PCA (1, {N}) from the samples, float16: {b / 1e3:.1f} kB, irradiance "
+                  f"error {100 * e:.2f}%", flush=True)
     prvs = {}
+    for name, keep in CHROMA:                       # emulated: see chroma_lower_order
+        prv = fit_prv(src, progress=False, levels=1, coarse=int(name.split("c=")[1].split()[0]), precision="float16")
+        b, prv = chroma_lower_order(prv, keep)
+        e = irradiance_error(prv, p, T, light, n)
+        rows.append(("chroma", name, b, e, 0.0))
+        print(f"  PRV {name}: {b / 1e3:.1f} kB, irradiance error {100 * e:.2f}% (emulated)", flush=True)
     for kind, name, kw in opts:
         t = time.perf_counter()
         prv = fit_prv(src, progress=False, **kw)
@@ -160,7 +178,7 @@ def rd(args, scene):
               f"{gradient_jump(prv):.1e} of its RMS", flush=True)
     # the slice: chest height y = 1.0, measured within the slab it was fitted on
     H = 0.6 if scene == "ball" else 1.0
-    for name, kw in ((f"slice y={H:g} L=2 c=4", dict(levels=2, coarse=4, threshold=0.02)),
+    for name, kw in () if args.quick else ((f"slice y={H:g} L=2 c=4", dict(levels=2, coarse=4, threshold=0.02)),
                      (f"slice y={H:g} L=3 c=4 luma f16", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
                                                               precision="float16"))):
         t = time.perf_counter()
@@ -177,28 +195,106 @@ def rd(args, scene):
     print("\n| representation | bytes | irradiance error | fit / bake s |\n|---|---|---|---|")
     for kind, name, b, e, dt in rows:
         print(f"| {name} | {b:,} | {100 * e:.2f}% | {dt:.1f} |")
-    g = sorted([(b, e) for k, _, b, e, _ in rows if k == "grid"])
+    print("\n| error | dense grid, float32 | dense grid, float16 (measured) | best PRV | smaller than float32 "
+          "| than float16 |\n|---|---|---|---|---|---|")
     for goal in (0.02, 0.01, 0.005):
-        dense_at = None   # bytes the dense grid needs for this error: log-log interpolation between spacings
-        for (b0, e0), (b1, e1) in zip(g, g[1:]):
-            if e0 > goal >= e1 and dense_at is None:
-                f = (np.log(goal) - np.log(e0)) / (np.log(e1) - np.log(e0))
-                dense_at = float(np.exp(np.log(b0) + f * (np.log(b1) - np.log(b0))))
-        if dense_at is None and g and g[0][1] <= goal:
-            print(f"\nat {100 * goal:g}%: even the coarsest dense grid ({g[0][0] / 1e3:.0f} kB) is within it")
-            continue
-        best = min([(b, name, e) for k, name, b, e, _ in rows if k not in ("grid", "grid16", "slice") and e <= goal],
+        d32, d16 = (dense_bytes_at([(b, e) for k, _, b, e, _ in rows if k == kind], goal) for kind in ("grid", "grid16"))
+        best = min([(b, name, e) for k, name, b, e, _ in rows if k not in ("grid", "grid16", "gridpca", "slice")
+                    and e <= goal],
                    default=None)
-        if dense_at and best:
-            print(f"\nat {100 * goal:g}% irradiance error: dense float32 grid {dense_at / 1e3:.0f} kB (interpolated); "
-                  f"best PRV '{best[1]}' {best[0] / 1e3:.1f} kB ({100 * best[2]:.2f}%): {dense_at / best[0]:.1f}x "
-                  f"smaller (than a float16 grid: {dense_at / 2 / best[0]:.1f}x)")
-        else:
-            print(f"\nat {100 * goal:g}%: dense grid {'%.0f kB' % (dense_at / 1e3) if dense_at else 'not reached'}, "
-                  f"no PRV option reached it")
+        kb = lambda x: "not reached" if x is None else f"{x / 1e3:,.1f} kB"
+        if best is None:
+            print(f"| {100 * goal:g}% | {kb(d32)} | {kb(d16)} | no PRV option reached it | | |")
+            continue
+        r = lambda d: "" if d is None else f"{d / best[0]:.1f}x"
+        print(f"| {100 * goal:g}% | {kb(d32)} | {kb(d16)} | {best[0] / 1e3:.1f} kB ({best[1]}, {100 * best[2]:.2f}%) "
+              f"| {r(d32)} | {r(d16)} |")
     if args.plot:
         plot(rows, ROOT / "docs" / "gallery" / f"prv_error_vs_bytes_{scene}.png", scene)
     return ex, vols, prvs, (p, T, n)
+
+
+def half_grid(vol):
+    """The dense grid with its transfer rounded to float16 (and back): what a float16 grid stores."""
+    from dataclasses import replace
+
+    s = vol.samples
+    return replace(vol, samples=replace(s, transfer=s.transfer.astype(np.float16).astype(np.float32)))
+
+
+def dense_bytes_at(points, goal):
+    """Bytes a dense grid needs for `goal` error: log-log interpolation between the spacings (bytes, error)
+    that straddle it; None when no spacing reaches it (or the coarsest already does: then its bytes)."""
+    g = sorted(points)
+    if g and g[0][1] <= goal:
+        return float(g[0][0])
+    for (b0, e0), (b1, e1) in zip(g, g[1:]):
+        if e0 > goal >= e1:
+            f = (np.log(goal) - np.log(e0)) / (np.log(e1) - np.log(e0))
+            return float(np.exp(np.log(b0) + f * (np.log(b1) - np.log(b0))))
+    return None
+
+
+def grid_pca(vol, src, N, p, T, light, n):
+    """A dense grid whose probes are coded as the PRV's pca_basis="samples" codes its control points (one
+    cluster, N vectors fitted to the samples `src` in the irradiance metric, float16): (bytes, error)."""
+    from dataclasses import replace
+
+    from prtkit.volume.prv import irradiance_error
+    from prtkit.volume.prv.fit import irradiance_band_weights, pca_code_from_samples
+
+    s = vol.samples
+    w = irradiance_band_weights(s.order_out, s.order_in, s.transfer.shape[1])
+    flat = np.asarray(s.transfer, np.float64).reshape(s.n, -1)
+    code = pca_code_from_samples(flat, np.asarray(src.transfer[src.valid], np.float64).reshape(-1, flat.shape[1]),
+                                 w, 1, N, 0, np.float16)
+    coded = replace(vol, samples=replace(s, transfer=code.decode().reshape(s.transfer.shape)))
+    return code.nbytes, irradiance_error(coded, p, T, light, n)
+
+
+def chroma_lower_order(prv, order):
+    """The talk's "lower angular order for chroma", emulated on a one-level RGB PRV: each control point as its
+    luminance matrix Y (order_out, as stored) plus per-channel differences T_c - Y kept to output order `order`
+    (the rest zeroed). Returns (bytes it would store in float16: 81 + 3 * order^2 * 9 per point, the PRV)."""
+    from prtkit.volume.prv.model import LUMA, PRVLevel, PRV
+
+    lv = prv.levels[0]
+    no2, ni2 = prv.order_out ** 2, prv.order_in ** 2
+    C = np.asarray(lv.coeffs, np.float32).reshape(lv.rows, 3, no2, ni2)
+    Y = np.einsum("c,mcoi->moi", LUMA, C)
+    D = C - Y[:, None]
+    D[:, :, order ** 2:] = 0
+    out = PRV(prv.order_in, prv.order_out, 3, prv.bounds,
+              [PRVLevel(lv.grid, (Y[:, None] + D).reshape(lv.rows, -1).astype(np.float16), lv.active)])
+    return lv.rows * (no2 * ni2 + 3 * order ** 2 * ni2) * 2, out
+
+
+#: The 2% search (docs/prv.md): one cluster (plain PCA across control points) or two, 4 to 24 vectors, the
+#: bases from the samples in the irradiance metric (pca_basis="samples") or from the control points, float16,
+#: luminance finer levels, coarser coarse levels. `--quick` runs only these.
+S16 = dict(precision="float16", pca_basis="samples")
+SEARCH = [
+    ("half", "L=1 c=10 f16", dict(levels=1, coarse=10, precision="float16")),
+    ("half", "L=1 c=14 f16", dict(levels=1, coarse=14, precision="float16")),
+    ("luma", "L=2 c=20 T=0 luma f16", dict(levels=2, coarse=20, threshold=0.0, luma_fine=True, precision="float16")),
+    ("luma", "L=2 c=16 T=0.05 luma f16", dict(levels=2, coarse=16, threshold=0.05, luma_fine=True,
+                                              precision="float16")),
+    ("luma", "L=3 c=40 T=0.02 luma f16", dict(levels=3, coarse=40, threshold=0.02, luma_fine=True,
+                                              precision="float16")),
+    ("pca", "L=1 c=6 pca 1,8 f16", dict(levels=1, coarse=6, pca=(1, 8), precision="float16")),
+    ("pca", "L=1 c=6 pca 1,16 f16", dict(levels=1, coarse=6, pca=(1, 16), precision="float16")),
+    ("pca", "L=1 c=6 pca 1,24 f16", dict(levels=1, coarse=6, pca=(1, 24), precision="float16")),
+    ("pca", "L=1 c=6 pca 2,16 f16", dict(levels=1, coarse=6, pca=(2, 16), precision="float16")),
+] + [("spca", f"L=1 c={c} spca {k},{v} f16", dict(levels=1, coarse=c, pca=(k, v), **S16))
+     for c, k, v in ((6, 1, 4), (6, 1, 8), (6, 1, 12), (6, 1, 16), (6, 1, 20), (6, 1, 24), (10, 1, 16), (8, 1, 16),
+                     (8, 1, 24), (4, 1, 16), (4, 1, 20), (4, 1, 24), (6, 2, 8), (6, 2, 12), (6, 2, 16), (4, 2, 24))] + [
+    ("spca", "L=2 c=8 T=0.02 luma spca 1,16 f16", dict(levels=2, coarse=8, threshold=0.02, luma_fine=True,
+                                                       pca=(1, 16), **S16)),
+    ("spca", "L=2 c=4 T=0.05 luma spca 1,24 f16", dict(levels=2, coarse=4, threshold=0.05, luma_fine=True,
+                                                       pca=(1, 24), **S16)),
+]
+#: Chroma at a lower angular order than luminance (emulated, chroma_lower_order): (name, chroma order).
+CHROMA = [("L=1 c=10 chroma order 1 f16", 1), ("L=1 c=10 chroma order 2 f16", 2), ("L=1 c=6 chroma order 2 f16", 2)]
 
 
 def gradient_jump(prv, n=200, eps=1e-6, seed=0):
@@ -236,8 +332,11 @@ def plot(rows, out, scene):
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=100)
     style = {"grid": ("k", "o-", "dense grid, float32"), "grid16": ("0.5", "o--", "dense grid, float16"),
              "prv": ("C0", "s", "PRV"), "luma": ("C1", "^", "PRV, luminance finer levels"),
-             "half": ("C2", "v", "PRV, luminance + float16"), "pca": ("C3", "D", "PRV + CPCA"),
-             "order": ("C4", "P", "PRV, output order 2"), "slice": ("C5", "*", "PRV slice (within its slab)")}
+             "half": ("C2", "v", "PRV, float16"), "pca": ("C3", "D", "PRV + CPCA, bases from the control points"),
+             "order": ("C4", "P", "PRV, output order 2"), "slice": ("C5", "*", "PRV slice (within its slab)"),
+             "spca": ("C6", "X", "PRV + PCA, bases from the samples"),
+             "chroma": ("C7", "h", "PRV, chroma at lower order (emulated)"),
+             "gridpca": ("0.3", "x", "dense grid + PCA from the samples, float16")}
     for kind, (c, m, label) in style.items():
         pts = sorted((b, e) for k, _, b, e, _ in rows if k == kind)
         if pts:
@@ -378,15 +477,18 @@ def main():
     ap.add_argument("--scenes", nargs="+", choices=sorted(SCENES), default=["ball", "rooms"])
     ap.add_argument("--zdm2-spacing", type=float, default=2.0)
     ap.add_argument("--no-plot", dest="plot", action="store_false")
+    ap.add_argument("--quick", action="store_true", help="The ball scene's 2%% search only; no plot.")
     a = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     if a.case == "real":
         real(a)
         return
     light = sky()
+    if a.quick:
+        a.scenes, a.plot = ["ball"], False
     for scene in a.scenes:
         ex, vols, prvs, ref = rd(a, scene)
-        if scene == a.scenes[0]:
+        if scene == a.scenes[0] and not a.quick:
             query(vols[0.1], prvs["L=3 c=4 T=0.02"], light)
             knn_rbf(vols[0.2], fit_prv_at(vols[0.2]), ref, light)
 

@@ -157,3 +157,49 @@ def test_prv_file_round_trip(disk_volume, tmp_path):
 def test_bad_settings(disk_volume, kw, message):
     with pytest.raises(PrtkitError, match=message):
         fit_prv(disk_volume.samples, PRVSettings(**kw), progress=False)
+
+
+def _two_band_field(p, a0=1.0, a2=2.5):
+    """Order-3 output, order-1 input: a constant plus two independent linear variations of unit standard deviation
+    over the sample grid, one in output band 0 (times a0) and one in band 2 (times a2). The irradiance metric
+    weights them by A_0 = pi and A_2 = pi / 4."""
+    x, y, z = p.T
+    T = np.zeros((len(p), 9))
+    T[:, 0] = 2.0 + a0 * (x - 1.0) / 0.6325          # the standard deviations of the grid's x and z
+    T[:, 1] = 0.3
+    T[:, 6] = a2 * (z - 0.7) / 0.4583
+    return T
+
+
+def test_pca_basis_from_samples_in_the_irradiance_metric():
+    """One PCA vector: from the control points (plain variance) it follows the larger band-2 variation; from the
+    samples in the irradiance metric it follows band 0 (pi a0 > pi/4 a2 while a0 < a2), so its irradiance error
+    is smaller, ideally by (pi/4 a2) / (pi a0) = 0.625. With two vectors both reproduce the (linear) field."""
+    vs = _synthetic(_two_band_field, order=3)
+    vs = VolumeSamples(vs.positions, vs.transfer.reshape(vs.n, 1, 9, 1), 1, 3, vs.backface, vs.depth, 1.0)
+    q = np.random.default_rng(2).uniform(0, [2.0, 1.0, 1.4], (300, 3))
+    ref = _two_band_field(q).reshape(-1, 1, 9, 1)
+    nrm = np.random.default_rng(3).normal(size=(300, 3))
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    light = np.ones((1, 3))
+    errs = {}
+    for basis in ("control_points", "samples"):
+        prv = fit_prv(vs, levels=1, coarse=2, smoothness=0.0, pca=(1, 1), pca_basis=basis, progress=False)
+        errs[basis] = irradiance_error(prv, q, ref, light, nrm)
+        exact = fit_prv(vs, levels=1, coarse=2, smoothness=0.0, pca=(1, 2), pca_basis=basis, progress=False)
+        assert np.abs(exact.transfer_at(q) - ref).max() < 1e-4
+    assert errs["samples"] < 0.75 * errs["control_points"], errs
+
+
+def test_pca_basis_from_samples_round_trips_and_relights(disk_volume, tmp_path):
+    prv = fit_prv(disk_volume.samples, levels=2, coarse=4, threshold=0.05, luma_fine=True, pca=(2, 8),
+                  pca_basis="samples", precision="float16", progress=False)
+    assert all(lv.pca is not None for lv in prv.levels)
+    back = load_prv(save_prv(tmp_path / "s.prv", prv))
+    q = np.random.default_rng(4).uniform(BOUNDS[0], BOUNDS[1], (40, 3))
+    assert np.allclose(back.transfer_at(q), prv.transfer_at(q), atol=1e-6)
+    sky = sky_coeffs()
+    lit = prv.relight(sky)                                      # through the clusters, unscaled bases
+    assert np.allclose(lit.transfer_at(q)[..., 0].transpose(0, 2, 1), prv.radiance_at(q, sky), atol=1e-3)
+    with pytest.raises(PrtkitError, match="pca_basis must be"):
+        PRVSettings(pca_basis="probes")

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import PrtkitError
 
-__all__ = ["COMMANDS", "fit_cmd", "describe_prv", "load_any_volume"]
+__all__ = ["COMMANDS", "fit_cmd", "describe_prv", "load_any_volume", "export_volume"]
 
 
 def _slice(text):
@@ -49,13 +49,16 @@ def _pca(text):
 @click.option("--luma-fine", is_flag=True, help="Finer levels store luminance only (chroma stays coarse).")
 @click.option("--pca", "pca_spec", default=None, metavar="K,N", help="CPCA of the control points: K clusters, "
               "N vectors.")
+@click.option("--pca-basis", type=click.Choice(["control_points", "samples"]), default="control_points",
+              show_default=True, help="Fit the CPCA bases to the control points, or to the probes' transfer in the "
+              "irradiance metric (docs/prv.md).")
 @click.option("--order-out", type=int, default=None, help="Keep the incident radiance up to this SH order.")
 @click.option("--half", is_flag=True, help="Store coefficients as float16.")
 @click.option("--holdout", type=float, default=0.0, show_default=True,
               help="Fraction of the probes held out of the fit to report its error between probes.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar, no summary.")
-def fit_cmd(samples, output, levels, coarse, threshold, slice_spec, luma_fine, pca_spec, order_out, half, holdout,
-            quiet):
+def fit_cmd(samples, output, levels, coarse, threshold, slice_spec, luma_fine, pca_spec, pca_basis, order_out, half,
+            holdout, quiet):
     """Fit a parameterised radiance volume (multi-level quadratic B-splines) to the volume samples SAMPLES."""
     from ..volume.prv import PRVSettings, fit_prv, transfer_error
     from ..volume.prv.store import save_prv
@@ -66,7 +69,7 @@ def fit_cmd(samples, output, levels, coarse, threshold, slice_spec, luma_fine, p
     if not 0.0 <= holdout < 0.9:
         raise click.BadParameter(f"must be in [0, 0.9), got {holdout}", param_hint="--holdout")
     s = PRVSettings(levels=levels, coarse=coarse, threshold=threshold, slice_y=_slice(slice_spec),
-                    luma_fine=luma_fine, pca=_pca(pca_spec), order_out=order_out,
+                    luma_fine=luma_fine, pca=_pca(pca_spec), pca_basis=pca_basis, order_out=order_out,
                     precision="float16" if half else "float32")
     vol = load_volume(samples)
     vs = vol.samples
@@ -130,6 +133,37 @@ def describe_prv(path: Path) -> list[str]:
     if "fit_error" in m:
         out.append(f"fit error     {100 * m['fit_error']:.3f}% (relative RMS transfer at {m.get('samples', 0):,} probes)")
     return out
+
+
+def export_volume(path: Path, json_out, lighting, transfer: bool, refused=()):
+    """`prtkit export X.prv --json out.json` (or a .vol): the volume lit by --lighting (a bundled probe, 'sky' or
+    an image, projected at the volume's light order) as the JSON of `prtkit volume export` (docs/prv.md).
+    `refused`: the export options given that do not apply to a volume (one line naming them)."""
+    from .view_cmd import resolve_lighting
+
+    suffix = path.suffix.lower()
+    if suffix not in (".prv", ".vol"):
+        raise PrtkitError(f"--json{' and --transfer' if transfer else ''}: {path} is not a volume (.prv or .vol)")
+    if refused:
+        raise PrtkitError(f"{path}: a volume exports as --json only ({', '.join(refused)} are for bakes)")
+    if json_out is None:
+        raise PrtkitError(f"{path}: nothing to export: give --json OUT.json")
+    if transfer and suffix != ".prv":
+        raise PrtkitError(f"--transfer: {path} is a probe volume; its JSON is always lit (a .prv can be unlit)")
+    vol = load_any_volume(path)
+    order_in = vol.order_in if suffix == ".prv" else vol.samples.order_in
+    name, light = (None, None) if transfer else resolve_lighting(lighting or "uffizi", order_in, "none")
+    if suffix == ".prv":
+        from ..volume.prv.export import export_prv_json
+
+        out = export_prv_json(vol, light, json_out, transfer=transfer)
+        what = f"{len(vol.levels)} B-spline level(s), {sum(lv.rows for lv in vol.levels):,} control points"
+    else:
+        from ..volume.export import volume_to_json
+
+        out = volume_to_json(vol, light, json_out)
+        what = f"{vol.samples.n:,} probes"
+    click.echo(f"prtkit export: {out} ({what}, {'transfer' if transfer else f'lit by {name}'})")
 
 
 COMMANDS: list = []    # `fit` joins the volume group (cli/volume_cmd.py)

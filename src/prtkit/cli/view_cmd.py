@@ -245,9 +245,20 @@ def _moving_object(data, volume_file, object_file, object_at, object_scale):
               help="Weight storage in the .glb when FILE is a .prt.")
 @window_option
 @click.option("--daylight", default=None, help="With --web: " + DAYLIGHT_HELP)
+@click.option("--json", "json_out", type=OUTPUT_FILE,
+              help="FILE a .prv or .vol: its control points or probes lit by --lighting, as JSON for engines.")
+@click.option("--transfer", is_flag=True, help="With --json and a .prv: the control points' transfer, unlit.")
 def export_cmd(file: Path, web_dir, gltf_path, lighting, threejs_probe, gltf_ibl, unity_sh, filament_sh,
-               shader_dir, clusters, vectors, weights, window, daylight):
-    """Export FILE (.prt, .prtc, or a matrix bake .prtm / .prtmc) for the web and for engines."""
+               shader_dir, clusters, vectors, weights, window, daylight, json_out, transfer):
+    """Export FILE (.prt, .prtc, a matrix bake .prtm / .prtmc, or a volume .prv / .vol) for the web and for
+    engines."""
+    if file.suffix.lower() in (".prv", ".vol") or json_out or transfer:  # volumes (cli/prv_cmd.py, docs/prv.md)
+        from .prv_cmd import export_volume
+
+        others = {"--web": web_dir, "--gltf": gltf_path, "--threejs-probe": threejs_probe, "--gltf-ibl": gltf_ibl,
+                  "--unity-sh": unity_sh, "--filament-sh": filament_sh, "--shaders": shader_dir}
+        export_volume(file, json_out, lighting, transfer, [k for k, v in others.items() if v])
+        return
     lighting_outs = {"threejs": threejs_probe, "gltf_ibl": gltf_ibl, "unity": unity_sh, "filament": filament_sh}
     if not (web_dir or gltf_path or shader_dir or any(lighting_outs.values())):
         raise click.UsageError("nothing to export: give --web, --gltf, --threejs-probe, --gltf-ibl, --unity-sh, "

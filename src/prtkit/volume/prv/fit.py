@@ -16,8 +16,15 @@
 
 Options: `slice_y` (one horizontal slice and its derivative out of the slice, fitted jointly from the samples
 within `slab` spacings of it: rows [A, (y - H) A]), `luma_fine` (finer levels fit the luminance of the residual
-and add it to every channel), `pca` (CPCA of each level's control-point vectors with prtkit.compress),
-`precision` (float16 coefficients).
+and add it to every channel), `pca` (CPCA of each level's control-point vectors with prtkit.compress; with
+`pca_basis="samples"` the clusters and bases come from the transfer at the samples the level was fitted to, in
+the irradiance metric below, and the control points are projected onto them), `precision` (float16
+coefficients).
+
+The irradiance metric of `pca_basis="samples"`: the error of irradiance E(n) = sum_lm A_l L_lm Y_lm(n) over
+all normals is sum_lm A_l^2 |dL_lm|^2 (Ramamoorthi and Hanrahan 2001, eq. 7, with Parseval), so each output
+band l of a transfer row is scaled by A_l (pi, 2 pi / 3, pi / 4) before the PCA, and back after; bands from 3
+on keep A_2's weight (A_3 is 0), as a PRT object lit from the volume reads every band it stores.
 """
 
 from __future__ import annotations
@@ -34,7 +41,8 @@ from ..samples import VolumeSamples
 from .bspline import BSplineGrid, design_matrix
 from .model import LUMA, PCACode, PRV, PRVLevel
 
-__all__ = ["PRVSettings", "fit_prv", "sample_spacing", "transfer_error", "irradiance_error"]
+__all__ = ["PRVSettings", "fit_prv", "sample_spacing", "transfer_error", "irradiance_error",
+           "irradiance_band_weights", "pca_code_from_samples"]
 
 
 @dataclass(frozen=True)
@@ -61,6 +69,10 @@ class PRVSettings:
     pca : (K, N), optional
         CPCA of every level's control-point vectors: K clusters, N vectors each (a level with fewer than K
         control points keeps its coefficients).
+    pca_basis : {"control_points", "samples"}
+        What the CPCA clusters and bases are fitted to: the level's control-point vectors, or the transfer at the
+        samples the level fits, in the irradiance metric (module docstring); control points are then assigned to
+        the cluster that reconstructs them best and projected. A slice's levels always use control points.
     precision : {"float32", "float16"}
     order_out : int, optional
         Keep the incident radiance's SH up to this order only (a lower angular order: fewer bytes).
@@ -76,6 +88,7 @@ class PRVSettings:
     slab: float = 1.5
     luma_fine: bool = False
     pca: tuple | None = None
+    pca_basis: str = "control_points"
     precision: str = "float32"
     order_out: int | None = None
     seed: int = 0
@@ -91,6 +104,8 @@ class PRVSettings:
             raise PrtkitError(f"smoothness must be >= 0, got {self.smoothness!r}")
         if self.precision not in ("float32", "float16"):
             raise PrtkitError(f"precision must be float32 or float16, got {self.precision!r}")
+        if self.pca_basis not in ("control_points", "samples"):
+            raise PrtkitError(f"pca_basis must be control_points or samples, got {self.pca_basis!r}")
         if self.pca is not None:
             k, n = self.pca
             if int(k) < 1 or int(n) < 0:
@@ -197,6 +212,55 @@ def _pca(x: np.ndarray, k: int, n: int, seed: int, dtype=np.float32) -> PCACode:
     return PCACode(lab.astype(np.uint16), w.astype(dtype), means.astype(dtype), basis.astype(dtype))
 
 
+def irradiance_band_weights(order_out: int, order_in: int, channels: int) -> np.ndarray:
+    """(channels * order_out**2 * order_in**2,) float64 weights of a flattened transfer row (c, o, i) in the
+    irradiance metric (module docstring): A_l of the output band of o, A_2 for bands 3 and up.
+
+    Examples
+    --------
+    >>> w = irradiance_band_weights(3, 1, 1)
+    >>> np.round(w / np.pi, 4).tolist()
+    [1.0, 0.6667, 0.6667, 0.6667, 0.25, 0.25, 0.25, 0.25, 0.25]
+    """
+    from ...sh.zonal import lambertian_band_factors
+
+    a = np.abs(np.asarray(lambertian_band_factors(max(order_out, 3)), np.float64))
+    a[3:] = a[2]
+    band = np.repeat(a[:order_out], 2 * np.arange(order_out) + 1)
+    return np.tile(np.repeat(band, order_in ** 2), channels)
+
+
+def pca_code_from_samples(x: np.ndarray, targets: np.ndarray, weight: np.ndarray, k: int, n: int, seed: int,
+                      dtype=np.float32) -> PCACode:
+    """CPCA code of vectors x (m, D) (control points) with clusters and bases fitted to the sample vectors
+    `targets` (n_s, D), both scaled by `weight` (D,) first (irradiance_band_weights); each row of x goes to the
+    cluster that reconstructs it best. Stored unscaled (`PCACode.decode`: m_k + w b_k).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> basis = rng.normal(size=(3, 9))
+    >>> targets, x = rng.normal(size=(200, 3)) @ basis, rng.normal(size=(5, 3)) @ basis   # a 3-d subspace
+    >>> code = pca_code_from_samples(x, targets, np.linspace(1, 2, 9), 1, 3, seed=0)
+    >>> bool(np.allclose(code.decode(), x, atol=1e-4))
+    True
+    """
+    from dataclasses import replace
+
+    from ...compress.cpca import assign_subspaces, static_cpca
+
+    n = min(n, x.shape[1])
+    k = max(1, min(k, len(targets)))
+    model = static_cpca(np.ascontiguousarray(targets * weight, np.float32), k, n, seed=seed, kmeans_iter=50)
+    xw = np.ascontiguousarray(x * weight, np.float32)
+    lab, _ = assign_subspaces(xw, model)
+    model = replace(model, labels=lab)
+    w = model.weights(xw)[:, :n]
+    means = model.means / weight
+    basis = model.basis[:, :n] / weight
+    return PCACode(lab.astype(np.uint16), w.astype(dtype), means.astype(dtype), basis.astype(dtype))
+
+
 def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, progress: bool = True,
             **kwargs) -> PRV:
     """Fit a PRV to volume samples (module docstring).
@@ -272,6 +336,7 @@ def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, prog
     rms = float(np.sqrt(np.mean(norms ** 2))) or 1.0
     resid = Y.copy()
     levels = []
+    targets = []
     luma = LUMA if c == 3 else None
     dtype = np.float16 if s.precision == "float16" else np.float32
     with progress_bar(s.levels + (1 if s.pca else 0), "PRV fit", "level", disable=None if progress else True) as bar:
@@ -297,6 +362,11 @@ def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, prog
                 sub = scipy.sparse.hstack([sub, scipy.sparse.diags(dy) @ sub]).tocsr()
                 R = scipy.sparse.block_diag([R, R * h * h]).tocsr()
             C = _solve(sub, target, R, s.smoothness, 0.0 if lev == 0 else 1e-6)
+            if s.pca and s.pca_basis == "samples" and dy is None:    # the samples this level's points see
+                seen = np.flatnonzero(np.diff(sub.tocsr().indptr) > 0)
+                targets.append(np.asarray(target[seen], np.float32))
+            else:
+                targets.append(None)
             m = len(cols)
             coeffs, slope = (C[:m], C[m:]) if dy is not None else (C, None)
             level = PRVLevel(grid, coeffs.astype(dtype), active, use_luma,
@@ -309,11 +379,15 @@ def fit_prv(samples: VolumeSamples, settings: PRVSettings | None = None, *, prog
             bar.update(1)
         if s.pca:
             k, n = s.pca
-            for lv in levels:
+            for lv, tg in zip(levels, targets):
                 x = lv.coeffs if lv.slope is None else np.concatenate([lv.coeffs, lv.slope], axis=1)
                 if lv.rows < k:
                     continue
-                lv.pca = _pca(np.asarray(x, np.float32), k, n, s.seed, dtype)
+                if tg is not None:
+                    w = irradiance_band_weights(order_out, samples.order_in, 1 if lv.luma else c)
+                    lv.pca = pca_code_from_samples(np.asarray(x, np.float64), tg, w, k, n, s.seed, dtype)
+                else:
+                    lv.pca = _pca(np.asarray(x, np.float32), k, n, s.seed, dtype)
                 dec = lv.pca.decode()
                 D = lv.coeffs.shape[1]
                 lv.coeffs = dec[:, :D]                   # what load_prv decodes (the code is float32)
