@@ -195,3 +195,87 @@ def test_cli_prv_view_dispatch_and_bad_input(bunny, prvs, tmp_path, capsys):
         assert main(["view", str(path), "--volume", str(vol), "--object", str(path)]) == 2, vol
         err = capsys.readouterr().err
         assert err.startswith("prtkit: error: ") and expect in err and err.count("\n") == 1, (vol, err)
+
+
+def _sphere_hits(cam, centres, radius):
+    """Per pixel (row-major, row 0 at the top): the nearest sphere a primary ray hits (-1: none) and the unit
+    normal there, by the ray-sphere quadratic |o + t d - c|^2 = r^2."""
+    o, d = (np.asarray(a, np.float64) for a in cam.rays())
+    best = np.full(len(d), np.inf)
+    idx = np.full(len(d), -1)
+    for k0 in range(0, len(centres), 64):
+        c = centres[k0:k0 + 64]
+        oc = o[:1] - c                                                   # (k, 3): one eye for every ray
+        b = d @ oc.T                                                     # (q, k)
+        disc = b * b - (np.einsum("kj,kj->k", oc, oc) - radius ** 2)[None]
+        t = np.where(disc >= 0, -b - np.sqrt(np.maximum(disc, 0)), np.inf)
+        t[t <= 0] = np.inf
+        j = np.argmin(t, axis=1)
+        tj = t[np.arange(len(d)), j]
+        closer = tj < best
+        best[closer], idx[closer] = tj[closer], k0 + j[closer]
+    hit = idx >= 0
+    n = np.zeros_like(d)
+    n[hit] = (o[hit] + best[hit, None] * d[hit] - centres[idx[hit]]) / radius
+    return idx, n, d
+
+
+def test_show_control_points_per_level(drive, bunny, probes, prvs, decode_linear, page_errors, tmp_path):
+    """'show control points, level i' draws that level's stored control points as spheres where they project
+    (the page's covered pixels against a CPU ray cast of the same spheres), each shaded as a white diffuse sphere
+    lit by the spline at its centre: E(n) / pi with E = PRV.irradiance_at(centre, n) under the page's sky, at the
+    pixels facing the camera (Gouraud shading of a 16 x 12 sphere: a few per cent)."""
+    from prtkit.render.camera import look_at
+    from prtkit.volume.prv import PRV
+
+    prv = prvs["levels"]
+    srv, url, payload = _serve(bunny, probes, prv, "scene.prv")
+    light = np.asarray(next(p for p in payload.manifest["probes"] if p["id"] == "sky")["sh"])
+    w, h = 320, 240
+    cam = look_at((0.25, 1.05, 1.55), (0.1, 0.55, 0.0), fov=40.0, width=w, height=h)
+    read = f"v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});\n" \
+           f"return v.readLinear({w}, {h});"
+    head = """const v = window.prtViewer.viewer, m = window.prtViewer.volume;
+v.bgMesh.visible = false; v.prtMesh.visible = false; m.object.visible = false;
+await v.setProbe('sky');"""
+    click = "document.getElementById('prvControlPoints{}').click();"
+    steps = [{"eval": head + read},
+             {"eval": head + click.format(0) + read},
+             {"eval": head + click.format(0) + click.format(1) + read},
+             {"screenshot": str(tmp_path / "control_points.png")},
+             {"eval": "const m = window.prtViewer.volume; return {n: m.controlPoints.map((c) => c.count), "
+                      "r: m.controlPoints.map((c) => c.geometry.parameters.radius), "
+                      "labels: Array.from(document.querySelectorAll('#panel label')).map((l) => l.textContent)};"}]
+    try:
+        out = drive({"url": url, "width": w, "height": h, "steps": steps})
+    finally:
+        srv.shutdown()
+        srv.server_close()
+    assert page_errors(out) == []
+    res = out["results"]
+    info = res[4]
+    assert info["n"] == [lv.rows for lv in prv.levels], info
+    assert "show control points, level 1" in info["labels"], info["labels"]
+    _, off = decode_linear(res[0])
+    assert (off > 0.5).sum() == 0                           # nothing drawn with the toggles off
+    for level, r in ((0, res[1]), (1, res[2])):
+        rgb, alpha = decode_linear(r)
+        lv = prv.levels[level]
+        centres = lv.grid.greville()[lv.active] if lv.active is not None else lv.grid.greville()
+        idx, nrm, d = _sphere_hits(cam, centres, info["r"][level])
+        page = alpha.reshape(-1) > 0.5
+        cpu = idx >= 0
+        iou = (page & cpu).sum() / max((page | cpu).sum(), 1)
+        assert cpu.sum() > 200 and iou > 0.8, (level, int(cpu.sum()), int(page.sum()), iou)
+        front = cpu & page & (np.einsum("ij,ij->i", nrm, -d) > np.cos(np.radians(50)))
+        ref = prv.irradiance_at(centres[idx[front]], nrm[front], light) / np.pi
+        got = rgb.reshape(-1, 3)[front]
+        err = np.abs(got - ref).mean() / np.abs(ref).mean()
+        print(f"control points, level {level}: {int(cpu.sum())} pixels covered (IoU with the CPU ray cast "
+              f"{iou:.3f}), colour vs the spline's irradiance at {int(front.sum())} front pixels: {100 * err:.2f}% "
+              "mean abs. difference")
+        assert err < 0.03, (level, err)
+        if level == 1:     # the colour is the whole spline's, not the sparse level's own residual
+            alone = PRV(prv.order_in, prv.order_out, prv.channels, prv.bounds, [lv])
+            wrong = alone.irradiance_at(centres[idx[front]], nrm[front], light) / np.pi
+            assert np.abs(got - wrong).mean() / np.abs(ref).mean() > 0.5

@@ -11,7 +11,7 @@ import {
   type MovingObjectShading, type ProbeSource,
 } from 'three-prt';
 import type { ArrayRef, Loader } from './data';
-import { loadPrv, type PrvEntry } from './prvMode';
+import { controlPointSpheres, loadPrv, type PrvEntry } from './prvMode';
 import type { Viewer } from './viewer';
 
 /** The manifest's `volume` entry (prtkit.viewer.payload_volume). */
@@ -34,6 +34,8 @@ export class VolumeMode {
   readonly object: THREE.Mesh;
   /** The probes as spheres (a grid; null for a PRV, which has control points, not probes). */
   readonly probes: THREE.InstancedMesh | null = null;
+  /** A PRV's control points as spheres, one mesh per level (prvMode.ts; empty for a grid). */
+  readonly controlPoints: THREE.InstancedMesh[] = [];
   readonly shading: MovingObjectShading;
   /** Object -> world rotation (row-major). */
   rotation: number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -50,6 +52,7 @@ export class VolumeMode {
     viewer.stage.scene.add(this.object);
     viewer.lighting.add(this.object);
     if (grid instanceof ProbeGrid) this.probes = this.probeSpheres(grid);
+    else this.controlPoints = controlPointSpheres(viewer, grid);
     this.setPosition(entry.start);
   }
 
@@ -218,6 +221,9 @@ export class VolumeMode {
       panel.insertBefore(l, panel.querySelector('.hint'));
     };
     if (this.probes) row('show probes', false, (on) => this.setProbesVisible(on), 'volumeProbes');
+    this.controlPoints.forEach((mesh, i) => row(`show control points, level ${i}`, false, (on) => {
+      mesh.visible = on; this.viewer.requestRender();
+    }, `prvControlPoints${i}`));
     if (this.grid.gradientCount) row('object: SH gradients', true, (on) => this.setGradients(on), 'volumeGradients');
     const grid = this.grid;
     if (grid instanceof ProbeGrid && grid.data.depth) {

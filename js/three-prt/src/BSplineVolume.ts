@@ -14,9 +14,15 @@
 // The gradient directions are x, y, z (PRV.gradient_dirs), so the moving object's Taylor term is the same as the
 // grid's. The payload sends PCA-coded levels decoded (the page gains nothing from the code: it relights every
 // control point anyway) and half floats as float32.
+//
+// prvControlPointShading draws a level's control points as instanced spheres (the viewer's "show control points"),
+// each shaded as a white diffuse sphere lit by the spline at its centre, E(n) / pi = sum_lm A_l L_lm(c) Y_lm(n) / pi
+// (Ramamoorthi and Hanrahan 2001, eq. 7), with L(c) from the same `incidentSH` as the moving object.
 import * as THREE from 'three';
 import { FETCH_GLSL, makeDataTexture } from './dataTexture.js';
+import type { PRTShading } from './PRTMaterial.js';
 import type { ProbeSource } from './ProbeVolume.js';
+import { evalSHGLSL, lambertianBands } from './ProbeVolumeShading.js';
 
 /** One B-spline level as `prtkit view --volume X.prv` sends it (prtkit.viewer.payload_prv). */
 export interface BSplineLevelData {
@@ -186,6 +192,26 @@ export class BSplineVolume implements ProbeSource {
     return Math.min(...lv.cell.filter((_, a) => lv.cells[a] > 0));
   }
 
+  /**
+   * (m * 3) world positions of level `li`'s stored control points (a sparse level: its active ones), in row
+   * order: the Greville abscissae g_i = lo + (i - 1/2) h of each axis (prtkit.volume.prv.bspline.BSplineGrid
+   * .greville); a flat axis (a slice's y) at the slice height.
+   */
+  controlPoints(li: number): Float32Array {
+    const lv = this.data.levels[li];
+    const [, sy, sz] = lv.shape;
+    const m = lv.active ? lv.active.length : lv.shape[0] * sy * sz;
+    const out = new Float32Array(3 * m);
+    const at = (a: number, i: number) => (lv.cells[a] === 0
+      ? (a === 1 && this.data.sliceY !== null ? this.data.sliceY : lv.lo[a]) : lv.lo[a] + (i - 0.5) * lv.cell[a]);
+    for (let r = 0; r < m; r++) {
+      const key = lv.active ? lv.active[r] : r;
+      const ix = Math.floor(key / (sy * sz)), iy = Math.floor(key / sz) % sy, iz = key % sz;
+      out[3 * r] = at(0, ix); out[3 * r + 1] = at(1, iy); out[3 * r + 2] = at(2, iz);
+    }
+    return out;
+  }
+
   relight(light: ArrayLike<number>): void {
     const { orderIn, orderOut, channels } = this.data;
     const ni2 = orderIn * orderIn, no2 = orderOut * orderOut;
@@ -217,4 +243,35 @@ export class BSplineVolume implements ProbeSource {
   }
 
   dispose(): void { this.shTex.dispose(); this.activeTex.dispose(); }
+}
+
+/**
+ * Control points of a PRV as instanced spheres (instance attribute `prvCentre`, world): the exit radiance
+ * E(n) / pi of a white diffuse sphere lit by the spline's incident SH at its centre (module comment). The
+ * volume is relit in `update`, once per light change (shared with the moving object's shading).
+ */
+export function prvControlPointShading(volume: BSplineVolume): PRTShading {
+  const no = volume.orderOut, no2 = no * no;
+  const A = lambertianBands(no).map((x) => x.toPrecision(9)).join(', ');
+  return {
+    kind: 'prv-control-points', order: volume.orderIn, key: `prv-control-points:${volume.key}`, gpuBytes: 0,
+    uniforms: { ...volume.uniforms },
+    vertexHead: `${volume.glsl}\n${evalSHGLSL(no)}\nattribute vec3 prvCentre;\nvarying vec3 vPrtRadiance;
+const float PRV_A[${no}] = float[](${A});`,
+    vertexBody: /* glsl */ `{
+  vec3 L[PV_NO2]; vec3 dL[PV_NG];
+  incidentSH(prvCentre, L, dL);
+  float Y[${no2}];
+  pvEvalSH(normalize(normal), Y);
+  vec3 e = vec3(0.0);
+  for (int l = 0; l < ${no}; l++) for (int m = -l; m <= l; m++) e += PRV_A[l] * Y[l * l + l + m] * L[l * l + l + m];
+  vPrtRadiance = max(e, vec3(0.0)) / 3.14159265358979;
+}`,
+    fragmentHead: /* glsl */ `
+varying vec3 vPrtRadiance;
+vec3 prtRadiance(vec3 albedo) { return vPrtRadiance * mix(vec3(1.0), albedo, uPrtAlbedoMul); }
+`,
+    update(light) { volume.relight(light); },
+    dispose() {},
+  };
 }

@@ -36,7 +36,9 @@ export {
   evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
 } from './ProbeVolumeShading.js';
 export { ProbeQueryPass } from './ProbeQuery.js';
-export { BSplineVolume, type BSplineLevelData, type BSplineVolumeData } from './BSplineVolume.js';
+export {
+  BSplineVolume, prvControlPointShading, type BSplineLevelData, type BSplineVolumeData,
+} from './BSplineVolume.js';
 export {
   ParamsLobes, thicknessTap, wrinkleTaps, type ParamsTable, type TranslucencyTable, type WrinkleTable,
 } from './ParamsMaterial.js';
