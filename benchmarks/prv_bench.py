@@ -153,8 +153,8 @@ def rd(args, scene):
         ("order", "L=3 c=4 T=0.02 luma f16 order 2", dict(levels=3, coarse=4, threshold=0.02, luma_fine=True,
                                                           precision="float16", order_out=2)),
     ]
-    for h in (0.4, 0.3) if 0.4 in vols else ():           # the same PCA code on the grid's probes, for reference
-        for N in (16, 20):
+    for h in [x for x in (0.4, 0.3, 0.2, 0.15) if x in vols]:   # the same PCA code on the grid's probes, for reference
+        for N in (16, 20, 32):
             b, e = grid_pca(vols[h], src, N, p, T, light, n)
             rows.append(("gridpca", f"dense grid h={h} + PCA 1,{N} from the samples, float16", b, e, 0.0))
             print(f"  dense h={h} coded with PCA (1, {N}) from the samples, float16: {b / 1e3:.1f} kB, irradiance "
@@ -196,19 +196,20 @@ def rd(args, scene):
     for kind, name, b, e, dt in rows:
         print(f"| {name} | {b:,} | {100 * e:.2f}% | {dt:.1f} |")
     print("\n| error | dense grid, float32 | dense grid, float16 (measured) | best PRV | smaller than float32 "
-          "| than float16 |\n|---|---|---|---|---|---|")
+          "| than float16 | dense grid + the same PCA (reference) |\n|---|---|---|---|---|---|---|")
     for goal in (0.02, 0.01, 0.005):
         d32, d16 = (dense_bytes_at([(b, e) for k, _, b, e, _ in rows if k == kind], goal) for kind in ("grid", "grid16"))
         best = min([(b, name, e) for k, name, b, e, _ in rows if k not in ("grid", "grid16", "gridpca", "slice")
-                    and e <= goal],
-                   default=None)
+                    and e <= goal], default=None)
+        gp = min([(b, name, e) for k, name, b, e, _ in rows if k == "gridpca" and e <= goal], default=None)
         kb = lambda x: "not reached" if x is None else f"{x / 1e3:,.1f} kB"
+        gps = "not reached" if gp is None else f"{gp[0] / 1e3:.1f} kB ({gp[1]}, {100 * gp[2]:.2f}%)"
         if best is None:
-            print(f"| {100 * goal:g}% | {kb(d32)} | {kb(d16)} | no PRV option reached it | | |")
+            print(f"| {100 * goal:g}% | {kb(d32)} | {kb(d16)} | no PRV option reached it | | | {gps} |")
             continue
         r = lambda d: "" if d is None else f"{d / best[0]:.1f}x"
         print(f"| {100 * goal:g}% | {kb(d32)} | {kb(d16)} | {best[0] / 1e3:.1f} kB ({best[1]}, {100 * best[2]:.2f}%) "
-              f"| {r(d32)} | {r(d16)} |")
+              f"| {r(d32)} | {r(d16)} | {gps} |")
     if args.plot:
         plot(rows, ROOT / "docs" / "gallery" / f"prv_error_vs_bytes_{scene}.png", scene)
     return ex, vols, prvs, (p, T, n)
