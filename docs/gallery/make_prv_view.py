@@ -1,8 +1,10 @@
 """Rebuild docs/gallery/prv_view_moving.png: `prtkit view room.prt --volume room.prv --object bunny.prt` in
 headless Chromium (SwiftShader): a bunny lit from a PRV fitted to the living room's volume, out in the courtyard
-and inside the house, as page screenshots side by side.
+and inside the house, as page screenshots side by side. With `--control-points`, docs/gallery/
+prv_control_points.png instead: the same two views with the panel's "show control points" on, level 0 (left)
+and level 1 (right).
 
-    .venv/bin/python docs/gallery/make_prv_view.py      (needs node, chromium, viewer/node_modules)
+    .venv/bin/python docs/gallery/make_prv_view.py [--control-points]  (needs node, chromium, viewer/node_modules)
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ REPO = Path(__file__).resolve().parents[2]
 PLACES = [((0.0, 1.5, 10.0), (0.9, 0.9, -2.8)), ((0.3, 1.5, 0.0), (0.9, 0.7, 2.6))]
 
 
-def main():
+def main(control_points: bool = False):
     from PIL import Image
 
     sys.path.insert(0, str(REPO / "benchmarks"))
@@ -42,9 +44,15 @@ def main():
         steps = []
         for i, (c, off) in enumerate(PLACES):
             eye = [a + b for a, b in zip(c, off)]
+            show = ""
+            if control_points:       # level i's toggle, the other level's off
+                show = "document.getElementById('info').style.display = 'none'; " + "".join(
+                    f"m.controlPoints[{k}].visible = {'true' if k == i else 'false'}; " for k in range(2))
+                if i == 0:
+                    eye = [a + 1.6 * b for a, b in zip(c, off)]
             steps += [{"eval": f"const v = window.prtViewer.viewer, m = window.prtViewer.volume; "
                                f"document.getElementById('panel').style.display = 'none'; await v.setProbe('sky'); "
-                               f"m.setPosition({list(c)}); v.setCamera({eye}, {list(c)}, [0, 1, 0], 40); "
+                               f"m.setPosition({list(c)}); {show}v.setCamera({eye}, {list(c)}, [0, 1, 0], 40); "
                                f"v.renderOnce(); return 0;"},
                       {"screenshot": str(tmp / f"shot{i}.png")}]
         spec = tmp / "spec.json"
@@ -57,11 +65,11 @@ def main():
         for s in shots:
             out.paste(s, (x, 0))
             x += s.width
-        dest = REPO / "docs" / "gallery" / "prv_view_moving.png"
+        dest = REPO / "docs" / "gallery" / ("prv_control_points.png" if control_points else "prv_view_moving.png")
         out.save(dest, optimize=True)
         print(f"wrote {dest} ({dest.stat().st_size // 1024} kB)")
     srv.shutdown()
 
 
 if __name__ == "__main__":
-    main()
+    main(control_points="--control-points" in sys.argv[1:])
