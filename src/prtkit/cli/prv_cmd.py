@@ -1,5 +1,6 @@
-"""`prtkit volume fit`: a parameterised radiance volume (.prv) from volume samples (.vol); `prtkit info` and
-`prtkit volume export` on .prv (docs/prv.md). The commands join the `volume` group (cli/volume_cmd.py)."""
+"""`prtkit volume fit`: a parameterised radiance volume (.prv) from volume samples (.vol); `prtkit info`,
+`prtkit volume export` and the top-level `prtkit export --json` (`export_volume`, called by cli/view_cmd.py) on
+.prv (docs/prv.md). The commands join the `volume` group (cli/volume_cmd.py)."""
 
 from __future__ import annotations
 
