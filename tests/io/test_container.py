@@ -1,5 +1,7 @@
 """The shared container (prtkit.io.container) keeps every sample format's bytes as docs/formats.md lays them out:
-header key order, array names in file order, their dtypes; and each format refuses a file missing an array."""
+header key order, array names in file order, their dtypes; and each format refuses a file missing an array.
+Light-map files written before .prtl and .prtlc moved onto the container (tests/data/lightmaps/, made by
+tests/io/make_lightmap_files.py at 12ce99b) still read, and the container writes them with the same layout."""
 
 from __future__ import annotations
 
@@ -37,8 +39,27 @@ def _layout(path):
     return list(header), [(n, arrays[n]) for n in names]
 
 
+def tiny_light_maps():
+    """The data of tests/data/lightmaps/tiny.prtl (3 samples, 2 lights; deterministic)."""
+    from prtkit.io.lightmapfile import LightMapData
+
+    n = 3
+    positions = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    albedo = np.array([[0.5, 0.5, 0.5], [0.8, 0.2, 0.1], [0.1, 0.6, 0.3]])
+    direct = np.arange(n * 2 * 3, dtype=np.float32).reshape(n, 2, 3) / 8
+    bounce = np.full((n, 2, 3), 0.125, np.float32)
+    lights = [{"name": "lamp", "lights": [{"name": "lamp", "kind": "point"}]},
+              {"name": "panel", "lights": [{"name": "panel", "kind": "quad"}]}]
+    return LightMapData(order=1, sample_kind="vertices", positions=positions, normals=np.tile([0.0, 1.0, 0.0], (n, 1)),
+                        albedo=albedo, mesh_vertices=positions, mesh_faces=np.array([[0, 1, 2]]),
+                        maps=direct + bounce, bounces=np.stack([direct, bounce]), lights=lights,
+                        metadata={"made_by": "tests/io/make_lightmap_files.py"})
+
+
 def _cases():
+    from prtkit.compress.lightmaps import CompressedLightMaps, load_prtlc, save_prtlc
     from prtkit.compress.matrices import CompressedMatrices, load_prtmc, save_prtmc
+    from prtkit.io.lightmapfile import LightMapData, load_prtl, save_prtl
     from prtkit.io.matrixfile import MatrixData, load_prtm, save_prtm
     from prtkit.io.prtcfile import PRTCData, load_prtc, save_prtc
     from prtkit.io.prtfile import PRTData, load_prt, save_prt
@@ -61,6 +82,15 @@ def _cases():
            ["format", "version", "order_out"] + SHARED,
            [("header", "|u1"), ("means", "<f4"), ("basis", "<f4"), ("weights", "<f4"), ("cluster_ids", "<u2")]
            + GEOMETRY)
+    lights = [{"name": "lamp"}]
+    yield ("prtl", LightMapData(**g, maps=t[:, :, :3], bounces=np.stack([t[:, :, :3], 0 * t[:, :, :3]]), lights=lights),
+           save_prtl, load_prtl, ["format", "version", "lights"] + SHARED,
+           [("header", "|u1"), ("maps", "<f4"), ("bounces", "<f4")] + GEOMETRY)
+    yield ("prtlc", CompressedLightMaps(**g, means=t[:1, :, :3], basis=t[:1, None, :, :3], lights=lights,
+                                        weights=np.zeros((3, 1)), cluster_ids=np.zeros(3, np.int64)),
+           save_prtlc, load_prtlc, ["format", "version", "lights"] + SHARED,
+           [("header", "|u1"), ("means", "<f4"), ("basis", "<f4"), ("weights", "<f4"), ("cluster_ids", "<u2")]
+           + GEOMETRY)
 
 
 @pytest.mark.parametrize("case", list(_cases()), ids=lambda c: c[0])
@@ -79,3 +109,33 @@ def test_layout_round_trip_and_missing_array(case, tmp_path):
                 out.writestr(info, z.read(info))
     with pytest.raises(PrtkitError, match=f"bad.{kind}: .{kind} file lacks the array"):
         load(tmp_path / f"bad.{kind}")
+
+
+@pytest.mark.parametrize("kind", ["prtl", "prtlc"])
+def test_light_map_files_written_before_the_container_still_read(kind, data_dir, tmp_path):
+    """The committed files hold tiny_light_maps() (the .prtlc its exact 6-vector CPCA, one cluster); they load
+    to it, and writing what was read gives the committed layout and header again."""
+    from prtkit.compress.lightmaps import decompress_light_maps, load_prtlc, save_prtlc
+    from prtkit.io.lightmapfile import load_prtl, save_prtl
+
+    want = tiny_light_maps()
+    old = data_dir / "lightmaps" / f"tiny.{kind}"
+    load, save = (load_prtl, save_prtl) if kind == "prtl" else (load_prtlc, save_prtlc)
+    back = load(old)
+    assert back.lights == want.lights and back.names == ["lamp", "panel"]
+    assert (back.order, back.sample_kind, back.albedo_applied, back.texel_resolution) == (1, "vertices", True, None)
+    assert back.metadata["made_by"] == want.metadata["made_by"]
+    for name in ("positions", "normals", "albedo", "mesh_vertices", "mesh_faces"):
+        np.testing.assert_allclose(getattr(back, name), getattr(want, name), rtol=1e-7)
+    if kind == "prtl":
+        np.testing.assert_array_equal(back.maps, want.maps)
+        np.testing.assert_array_equal(back.bounces, want.bounces)
+    else:
+        assert back.cluster_ids.dtype == np.uint16 and back.basis.shape == (1, 6, 2, 3)
+        np.testing.assert_allclose(decompress_light_maps(back), want.maps, atol=1e-6)
+    again = save(tmp_path / f"again.{kind}", back)
+    assert _layout(again) == _layout(old)
+    with np.load(old) as a, np.load(again) as b:
+        assert json.loads(bytes(a["header"]).decode()) == json.loads(bytes(b["header"]).decode())
+        for name in a.files:
+            np.testing.assert_array_equal(a[name], b[name])

@@ -9,8 +9,9 @@ never rebuilds x_p: per cluster, the scales are applied to the mean and to each 
 
 and per sample the exit radiance is c_k0 + sum_i w_pi c_ki (V multiply-adds): the talk's shader.
 
-The .prtlc file (the .prt container, format "prtkit.prtlc") stores means (K, N, 3), basis (K, V, N, 3) float32,
-weights (n, V) float32, cluster_ids (n,) uint16, the light list and the bake's geometry.
+The .prtlc file (the shared sample container prtkit.io.container, `PRTLC_FILE`, format "prtkit.prtlc") stores
+means (K, N, 3), basis (K, V, N, 3) float32, weights (n, V) float32, cluster_ids (n,) uint16, the light list and
+the bake's geometry.
 """
 
 from __future__ import annotations
@@ -21,13 +22,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import PrtkitError
+from ..io.container import SampleContainer
 from ..io.lightmapfile import LightMapData, check_light_list
-from ..io.npzfile import read_npz, write_npz
-from ..io.samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
+from ..io.samples import SampleGeometry, check_real_array
 from .cpca import iterative_cpca, static_cpca
 
 __all__ = ["CompressedLightMaps", "compress_light_maps", "decompress_light_maps", "cluster_constants",
-           "light_map_radiance", "save_prtlc", "load_prtlc"]
+           "light_map_radiance", "PRTLC_FILE", "save_prtlc", "load_prtlc"]
 
 FORMAT_VERSION = 1
 
@@ -181,25 +182,17 @@ def light_map_radiance(data, scales) -> np.ndarray:
     return np.einsum("nlc,lc->nc", data.maps, s)
 
 
-_ARRAYS = ("means", "basis", "weights", "cluster_ids") + tuple(GEOMETRY_ARRAYS)
+PRTLC_FILE = SampleContainer(format="prtkit.prtlc", version=FORMAT_VERSION,
+                             arrays={"means": np.float32, "basis": np.float32, "weights": np.float32,
+                                     "cluster_ids": np.uint16},
+                             required=("means", "basis", "weights", "cluster_ids"), header_values=("lights",))
 
 
 def save_prtlc(path, c: CompressedLightMaps):
     """Write a .prtlc atomically."""
-    c.validate()
-    header = {"format": "prtkit.prtlc", "version": FORMAT_VERSION, "lights": c.lights, **c.header_fields()}
-    arrays = {"means": c.means.astype(np.float32), "basis": c.basis.astype(np.float32),
-              "weights": c.weights.astype(np.float32), "cluster_ids": c.cluster_ids.astype(np.uint16)}
-    arrays.update(c.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRTLC_FILE.save(path, c)
 
 
 def load_prtlc(path) -> CompressedLightMaps:
     """Read a .prtlc; PrtkitError naming the file on any problem."""
-    header, arrays = read_npz(path, "prtkit.prtlc", FORMAT_VERSION, _ARRAYS)
-    missing = [a for a in ("means", "basis", "weights", "cluster_ids") if a not in arrays]
-    if missing:
-        raise PrtkitError(f"{path}: .prtlc file lacks {', '.join(missing)}")
-    fields_ = SampleGeometry.fields_from_header(header, path, ".prtlc")
-    return CompressedLightMaps(**fields_, lights=header.get("lights"),
-                               **{name: arrays.get(name) for name in _ARRAYS}).validate(str(path))
+    return PRTLC_FILE.load(path, CompressedLightMaps)

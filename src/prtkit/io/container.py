@@ -1,14 +1,16 @@
-"""The one shape every sample file shares: .prt, .prtc, .prtm, .prtmc and .ldprt (docs/formats.md).
+"""The one shape every sample file shares: .prt, .prtc, .prtm, .prtmc, .prtl, .prtlc and .ldprt
+(docs/formats.md).
 
 Each is the npz container of `prtkit.io.npzfile` with a JSON header laid out the same way,
 
-    {"format": "prtkit.<kind>", "version": V, <extra integers, e.g. order_out>, "order": ..., "sample_kind": ...,
-     "albedo_applied": ..., "texel_resolution": ..., "metadata": {...}, <extras, e.g. skin>}
+    {"format": "prtkit.<kind>", "version": V, <extra integers, e.g. order_out>, <extra JSON values, e.g. lights>,
+     "order": ..., "sample_kind": ..., "albedo_applied": ..., "texel_resolution": ..., "metadata": {...},
+     <extras, e.g. skin>}
 
 and arrays in a fixed order: the format's own (transfer, or means and basis, ...) then the shared geometry of
 `prtkit.io.samples.GEOMETRY_ARRAYS`. A `SampleContainer` describes one format (its name, version, arrays and their
-file dtypes, required arrays, extra integer header entries); its `save` and `load` do the rest, so the five
-formats differ only in that description and their dataclass's `validate`.
+file dtypes, required arrays, extra header entries); its `save` and `load` do the rest, so the formats differ
+only in that description and their dataclass's `validate`.
 
 Examples
 --------
@@ -48,6 +50,9 @@ class SampleContainer:
         Arrays a file must hold.
     header_ints : tuple of str
         Integer attributes of the data written into the header after `version` (e.g. "order_out").
+    header_values : tuple of str
+        Attributes of the data written as they are (JSON values, checked by the data's `validate`) after the
+        header integers (e.g. a light map's "lights").
     geometry : bool
         Whether the shared geometry arrays (GEOMETRY_ARRAYS) follow the format's own.
     """
@@ -57,6 +62,7 @@ class SampleContainer:
     arrays: dict = field(default_factory=dict)
     required: tuple = ()
     header_ints: tuple = ()
+    header_values: tuple = ()
     geometry: bool = True
 
     @property
@@ -81,7 +87,8 @@ class SampleContainer:
         """
         data.validate()
         header = {"format": self.format, "version": self.version,
-                  **{name: int(getattr(data, name)) for name in self.header_ints}, **shared_header(data),
+                  **{name: int(getattr(data, name)) for name in self.header_ints},
+                  **{name: getattr(data, name) for name in self.header_values}, **shared_header(data),
                   **(extra_header or {})}
         arrays = {name: np.asarray(a) if dt is None else np.asarray(a, dtype=dt)
                   for name, dt in self.arrays.items() if (a := getattr(data, name)) is not None}
@@ -92,7 +99,8 @@ class SampleContainer:
 
     def read(self, path) -> tuple[dict, dict]:
         """(header, fields): the checked header and the keyword arguments of the data's constructor (the shared
-        header fields, the header integers and every array present); PrtkitError naming the file on a problem."""
+        header fields, the header integers and values, and every array present); PrtkitError naming the file on a
+        problem (a header value is passed on as read: the data's `validate` checks it)."""
         header, arrays = read_npz(path, self.format, self.version, self.names)
         missing = [name for name in self.required if name not in arrays]
         if missing:
@@ -103,6 +111,7 @@ class SampleContainer:
             if isinstance(value, bool) or not isinstance(value, int):
                 raise PrtkitError(f"{path}: {self.suffix} header: {name} must be an integer, got {value!r}")
             fields[name] = value
+        fields.update({name: header.get(name) for name in self.header_values})
         fields.update({name: arrays.get(name) for name in self.names})
         return header, fields
 

@@ -1,6 +1,6 @@
 """The .prtl light-map file: exit radiance per sample for each local light or light group (docs/formats.md).
 
-A .prtl is the .prt container (an .npz with a JSON header, prtkit.io.npzfile) of format "prtkit.prtl": `maps`
+A .prtl is the shared sample container (prtkit.io.container, `PRTL_FILE`) of format "prtkit.prtl": `maps`
 (n, N, 3) float32 holds, for each of the N lights (or light groups), the exit radiance of every sample lit by that
 light at its scene-file emission (shadows and all bounces, albedo applied); `bounces` (b, n, N, 3) the parts
 (0 = direct light, k = bounce k), which sum to `maps`. Relighting is linear (talk: "anything that is 'linear'
@@ -19,10 +19,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import PrtkitError
-from .npzfile import read_npz, write_npz
-from .samples import GEOMETRY_ARRAYS, SampleGeometry, check_real_array
+from .container import SampleContainer
+from .samples import SampleGeometry, check_real_array
 
-__all__ = ["FORMAT_VERSION", "LightMapData", "save_prtl", "load_prtl", "check_light_list"]
+__all__ = ["FORMAT_VERSION", "LightMapData", "PRTL_FILE", "save_prtl", "load_prtl", "check_light_list"]
 
 FORMAT_VERSION = 1
 
@@ -94,24 +94,16 @@ def check_light_list(lights, n_maps: int, bad) -> None:
         bad(f"light names must be unique, got {names}")
 
 
-_ARRAYS = ("maps", "bounces") + tuple(GEOMETRY_ARRAYS)
+PRTL_FILE = SampleContainer(format="prtkit.prtl", version=FORMAT_VERSION,
+                            arrays={"maps": np.float32, "bounces": np.float32}, required=("maps",),
+                            header_values=("lights",))
 
 
 def save_prtl(path, data: LightMapData):
     """Write `data` to `path` (.prtl) atomically."""
-    data.validate()
-    header = {"format": "prtkit.prtl", "version": FORMAT_VERSION, "lights": data.lights, **data.header_fields()}
-    arrays = {name: np.asarray(a, dtype=np.float32) for name in ("maps", "bounces")
-              if (a := getattr(data, name)) is not None}
-    arrays.update(data.geometry_arrays())
-    return write_npz(path, header, arrays)
+    return PRTL_FILE.save(path, data)
 
 
 def load_prtl(path) -> LightMapData:
     """Read a .prtl; PrtkitError naming the file if it is missing, corrupt or of another version."""
-    header, arrays = read_npz(path, "prtkit.prtl", FORMAT_VERSION, _ARRAYS)
-    if "maps" not in arrays:
-        raise PrtkitError(f"{path}: .prtl file has no maps array")
-    fields = SampleGeometry.fields_from_header(header, path, ".prtl")
-    data = LightMapData(**fields, lights=header.get("lights"), **{name: arrays.get(name) for name in _ARRAYS})
-    return data.validate(str(path))
+    return PRTL_FILE.load(path, LightMapData)
