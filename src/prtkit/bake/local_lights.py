@@ -34,9 +34,9 @@ from ..scene.offset import OFFSET_FRACTION
 from ..scene.raycast import parallel_chunks
 from .api import World, as_scene, receiver_geometry, texel_samples
 from .layout import texel_layout
-from .sampling import STREAM_SAMPLES, cosine_pattern, generate_rays, sample_frames
+from .sampling import STREAM_SAMPLES, cosine_pattern, sample_frames
 from .settings import BakeSettings, MAX_BOUNCES
-from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, _chunks, _front_hits, bounce_pass
+from .transport import RAYS_PER_CHUNK, HitStore, SampleSet, Tracer, bounce_pass, collect_hits
 
 __all__ = ["LightMapSettings", "bake_light_maps", "direct_light", "MAX_AREA_SAMPLES"]
 
@@ -215,26 +215,6 @@ def direct_light(tracer: Tracer, samples: SampleSet, lights: list, group_of: np.
     return out
 
 
-def _collect_hits(tracer: Tracer, samples: SampleSet, pattern_hits: np.ndarray, store: HitStore, bar=None) -> int:
-    """Cast the bounce rays of every sample once and keep their front hits in `store` (chunked as bounce_pass
-    reads them); returns the rays cast."""
-    rb = len(pattern_hits)
-    ids, m = _chunks(samples, rb)
-    store.chunk = m
-
-    def work(a, b):
-        sel = ids[a:b]
-        frames = sample_frames(samples.normals[sel], sel + samples.first_id, tracer.seed, samples.stream)
-        o1, d1, _, _ = generate_rays(samples.positions[sel], samples.offset_dirs[sel], frames, pattern_hits,
-                                     tracer.offset, rb)
-        _, counts, tri, u, v = _front_hits(tracer, o1, d1, len(sel), rb)
-        store.offer(a // m, counts, tri, u, v)
-        return len(o1)
-
-    return int(sum(parallel_chunks(work, len(ids), m, tracer.threads,
-                                   on_done=None if bar is None else (lambda c: bar.update(c * rb)))))
-
-
 def _groups(lights: list, wanted) -> tuple[list, np.ndarray, list]:
     """(lights kept, their map index, the maps' names) in first-seen order; `wanted` names lights or groups."""
     if wanted is not None:
@@ -349,11 +329,11 @@ def bake_light_maps(scene, settings: LightMapSettings | None = None, *, points=N
             pattern_hits = cosine_pattern(b.rays, b.seed)[:hits]
             src_store = HitStore(np.inf)
             with progress_bar(int(sources.active.sum()) * hits, "bounce rays", "ray", disable=disable) as bar:
-                rays += _collect_hits(tracer, sources, pattern_hits, src_store, bar)
+                rays += collect_hits(tracer, sources, pattern_hits, src_store, bar)
             smp_store = None
             if not same:
                 smp_store = HitStore(np.inf)
-                rays += _collect_hits(tracer, samples, pattern_hits, smp_store)
+                rays += collect_hits(tracer, samples, pattern_hits, smp_store)
             for k in range(1, b.max_bounces + 1):
                 g_src, _ = bounce_pass(tracer, sources, prev, pattern_hits, src_store)
                 g = g_src[:world.n_receiver_vertices] if same else \

@@ -34,7 +34,7 @@ from .cache import SurfaceCache, grid_index
 from .frames import rotate_local_to_world
 from .sampling import generate_rays, sample_frames
 
-__all__ = ["SampleSet", "Tracer", "HitStore", "unshadowed_direct", "direct_pass", "bounce_pass"]
+__all__ = ["SampleSet", "Tracer", "HitStore", "unshadowed_direct", "direct_pass", "bounce_pass", "collect_hits"]
 
 #: Rays per Embree call (NOTES: batches of 1e6 or more).
 RAYS_PER_CHUNK = 1 << 20
@@ -292,6 +292,44 @@ def _gather(counts, tri, u, v, tri_level, tri_cells, cell_level, cell_start, ids
                     out[row, ch, i] += w * prev[pt, ch, i]
 
 
+def _bounce_hits(tracer: Tracer, samples: SampleSet, sel: np.ndarray, pattern_hits: np.ndarray):
+    """Front-face hits (counts, tri, u, v as `_front_hits`) of the bounce rays of samples `sel`."""
+    rb = len(pattern_hits)
+    frames = sample_frames(samples.normals[sel], sel + samples.first_id, tracer.seed, samples.stream)
+    o1, d1, _, _ = generate_rays(samples.positions[sel], samples.offset_dirs[sel], frames, pattern_hits,
+                                 tracer.offset, rb)
+    return _front_hits(tracer, o1, d1, len(sel), rb)[1:]
+
+
+def collect_hits(tracer: Tracer, samples: SampleSet, pattern_hits: np.ndarray, store: HitStore, bar=None) -> int:
+    """Cast the bounce rays of every active sample once and keep their front hits in `store`, chunked as
+    `bounce_pass` reads them (for bakes whose direct pass casts no bounce rays, e.g. local lights); returns the
+    rays cast.
+
+    Parameters
+    ----------
+    tracer : Tracer
+    samples : SampleSet
+    pattern_hits : (R_b, 3) float64
+        Local directions of the bounce rays (as bounce_pass).
+    store : HitStore
+        Receives every chunk's hits (give it an unlimited budget, HitStore(np.inf), to keep them all).
+    bar : progress bar, optional
+        Advanced by the rays cast.
+    """
+    rb = len(pattern_hits)
+    ids, m = _chunks(samples, rb)
+    store.chunk = m
+
+    def work(a, b):
+        sel = ids[a:b]
+        store.offer(a // m, *_bounce_hits(tracer, samples, sel, pattern_hits))
+        return len(sel) * rb
+
+    return int(sum(parallel_chunks(work, len(ids), m, tracer.threads,
+                                   on_done=None if bar is None else (lambda c: bar.update(c * rb)))))
+
+
 def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hits: np.ndarray,
                 store: HitStore | None, bar=None) -> tuple[np.ndarray, int]:
     """(G, rays cast): G (n, c, k) float32 = 1/R_b sum over front hits of prev interpolated at the hit (no albedo of p).
@@ -313,11 +351,8 @@ def bounce_pass(tracer: Tracer, samples: SampleSet, prev: np.ndarray, pattern_hi
         sel = ids[a:b]
         got = None if store is None else store.chunks.get(a // m)
         if got is None:
-            frames = sample_frames(samples.normals[sel], sel + samples.first_id, tracer.seed, samples.stream)
-            o1, d1, _, _ = generate_rays(samples.positions[sel], samples.offset_dirs[sel], frames, pattern_hits,
-                                         tracer.offset, rb)
-            _, counts, tri, u, v = _front_hits(tracer, o1, d1, len(sel), rb)
-            cast = len(o1)
+            counts, tri, u, v = _bounce_hits(tracer, samples, sel, pattern_hits)
+            cast = len(sel) * rb
         else:
             counts, tri, u, v = got
             cast = 0
