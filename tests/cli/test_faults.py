@@ -4,6 +4,7 @@ them (prtkit._util, scene.raycast.parallel_chunks)."""
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -124,24 +125,42 @@ def test_parallel_chunks_stops_at_once_on_an_interrupt():
     assert len(started) <= 4
 
 
+def _rays_done(progress: bytes, bar: str) -> float:
+    """Rays the progress bar `bar` last reported in tqdm's stderr output (0 before its first update)."""
+    units = {"": 1.0, "k": 1e3, "M": 1e6, "G": 1e9}
+    found = re.findall(rb"%s:\s+\d+%%\|[^|]*\|\s*([0-9.]+)([kMG]?)/" % bar.encode(), progress)
+    return float(found[-1][0]) * units[found[-1][1].decode()] if found else 0.0
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_ctrl_c_and_sigterm_stop_a_bake_within_a_second(tmp_path, sig):
-    """A 4096-ray shadowed bake used to finish its pass first (35 s); now it stops between chunks."""
+    """A 4096-ray shadowed bake used to finish its pass first (35 s); now it stops between chunks.
+
+    The signal is sent once the direct pass has finished two chunks of rays (its kernels are compiled or loaded
+    from Numba's cache by then, which holds the GIL and can take seconds on a loaded machine), not after a fixed
+    sleep: what is timed is stopping a running pass."""
+    from prtkit.bake.transport import RAYS_PER_CHUNK
+
     env = {**os.environ, "PRTKIT_PROGRESS": "1", "PRTKIT_DEBUG": "0"}
     out = tmp_path / "int.prt"
     p = subprocess.Popen([sys.executable, "-m", "prtkit.cli.main", "bake", "demo", "-o", str(out), "-n", "3",
                           "-r", "4096", "--mode", "shadowed"], stderr=subprocess.PIPE, env=env, cwd=tmp_path)
-    buf = b""
-    deadline = time.time() + 120
-    while b"direct" not in buf and time.time() < deadline and p.poll() is None:
-        buf += p.stderr.read1(4096)
-    assert b"direct" in buf, buf   # the direct pass (160 M rays, many seconds) has started
-    time.sleep(0.5)
-    t0 = time.perf_counter()
-    p.send_signal(sig)
-    rest = p.stderr.read()
-    p.wait(timeout=60)
-    elapsed = time.perf_counter() - t0
+    try:
+        buf = b""
+        deadline = time.time() + 300           # generous: a cold start under load (imports, scene, JIT)
+        while _rays_done(buf, "direct") < 1.5 * RAYS_PER_CHUNK and time.time() < deadline and p.poll() is None:
+            buf += p.stderr.read1(4096)
+        # the direct pass (160 M rays, many seconds) is running, two chunks done
+        assert _rays_done(buf, "direct") >= 1.5 * RAYS_PER_CHUNK, buf[-2000:]
+        t0 = time.perf_counter()
+        p.send_signal(sig)
+        rest = p.stderr.read()
+        p.wait(timeout=60)
+        elapsed = time.perf_counter() - t0
+    finally:
+        if p.poll() is None:                   # a failed check: do not leave the bake running
+            p.kill()
+            p.wait()
     assert p.returncode == 130, rest
     assert elapsed < 2.0, f"exit took {elapsed:.2f} s"   # 0.05-0.2 s measured at load 11; slack for noise
     assert b"Traceback" not in rest
