@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import queue
 import socket
 import subprocess
 import sys
 import threading
+import time
 import urllib.error
 import urllib.request
 from dataclasses import replace
@@ -200,21 +202,44 @@ def test_cli_export_writes_everything(tmp_path, bunny, data_dir):
     assert prtkit_main(["export", str(path), "--web", str(out / "shaders")]) == 2
 
 
+def _get_when_up(url: str, deadline: float):
+    """`_get(url)`, retried while the server does not answer (refused, or a read timed out on a loaded machine)
+    until `deadline` (time.time())."""
+    while True:
+        try:
+            return _get(url)
+        except (urllib.error.URLError, OSError):
+            if time.time() > deadline:
+                raise
+            time.sleep(0.2)
+
+
 def test_cli_view_serves_until_stopped(bunny):
-    """`prtkit view` prints the URL on one line, serves the page and the data, and stops on SIGINT."""
+    """`prtkit view` prints the URL on one line, serves the page and the data, and stops on SIGINT.
+
+    Every wait is on a condition with a generous deadline (a cold start compresses the bake first, and a
+    loaded 2-core machine is slow): the URL line, the first answer, the exit after SIGINT."""
     path, _, _ = bunny
     proc = subprocess.Popen([sys.executable, "-m", "prtkit.cli.main", "view", str(path), "--clusters", "8",
                              "--vectors", "4"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    lines, err = queue.Queue(), []
+    threading.Thread(target=lambda: [lines.put(x) for x in iter(proc.stdout.readline, "")] + [lines.put("")],
+                     daemon=True).start()
+    threading.Thread(target=lambda: err.extend(iter(proc.stderr.readline, "")), daemon=True).start()  # never fills
     try:
-        line = proc.stdout.readline()
-        assert "http://127.0.0.1:" in line, (line, proc.stderr.read() if proc.poll() is not None else "")
+        try:
+            line = lines.get(timeout=300)
+        except queue.Empty:
+            line = "(no line within 300 s)"
+        assert "http://127.0.0.1:" in line, (line, "".join(err))
         url = line.split("at ", 1)[1].split()[0]
-        status, body = _get(url + "data/manifest.json")
+        status, body = _get_when_up(url + "data/manifest.json", time.time() + 120)
         assert status == 200 and json.loads(body)["server"]["probeApi"] == "/api/probe"
     finally:
         proc.send_signal(2)
         try:
-            proc.wait(timeout=30)  # generous: interpreter shutdown is slow on a loaded 2-core machine
+            proc.wait(timeout=120)  # generous: interpreter shutdown is slow on a loaded 2-core machine
         except subprocess.TimeoutExpired:
             proc.kill()
-    assert proc.returncode in (0, 130)
+            proc.wait()
+    assert proc.returncode in (0, 130), "".join(err)
