@@ -35,25 +35,41 @@ def _sha(a):
     return hashlib.sha256(np.ascontiguousarray(a).tobytes()).hexdigest()
 
 
+def _die_on_first_chunk(flag: Path):
+    """A worker plugin: the first worker (of any, once: `flag` is created exclusively) to start executing a
+    chunk kills its own process with SIGKILL there and then, so a chunk is lost mid-bake whatever the timing
+    on a loaded machine (a snapshot of who is busy, taken from the client, can find the chunks all done)."""
+    from distributed.diagnostics.plugin import WorkerPlugin
+
+    class DieOnFirstChunk(WorkerPlugin):     # local class: cloudpickle ships it by value to the workers
+        def transition(self, key, start, finish, **kwargs):
+            if finish == "executing" and str(key).startswith("prtkit-chunk-"):
+                try:
+                    os.close(os.open(flag, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+                except FileExistsError:
+                    return
+                os.kill(os.getpid(), signal.SIGKILL)
+
+    return DieOnFirstChunk()
+
+
 def test_two_worker_processes_and_a_killed_worker_give_the_single_process_bytes(tmp_path):
+    from distributed import get_client
+
     path, kw = _scene(tmp_path)
     s = BakeSettings(**kw)
     ref = _sha(bake(path, progress=False, **kw).transfer)
-    killed = []
+    flag = tmp_path / "killed"
+    links, written = [], []
 
-    def kill_one(client, k):
-        if killed:
-            return
-        busy = [w for w, tasks in client.processing().items() if tasks]
-        pids = client.run(os.getpid, workers=busy[:1]) if busy else {}
-        for addr, pid in pids.items():  # a worker process this test's LocalCluster started
-            os.kill(pid, signal.SIGKILL)
-            killed.append(addr)
+    def echo(line):   # called once the runner's client is up, before the plan is scattered and chunks submitted
+        links.append(line)
+        get_client().register_plugin(_die_on_first_chunk(flag))
 
-    links = []
     r = bake_to_store(path, tmp_path / "d.prt.zarr", s, chunk=1024, progress=False,
-                      runner=dask_runner(workers=2, echo=links.append, on_chunk=kill_one))
-    assert r["baked"] == 3 and killed, "a worker should have died mid-bake"
+                      runner=dask_runner(workers=2, echo=echo, on_chunk=lambda client, k: written.append(k)))
+    assert flag.exists(), "a worker should have died mid-bake"
+    assert r["baked"] == 3 and sorted(written) == [0, 1, 2]
     assert links and links[0].startswith("dask dashboard: http")
     assert _sha(load_zarr_bake(tmp_path / "d.prt.zarr", lazy=False).transfer) == ref
 

@@ -76,9 +76,9 @@ def dask_runner(workers: int | None = None, scheduler: str | None = None, echo=N
     scheduler : str, optional
         Address of a running scheduler (tcp://HOST:8786); its workers' threads are used as they are.
     echo : callable(str) or None
-        Where to print the dashboard link.
+        Where to print the dashboard link (called once the client is up, before the plan is scattered).
     on_chunk : callable(client, k) or None
-        Called after chunk k is written (monitoring; the tests kill a worker from here).
+        Called after chunk k is written (monitoring; the tests record the chunks written).
 
     Examples
     --------
