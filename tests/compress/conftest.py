@@ -32,6 +32,17 @@ def subspace_data(k, n_dim, channels, order, n, seed=0, spread=30.0):
 
 @pytest.fixture
 def smooth_prt():
+    """A fresh `smooth_transfer()` for each test (tests may change it)."""
+    return smooth_transfer()
+
+
+@pytest.fixture(scope="module")
+def smooth_prt_module():
+    """One `smooth_transfer()` shared by a module's tests that only read it."""
+    return smooth_transfer()
+
+
+def smooth_transfer() -> PRTData:
     """A transfer-like signal: unshadowed cosine lobes about random normals with per-sample colour and a
     low-rank 'shadowing' term, order 4, RGB, 3000 samples; albedo kept apart."""
     from prtkit.sh import clamped_cosine_zh, eval_sh, band_of

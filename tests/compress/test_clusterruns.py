@@ -34,10 +34,24 @@ def test_runs_are_a_stable_sort_of_each_block():
         assert np.array_equal(wt, w[want].T)
 
 
+@pytest.fixture(scope="module")
+def uneven_prtc(smooth_prt_module):
+    """prtc(weights): the smooth transfer compressed once per weight type for every block size (the block
+    only changes how the relighting kernel reads the file)."""
+    made = {}
+
+    def prtc(weights):
+        if weights not in made:
+            made[weights] = compress(smooth_prt_module, clusters=12, vectors=6, weights=weights, uneven=True, show_progress=False)
+        return made[weights]
+
+    return prtc
+
+
 @pytest.mark.parametrize("weights", ["float32", "int16"])
 @pytest.mark.parametrize("block", [1, 7, 64, None])
-def test_every_block_size_gives_the_decompressed_radiance(smooth_prt, weights, block):
-    prtc = compress(smooth_prt, clusters=12, vectors=6, weights=weights, uneven=True, show_progress=False)
+def test_every_block_size_gives_the_decompressed_radiance(uneven_prtc, weights, block):
+    prtc = uneven_prtc(weights)
     light = np.random.default_rng(5).normal(size=(16, 3))
     ref = reference_radiance(decompress(prtc), light)                 # albedo kept apart: multiplied in too
     runs = ClusterRuns.build(prtc.cluster_ids, prtc.weights, prtc.n_clusters, block=block)
