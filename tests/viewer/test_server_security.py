@@ -21,15 +21,18 @@ from prtkit.viewer.payload import Payload
 
 @pytest.fixture()
 def server(payload):
-    """factory(**make_server options) -> (port, srv) on a private copy of the fixture payload; shut down after."""
+    """factory(window=None, **make_server options) -> (port, srv) on a private copy of the fixture payload (its
+    manifest's upload `window` replaced when given); shut down after."""
     from prtkit.viewer import make_server
 
     started = []
 
-    def _make(**kw):
+    def _make(window=None, **kw):
         # the shared fixture payload may hold the uploads of other tests' servers: leave those out
         own = Payload(manifest=dict(payload.manifest),
                       blobs={k: v for k, v in payload.blobs.items() if not k.startswith("probes/user")})
+        if window is not None:          # how uploads are windowed ("auto" searches, about 1 s an upload)
+            own.manifest["window"] = window
         srv = make_server(own, **kw)
         t = threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
         t.start()
@@ -88,7 +91,7 @@ def test_an_explicit_bind_address_is_a_valid_host(server):
 
 
 def test_uploads_need_same_origin_and_the_page_token(server, data_dir):
-    port, srv = server()
+    port, srv = server(window="none")           # what is checked is who may upload, not the windowing
     hdr = (data_dir / "probes" / "grace_latlong_256x128.hdr").read_bytes()
     token = _token(port)
     assert token != _token(server()[0])                             # one per server
@@ -113,7 +116,7 @@ def test_uploads_need_same_origin_and_the_page_token(server, data_dir):
 
 def test_uploads_are_kept_in_a_small_lru(server, data_dir):
     """Ten uploads keep the backgrounds of the last three only; the newest stays downloadable."""
-    port, srv = server(keep_uploads=3)
+    port, srv = server(keep_uploads=3, window="none")   # the background does not depend on the window
     hdr = (data_dir / "probes" / "grace_latlong_256x128.hdr").read_bytes()
     headers = {"Origin": f"http://127.0.0.1:{port}", "X-Prtkit-Token": _token(port)}
     blobs = srv.RequestHandlerClass.payload.blobs
