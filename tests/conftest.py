@@ -99,15 +99,61 @@ def browser_tools():
     return True
 
 
-def _run_node(script: Path, *args, timeout: float = 150.0) -> subprocess.CompletedProcess:
+def _run_node(script: Path, *args, timeout: float = 150.0, env: dict | None = None) -> subprocess.CompletedProcess:
     return subprocess.run(["node", str(script), *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout, cwd=REPO)
+                          timeout=timeout, cwd=REPO, env=env)
+
+
+class SharedChromium:
+    """The session's one headless Chromium (tests/viewer/chromium_server.mjs), started at the first browser
+    script: the scripts connect to it through PRTKIT_CHROMIUM_WS and each opens a fresh context, instead of
+    each launching a browser (about a second each, several under load). If it cannot start, `env()` leaves the
+    variable out and every script launches its own browser, as before."""
+
+    def __init__(self):
+        self.proc = None
+        self.endpoint = None
+
+    def env(self) -> dict:
+        if self.proc is None:
+            self._start()
+        return {**os.environ, "PRTKIT_CHROMIUM_WS": self.endpoint} if self.endpoint else dict(os.environ)
+
+    def _start(self) -> None:
+        import queue
+        import threading
+
+        self.proc = subprocess.Popen(["node", str(REPO / "tests" / "viewer" / "chromium_server.mjs")],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                     text=True, cwd=REPO)
+        lines = queue.Queue()
+        threading.Thread(target=lambda: lines.put(self.proc.stdout.readline()), daemon=True).start()
+        try:
+            line = lines.get(timeout=120)           # generous: Chromium's first start on a loaded machine
+        except queue.Empty:
+            line = ""
+        if line.startswith("ws://"):
+            self.endpoint = line.strip()
+        else:
+            self.close()
+
+    def close(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.stdin.close()
+            try:
+                self.proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
 
 
 @pytest.fixture(scope="session")
 def run_node(browser_tools):
-    """run_node(script, *args, timeout=150) -> CompletedProcess of `node script args...` in the repository root."""
-    return _run_node
+    """run_node(script, *args, timeout=150) -> CompletedProcess of `node script args...` in the repository root;
+    browser scripts share the session's Chromium (SharedChromium)."""
+    chromium = SharedChromium()
+    yield lambda script, *args, timeout=150.0: _run_node(script, *args, timeout=timeout, env=chromium.env())
+    chromium.close()
 
 
 @pytest.fixture(scope="session")

@@ -9,27 +9,22 @@
 //        the fragment shader's output in an RGBA32F target (one point per vertex, row 0 at the bottom),
 //        width, height, renderer} or {error}
 import { createRequire } from 'node:module';
-import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { openPage } from '../viewer/chromium.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const require = createRequire(resolve(here, '../../viewer/package.json'));
 const { chromium } = require('playwright-core');
 
 const spec = JSON.parse(readFileSync(process.argv[2], 'utf8'));
-const userData = mkdtempSync(join(tmpdir(), 'prtkit-chromium-'));
-const browser = await chromium.launchPersistentContext(userData, {
-  executablePath: process.env.PRTKIT_CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync',
-         '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
 let out;
+let close = async () => {};
 try {
-  const page = browser.pages()[0] ?? await browser.newPage();
+  const opened = await openPage(chromium, undefined);
+  close = opened.close;
+  const page = opened.page;
   await page.setContent('<!doctype html><html><body></body></html>');
   out = await page.evaluate((spec) => {
     const unb64 = (s) => { const b = atob(s); const u = new Uint8Array(b.length);
@@ -131,7 +126,6 @@ try {
 } catch (e) {
   out = { error: String(e.message ?? e) };
 } finally {
-  await browser.close();
-  rmSync(userData, { recursive: true, force: true });
+  await close();
 }
 writeFileSync(process.argv[3], JSON.stringify(out));

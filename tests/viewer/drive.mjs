@@ -4,10 +4,10 @@
 //        | {drop: {path, name}} | {shiftDrag: [x0, y0, x1, y1]} | {drag: [x0, y0, x1, y1]} (left button)]}
 // out:  {results: [...], console: [{type, text}], pageErrors: [...], failedRequests: [...]}
 import { createRequire } from 'node:module';
-import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, dirname, resolve } from 'node:path';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { openPage } from './chromium.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const require = createRequire(resolve(here, '../../viewer/package.json'));
@@ -15,17 +15,8 @@ const { chromium } = require('playwright-core');
 
 const spec = JSON.parse(readFileSync(process.argv[2], 'utf8'));
 const out = { results: [], console: [], pageErrors: [], failedRequests: [] };
-const userData = mkdtempSync(join(tmpdir(), 'prtkit-chromium-'));
-const browser = await chromium.launchPersistentContext(userData, {
-  executablePath: process.env.PRTKIT_CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  viewport: { width: spec.width || 640, height: spec.height || 480 },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync',
-         '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
+const { page, close } = await openPage(chromium, { width: spec.width || 640, height: spec.height || 480 });
 try {
-  const page = browser.pages()[0] ?? await browser.newPage();
   page.setDefaultTimeout(spec.timeoutMs || 60000);
   page.on('console', (m) => out.console.push({ type: m.type(), text: m.text() }));
   page.on('pageerror', (e) => out.pageErrors.push(String(e)));
@@ -81,7 +72,6 @@ try {
     }
   }
 } finally {
-  await browser.close();
-  rmSync(userData, { recursive: true, force: true });
+  await close();
   writeFileSync(process.argv[3], JSON.stringify(out));
 }
