@@ -87,11 +87,11 @@ def test_matrix_bake_refuses_what_memory_cannot_hold(sphere_scene, monkeypatch):
         bake_matrices(sphere_scene, mode="unshadowed", order=6, rays=64, progress=False)
 
 
-def test_cli_matrix_bake(tmp_path, capsys, monkeypatch):
+def test_cli_matrix_bake(tmp_path, capsys, monkeypatch, data_dir):
     from prtkit.cli.main import main
 
-    out = tmp_path / "demo.prtm"
-    assert main(["bake", "demo", "--transfer", "matrix", "--order", "3", "--order-out", "4", "--rays", "64",
+    out = tmp_path / "bunny.prtm"     # the small bunny: the file's layout is checked, not the bake (test_matrix)
+    assert main(["bake", str(data_dir / "meshes" / "bunny.ply"), "--transfer", "matrix", "--order", "3", "--order-out", "4", "--rays", "64",
                  "--bounces", "1", "--bounce-rays", "16", "-q", "-o", str(out)]) == 0
     m = load_prtm(out)
     assert m.transfer.shape[2:] == (16, 9) and m.bounces.shape[0] == 2
