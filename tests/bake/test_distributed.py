@@ -35,22 +35,29 @@ def _sha(a):
     return hashlib.sha256(np.ascontiguousarray(a).tobytes()).hexdigest()
 
 
-def _die_on_first_chunk(flag: Path):
-    """A worker plugin: the first worker (of any, once: `flag` is created exclusively) to start executing a
-    chunk kills its own process with SIGKILL there and then, so a chunk is lost mid-bake whatever the timing
-    on a loaded machine (a snapshot of who is busy, taken from the client, can find the chunks all done)."""
+def _die_on_last_chunk(folder: Path, n_chunks: int):
+    """A worker plugin: the worker that starts executing the last of `n_chunks` chunks (the n-th chunk start,
+    counted across workers with exclusively created files in `folder`) kills its own process with SIGKILL
+    there and then, and writes `folder / "killed"` first. So a chunk is lost mid-bake whatever the timing on a
+    loaded machine (a snapshot of who is busy, taken by the client, can find the chunks all done), and the
+    other worker, which has the plan already, can rerun it without waiting for the killed one to restart."""
     from distributed.diagnostics.plugin import WorkerPlugin
 
-    class DieOnFirstChunk(WorkerPlugin):     # local class: cloudpickle ships it by value to the workers
+    class DieOnLastChunk(WorkerPlugin):      # local class: cloudpickle ships it by value to the workers
         def transition(self, key, start, finish, **kwargs):
-            if finish == "executing" and str(key).startswith("prtkit-chunk-"):
+            if finish != "executing" or not str(key).startswith("prtkit-chunk-"):
+                return
+            for i in range(1000):            # this start's number: the first name not yet taken
                 try:
-                    os.close(os.open(flag, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+                    os.close(os.open(folder / f"start-{i}", os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+                    break
                 except FileExistsError:
-                    return
+                    continue
+            if i == n_chunks - 1:
+                (folder / "killed").write_text(str(key))
                 os.kill(os.getpid(), signal.SIGKILL)
 
-    return DieOnFirstChunk()
+    return DieOnLastChunk()
 
 
 def test_two_worker_processes_and_a_killed_worker_give_the_single_process_bytes(tmp_path):
@@ -59,16 +66,18 @@ def test_two_worker_processes_and_a_killed_worker_give_the_single_process_bytes(
     path, kw = _scene(tmp_path)
     s = BakeSettings(**kw)
     ref = _sha(bake(path, progress=False, **kw).transfer)
-    flag = tmp_path / "killed"
+    starts = tmp_path / "starts"
+    starts.mkdir()
     links, written = [], []
 
     def echo(line):   # called once the runner's client is up, before the plan is scattered and chunks submitted
         links.append(line)
-        get_client().register_plugin(_die_on_first_chunk(flag))
+        get_client().register_plugin(_die_on_last_chunk(starts, 3))
 
     r = bake_to_store(path, tmp_path / "d.prt.zarr", s, chunk=1024, progress=False,
                       runner=dask_runner(workers=2, echo=echo, on_chunk=lambda client, k: written.append(k)))
-    assert flag.exists(), "a worker should have died mid-bake"
+    assert (starts / "killed").exists(), "a worker should have died mid-bake"
+    assert (starts / "start-3").exists()             # the lost chunk was started again
     assert r["baked"] == 3 and sorted(written) == [0, 1, 2]
     assert links and links[0].startswith("dask dashboard: http")
     assert _sha(load_zarr_bake(tmp_path / "d.prt.zarr", lazy=False).transfer) == ref
