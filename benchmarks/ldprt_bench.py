@@ -95,13 +95,13 @@ def main():
         F = model.frames()
         t_prep, (axes, zh, _) = best_of(lambda: prepare(model, F))
         shade_full(axes[:10], zh[:10], L)
-        shade_tables(axes[:10], zh[:10], latlong_tables(L, model.order))
-        shade_tables(axes[:10], zh[:10], cube_tables(L, model.order))
+        shade_tables(axes[:10], zh[:10], latlong_tables(L, model.order), L)
+        shade_tables(axes[:10], zh[:10], cube_tables(L, model.order), L)
         t_full, ref = best_of(lambda: shade_full(axes, zh, L), 5)
         t_fill_ll, tab_ll = best_of(lambda: latlong_tables(L, model.order))
-        t_ll, r_ll = best_of(lambda: shade_tables(axes, zh, tab_ll), 5)
+        t_ll, r_ll = best_of(lambda: shade_tables(axes, zh, tab_ll, L), 5)
         t_fill_c, tab_c = best_of(lambda: cube_tables(L, model.order))
-        t_c, r_c = best_of(lambda: shade_tables(axes, zh, tab_c), 5)
+        t_c, r_c = best_of(lambda: shade_tables(axes, zh, tab_c, L), 5)
 
         def rel(r):
             return float(np.sqrt(((r - ref) ** 2).sum() / (ref ** 2).sum()))
@@ -131,10 +131,10 @@ def kernels_one_thread(n):
             ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
             zh = rng.normal(size=(n, N, 3, 6)) * 0.1
             for tab in (None, tl, tc):
-                (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab))
+                (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab, L))
             t_full, _ = best_of(lambda: shade_full(ax, zh, L), 7)
-            t_ll, _ = best_of(lambda: shade_tables(ax, zh, tl), 7)
-            t_c, _ = best_of(lambda: shade_tables(ax, zh, tc), 7)
+            t_ll, _ = best_of(lambda: shade_tables(ax, zh, tl, L), 7)
+            t_c, _ = best_of(lambda: shade_tables(ax, zh, tc, L), 7)
             print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order 6: full {t_full * 1e3:.2f} ms; lat-long "
                   f"{t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x)")
     finally:

@@ -31,7 +31,8 @@ from ..sh import eval_sh
 from ..sh.jit import legendre_tables, sh_row as _eval_sh_row
 from .zhfit import band_scale
 
-__all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "basis_tables", "table_radiance", "radiance"]
+__all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "basis_tables",
+           "table_radiance", "radiance", "analytic_bands", "pack_tables", "LANES"]
 
 
 def _light(light, order: int) -> np.ndarray:
@@ -164,118 +165,207 @@ def cube_tables(light, order: int, size: int = 16) -> np.ndarray:
     return _lit_bands(T, _light(light, order), order).reshape(6, size + 2, size + 2, order, 3).astype(np.float32)
 
 
+# The tap computations run in float32 (8 lanes a vector instead of 4): a texel coordinate below 64 keeps 2e-6
+# of a texel, far under the tables' error; every constant is float32 so that nothing is promoted to float64.
+_F = np.float32
+_PI, _HALF_PI, _TWO_PI = _F(np.pi), _F(0.5 * np.pi), _F(2.0 * np.pi)
+_ATAN = tuple(_F(c) for c in (0.99997726, -0.33262347, 0.19354346, -0.11643287, 0.05265332, -0.01172120))
+_ONE, _HALF, _ZERO, _TINY = _F(1.0), _F(0.5), _F(0.0), _F(1e-30)
+
+
 @nb.njit(cache=True, inline="always")
 def _atan2(y, x):
-    """atan2(y, x) to 1.7e-6 rad without libm: octant reduction and an odd degree-11 polynomial for atan on
-    [0, 1] (max error 1.66e-6, measured on 2e5 points; 2e-5 of a 64x32 table's texel). libm's arccos and
-    arctan2 cost more than the six bilinear lookups of a lobe, so they set the speed of the table path."""
+    """atan2(y, x) (float32) to 1.7e-6 rad without libm: octant reduction and an odd degree-11 polynomial for
+    atan on [0, 1] (max error 1.66e-6, measured on 2e5 points; 2e-5 of a 64x32 table's texel). libm's arccos
+    and arctan2 cost more than the six bilinear lookups of a lobe, so they set the speed of the table path.
+    Written without branches (each `if` is a select) so that a loop over many directions vectorises."""
     ax, ay = abs(x), abs(y)
     mx, mn = max(ax, ay), min(ax, ay)
-    if mx == 0.0:
-        return 0.0
-    a = mn / mx
+    a = mn / max(mx, _TINY)
     a2 = a * a
-    r = a * (0.99997726 + a2 * (-0.33262347 + a2 * (0.19354346 + a2 * (-0.11643287 + a2 * (0.05265332
-                                                                                       - a2 * 0.01172120)))))
-    if ay > ax:
-        r = 0.5 * np.pi - r
-    if x < 0.0:
-        r = np.pi - r
-    return -r if y < 0.0 else r
+    c0, c1, c2, c3, c4, c5 = _ATAN
+    r = a * (c0 + a2 * (c1 + a2 * (c2 + a2 * (c3 + a2 * (c4 + a2 * c5)))))
+    r = _HALF_PI - r if ay > ax else r
+    r = _PI - r if x < _ZERO else r
+    return -r if y < _ZERO else r
 
 
 @nb.njit(cache=True, inline="always")
 def _latlong_taps(H, W, x, y, z):
-    """Flat texel indices (4,) and bilinear weights (4,) of direction (x, y, z) in a lat-long table."""
+    """Flat texel indices (4,) and bilinear weights (4,) of float32 direction (x, y, z) in a lat-long table."""
     th = _atan2(np.sqrt(x * x + z * z), y)              # = arccos(y / |d|), in [0, pi]
     ph = _atan2(z, x)
-    if ph < 0.0:
-        ph += 2.0 * np.pi
-    fy = th / np.pi * (H - 1)
-    fx = ph / (2.0 * np.pi) * W
-    j0 = min(int(fy), H - 2)
-    i0 = int(fx) % W
-    ty = fy - j0
-    tx = fx - np.floor(fx)
-    i1 = (i0 + 1) % W
+    ph = ph + _TWO_PI if ph < _ZERO else ph
+    fy = th * (_F(H - 1) / _PI)
+    fx = ph * (_F(W) / _TWO_PI)
+    j0 = min(np.int32(fy), np.int32(H - 2))
+    i0 = np.int32(fx)                                   # fx >= 0: truncation is floor
+    tx = fx - _F(i0)
+    ty = fy - _F(j0)
+    i0 = i0 - np.int32(W) if i0 >= W else i0
+    i1 = i0 + np.int32(1)
+    i1 = np.int32(0) if i1 >= W else i1
     return (j0 * W + i0, j0 * W + i1, (j0 + 1) * W + i0, (j0 + 1) * W + i1,
-            (1 - ty) * (1 - tx), (1 - ty) * tx, ty * (1 - tx), ty * tx)
+            (_ONE - ty) * (_ONE - tx), (_ONE - ty) * tx, ty * (_ONE - tx), ty * tx)
 
 
 @nb.njit(cache=True, inline="always")
 def _cube_taps(R, x, y, z):
-    """Flat texel indices and bilinear weights of direction (x, y, z) in a bordered cube, faces (R+2)^2."""
+    """Flat texel indices and bilinear weights of float32 direction (x, y, z) in a bordered cube, faces
+    (R+2)^2 (faces and coordinates as `_FACES`; selects instead of branches, so a loop over directions
+    vectorises)."""
     size = R - 2
     ax, ay, az = abs(x), abs(y), abs(z)
-    if ax >= ay and ax >= az:
-        if x > 0:
-            f, u, v = 0, -z / ax, -y / ax
-        else:
-            f, u, v = 1, z / ax, -y / ax
-    elif ay >= az:
-        if y > 0:
-            f, u, v = 2, x / ay, z / ay
-        else:
-            f, u, v = 3, x / ay, -z / ay
-    else:
-        if z > 0:
-            f, u, v = 4, x / az, -y / az
-        else:
-            f, u, v = 5, -x / az, -y / az
-    fx = (u + 1.0) * 0.5 * size + 0.5
-    fy = (v + 1.0) * 0.5 * size + 0.5
-    i0 = min(int(fx), size)
-    j0 = min(int(fy), size)
-    tx = fx - i0
-    ty = fy - j0
-    base = f * R * R
+    xm = (ax >= ay) & (ax >= az)
+    ym = (ay > ax) & (ay >= az)
+    m = ax if xm else az
+    m = ay if ym else m
+    inv = _ONE / m
+    # +X: (-z, -y), -X: (z, -y); +Y: (x, z), -Y: (x, -z); +Z: (x, -y), -Z: (-x, -y)
+    u = -z if x > _ZERO else z
+    u = u if xm else (x if z > _ZERO else -x)
+    u = x if ym else u
+    v = z if y > _ZERO else -z
+    v = v if ym else -y
+    u *= inv
+    v *= inv
+    f = np.int32(4) + np.int32(z <= _ZERO)
+    f = np.int32(x <= _ZERO) if xm else f
+    f = np.int32(2) + np.int32(y <= _ZERO) if ym else f
+    fx = (u + _ONE) * _F(0.5 * size) + _HALF
+    fy = (v + _ONE) * _F(0.5 * size) + _HALF
+    i0 = min(np.int32(fx), np.int32(size))
+    j0 = min(np.int32(fy), np.int32(size))
+    tx = fx - _F(i0)
+    ty = fy - _F(j0)
+    base = f * np.int32(R * R)
     return (base + j0 * R + i0, base + j0 * R + i0 + 1, base + (j0 + 1) * R + i0, base + (j0 + 1) * R + i0 + 1,
-            (1 - ty) * (1 - tx), (1 - ty) * tx, ty * (1 - tx), ty * tx)
+            (_ONE - ty) * (_ONE - tx), (_ONE - ty) * tx, ty * (_ONE - tx), ty * tx)
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True)
-def _table_kernel(axes, zh, tab, cube, H, W, out):
-    """tab (texels, order, 3) float32, flattened lat-long (H x W) or bordered cube (6 x H x H, W = H)."""
-    n_s, N = axes.shape[0], axes.shape[1]
-    c = zh.shape[2]
-    order = zh.shape[3]
-    for p in nb.prange(n_s):
-        r0 = 0.0
-        r1 = 0.0
-        r2 = 0.0
-        for k in range(N):
-            x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
-            if cube:
-                a, b, cc, d, wa, wb, wc, wd = _cube_taps(H, x, y, z)
-            else:
-                a, b, cc, d, wa, wb, wc, wd = _latlong_taps(H, W, x, y, z)
-            for l in range(order):
-                f0 = wa * tab[a, l, 0] + wb * tab[b, l, 0] + wc * tab[cc, l, 0] + wd * tab[d, l, 0]
-                f1 = wa * tab[a, l, 1] + wb * tab[b, l, 1] + wc * tab[cc, l, 1] + wd * tab[d, l, 1]
-                f2 = wa * tab[a, l, 2] + wb * tab[b, l, 2] + wc * tab[cc, l, 2] + wd * tab[d, l, 2]
-                if c == 3:
-                    r0 += zh[p, k, 0, l] * f0
-                    r1 += zh[p, k, 1, l] * f1
-                    r2 += zh[p, k, 2, l] * f2
-                else:
-                    z0 = zh[p, k, 0, l]
-                    r0 += z0 * f0
-                    r1 += z0 * f1
-                    r2 += z0 * f2
-        out[p, 0] = r0
-        out[p, 1] = r1
-        out[p, 2] = r2
+@nb.njit(cache=True, inline="always", fastmath=True, error_model="numpy")
+def _block_taps(d, cube, H, W, idx, wt):
+    """Taps of the directions d (3, B) float32 into idx (4, B) int32 and wt (4, B) float32: one loop with no
+    branches over rows of plain float32, which LLVM vectorises across directions (8 ns a direction from
+    interleaved float64 input, 1 ns from this). The angles or the cube face cost more than the lookups they
+    feed, so they are computed many at a time. The caller's error_model must be "numpy": a checked division
+    (ZeroDivisionError) stops the vectoriser."""
+    for q in range(d.shape[1]):
+        if cube:
+            a, b, c, e, wa, wb, wc, we = _cube_taps(H, d[0, q], d[1, q], d[2, q])
+        else:
+            a, b, c, e, wa, wb, wc, we = _latlong_taps(H, W, d[0, q], d[1, q], d[2, q])
+        idx[0, q], idx[1, q], idx[2, q], idx[3, q] = a, b, c, e
+        wt[0, q], wt[1, q], wt[2, q], wt[3, q] = wa, wb, wc, we
+
+
+#: float32 lanes of one packed texel row: a 64-byte cache line, one AVX-512 register (`pack_tables`).
+LANES = 16
+
+
+def analytic_bands(light) -> tuple[np.ndarray, np.ndarray]:
+    """Bands 0 and 1 of (9) in closed form: f_0 = c0 (3,) and f_1(d) = V d with V (3, 3) float64 (rows RGB).
+
+    s_0 Y_00 = 1, so f_0 = L_00; with the Condon-Shortley phase (Y_1-1, Y_10, Y_11) = sqrt(3 / (4 pi)) (-y, z, -x)
+    and s_1 = sqrt(4 pi / 3), f_1(d) = -L_1-1 y + L_10 z - L_11 x, a dot product (docs/ldprt.md, eq. 11). No table
+    is needed for them: a lobe's bands 0-1 cost 3 multiply-adds per channel, and they are exact.
+
+    Examples
+    --------
+    >>> L = np.zeros((9, 3)); L[0] = 2.0; L[2, 0] = 1.0          # L_10 (the z term) in red
+    >>> c0, V = analytic_bands(L)
+    >>> c0.tolist(), (V[0] + 0.0).tolist()
+    ([2.0, 2.0, 2.0], [0.0, 0.0, 1.0])
+    """
+    L = np.asarray(light, np.float64)
+    return L[0].copy(), np.stack([-L[3], -L[1], L[2]], axis=1)
+
+
+def pack_tables(tables) -> np.ndarray:
+    """(texels, P) float32 texel rows of bands 2..order-1 x RGB, zero-padded to P = a multiple of LANES.
+
+    Lane ch (order - 2) + l - 2 of a row holds band l of channel ch (order 6: R2..R5 G2..G5 B2..B5 in 12 of 16
+    lanes), so the four bilinear taps of a lobe are four contiguous row loads, and each channel's dot with the
+    lobe's z_l (contiguous in `zh`) is over contiguous lanes; rows start on 64-byte boundaries (one cache line
+    each at P = 16). Bands 0 and 1 are left out (`analytic_bands`).
+    """
+    tab = np.asarray(tables, np.float32)
+    order = tab.shape[-2]
+    rows = tab.reshape(-1, order, 3)
+    P = max(LANES, -(-3 * (order - 2) // LANES) * LANES)
+    buf = np.empty(len(rows) * P + LANES, np.float32)
+    off = (-buf.__array_interface__["data"][0] // 4) % LANES    # first lane on a 64-byte boundary
+    out = buf[off:off + len(rows) * P].reshape(len(rows), P)
+    _pack_kernel(rows, out)
+    return out
 
 
 @nb.njit(cache=True, boundscheck=False)
+def _pack_kernel(rows, out):
+    nb_ = rows.shape[1] - 2
+    for t in range(rows.shape[0]):
+        for i in range(out.shape[1]):
+            out[t, i] = 0.0
+        for ch in range(3):
+            for l in range(nb_):
+                out[t, ch * nb_ + l] = rows[t, l + 2, ch]
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True, error_model="numpy")
+def _table_kernel(axes, zh, tab, c0, V, cube, H, W, out):
+    """Eq. (8) from packed rows `tab` (texels, P) float32 (`pack_tables`) of a flattened lat-long (H x W) or
+    bordered cube (6 x H x H, W = H), bands 0-1 from c0 (3,), V (3, 3) (`analytic_bands`). Per block of samples:
+    the taps of all its lobes (vectorised, `_block_taps`), then per lobe four row loads and FMAs over the lanes
+    and the dot with z_l."""
+    n_s, N = axes.shape[0], axes.shape[1]
+    c = zh.shape[2]
+    order = zh.shape[3]
+    P = tab.shape[1]
+    nb_ = order - 2
+    chunk = 256
+    for ci in nb.prange((n_s + chunk - 1) // chunk):
+        p0, p1 = ci * chunk, min(n_s, (ci + 1) * chunk)
+        acc = np.empty(P, np.float32)
+        d = np.empty((3, (p1 - p0) * N), np.float32)
+        for p in range(p0, p1):
+            for k in range(N):
+                for e in range(3):
+                    d[e, (p - p0) * N + k] = axes[p, k, e]
+        idx = np.empty((4, (p1 - p0) * N), np.int32)
+        wt = np.empty((4, (p1 - p0) * N), np.float32)
+        _block_taps(d, cube, H, W, idx, wt)
+        for p in range(p0, p1):
+            r0 = 0.0
+            r1 = 0.0
+            r2 = 0.0
+            for k in range(N):
+                q = (p - p0) * N + k
+                a, b, cc, d = idx[0, q], idx[1, q], idx[2, q], idx[3, q]
+                fa, fb, fc, fd = wt[0, q], wt[1, q], wt[2, q], wt[3, q]
+                for i in range(P):                     # four row loads and FMAs, vectorised over the lanes
+                    acc[i] = fa * tab[a, i] + fb * tab[b, i] + fc * tab[cc, i] + fd * tab[d, i]
+                x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
+                z0 = zh[p, k, 0]
+                z1 = zh[p, k, 1] if c == 3 else z0
+                z2 = zh[p, k, 2] if c == 3 else z0
+                s0 = z0[0] * c0[0] + z0[1] * (V[0, 0] * x + V[0, 1] * y + V[0, 2] * z)
+                s1 = z1[0] * c0[1] + z1[1] * (V[1, 0] * x + V[1, 1] * y + V[1, 2] * z)
+                s2 = z2[0] * c0[2] + z2[1] * (V[2, 0] * x + V[2, 1] * y + V[2, 2] * z)
+                for l in range(2, order):
+                    s0 += z0[l] * acc[l - 2]
+                    s1 += z1[l] * acc[nb_ + l - 2]
+                    s2 += z2[l] * acc[2 * nb_ + l - 2]
+                r0 += s0
+                r1 += s1
+                r2 += s2
+            out[p, 0] = r0
+            out[p, 1] = r1
+            out[p, 2] = r2
+
+
+@nb.njit(cache=True, boundscheck=False, error_model="numpy")
 def _taps_kernel(q, cube, H, W, idx, wt):
-    for p in range(q.shape[0]):
-        if cube:
-            r = _cube_taps(H, q[p, 0], q[p, 1], q[p, 2])
-        else:
-            r = _latlong_taps(H, W, q[p, 0], q[p, 1], q[p, 2])
-        idx[p, 0], idx[p, 1], idx[p, 2], idx[p, 3] = r[0], r[1], r[2], r[3]
-        wt[p, 0], wt[p, 1], wt[p, 2], wt[p, 3] = r[4], r[5], r[6], r[7]
+    _block_taps(np.ascontiguousarray(q.T).astype(np.float32), cube, H, W, idx, wt)
 
 
 @lru_cache(maxsize=8)
@@ -319,9 +409,10 @@ def basis_tables(order: int, kind: str, shape: tuple[int, int]) -> np.ndarray:
     nt = len(texel_dirs)
     q, w = sphere_quadrature(max(300, 4 * W if kind == "latlong" else 16 * (H - 2)))   # >= 4 nodes a texel
     q = np.ascontiguousarray(q[:, [1, 2, 0]])                       # quadrature rings about +Y
-    idx = np.empty((len(q), 4), np.int64)
-    wt = np.empty((len(q), 4))
+    idx = np.empty((4, len(q)), np.int32)
+    wt = np.empty((4, len(q)), np.float32)
     _taps_kernel(q, kind == "cube", H, W, idx, wt)
+    idx, wt = idx.T, wt.T
     B = sp.csr_matrix((wt.ravel(), (np.repeat(np.arange(len(q)), 4), idx.ravel())), shape=(len(q), nt))
     eps = 1e-5 * 4.0 * np.pi / nt
     A = (B.T @ sp.diags(w) @ B + eps * sp.identity(nt)).tocsc()
@@ -334,23 +425,27 @@ def basis_tables(order: int, kind: str, shape: tuple[int, int]) -> np.ndarray:
 def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:
     """(n, 3) float32 exit radiance from band tables (`latlong_tables` or `cube_tables`): O(n) per lobe.
 
-    `light` is needed only for the explicit linears (four coefficients, dotted directly).
+    `light` (the tables' light) gives bands 0 and 1, which are evaluated exactly (`analytic_bands`), and the
+    explicit linears.
     """
     axes, zh, lin = prepare(model, frames)
-    return _finish(model, shade_tables(axes, zh, tables), lin, _light(light, model.order))
+    L = _light(light, model.order)
+    return _finish(model, shade_tables(axes, zh, tables, L), lin, L)
 
 
-def shade_tables(axes, zh, tables) -> np.ndarray:
-    """(n, 3) float64 lobe sum (8) from band tables: one bilinear lookup per lobe and band."""
-    tab = np.ascontiguousarray(tables, dtype=np.float32)
+def shade_tables(axes, zh, tables, light) -> np.ndarray:
+    """(n, 3) float64 lobe sum (8) from band tables: bands 0-1 in closed form from `light` (order**2, 3),
+    bands >= 2 by one bilinear lookup per lobe (four packed texel rows, `pack_tables`)."""
+    tab = np.asarray(tables)
     cube = tab.ndim == 5
     order = zh.shape[3]
     if tab.shape[-2] != order:
         raise PrtkitError(f"tables hold {tab.shape[-2]} bands, the model {order}")
+    c0, V = analytic_bands(_light(light, order))
     out = np.empty((len(axes), 3))
     H, W = (tab.shape[1], tab.shape[2]) if cube else (tab.shape[0], tab.shape[1])
     _table_kernel(np.ascontiguousarray(axes, np.float64), np.ascontiguousarray(zh, np.float64),
-                  tab.reshape(-1, order, 3), cube, H, W, out)
+                  pack_tables(tab), c0, V, cube, H, W, out)
     return out
 
 
