@@ -2,6 +2,11 @@
 evaluation against light-specialised tables (error and speed), each beside a baseline timed in the same run.
 
     .venv/bin/python benchmarks/ldprt_bench.py [--prt demo.prt] [--samples 1000000] [--skip-fit] [--kernels-only]
+    .venv/bin/python benchmarks/ldprt_bench.py --prt prtkit-demo/demo.prt --fit-only
+
+Part 2 (alone with --fit-only) times the CLI itself, in this process: `prtkit ldprt fit DEMO -o X --lobes 3` (the
+command of the issue's 2-minute target, CLI defaults) and the same with `--regularise`, with the load average
+before and after; part 3's table errors use the `--regularise` model as the CLI wrote it (half floats).
 
 Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples): the
 parallel timings of part 3 swing 2x with the machine's load, a single thread much less.
@@ -39,13 +44,13 @@ def best_of(fn, repeat=3):
 
 def demo_prt(path):
     if path:
-        return load_prt(path), path
+        return load_prt(path), path, path
     cache = Path(tempfile.gettempdir()) / "prtkit_bench_demo_o6_r256.prt"
     if not cache.is_file():
         from prtkit.bake import bake
 
         save_prt(cache, bake("demo", order=6, rays=256, progress=False))
-    return load_prt(cache), f"demo scene, order 6, 256 rays ({cache})"
+    return load_prt(cache), f"demo scene, order 6, 256 rays ({cache})", cache
 
 
 def main():
@@ -54,12 +59,15 @@ def main():
     ap.add_argument("--samples", type=int, default=1_000_000)
     ap.add_argument("--skip-fit", action="store_true")
     ap.add_argument("--kernels-only", action="store_true", help="only part 4")
+    ap.add_argument("--fit-only", action="store_true", help="only part 2 (the CLI's 3-lobe fit of the demo bake)")
     args = ap.parse_args()
     print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()[0]:.1f}")
     if args.kernels_only:
         return kernels_one_thread(40172)
-    prt, what = demo_prt(args.prt)
+    prt, what, what_path = demo_prt(args.prt)
     print(f"data: {what}: {prt.n_samples} samples, {prt.n_channels} channels, order {prt.order}")
+    if args.fit_only:
+        return cli_fits(what_path, prt.n_samples)
 
     # 1. closed-form single lobe on 1M samples, order 6 (mono), beside reading the data once (a dot product)
     reps = -(-args.samples // prt.n_samples)
@@ -72,20 +80,11 @@ def main():
           f"({len(t) / t_fit / 1e6:.2f} M samples/s); baseline one dot product per sample {t_dot:.3f} s "
           f"(ratio {t_fit / t_dot:.1f}x)")
 
-    # 2. the 3-lobe fit of the whole demo bake
+    # 2. the 3-lobe fit of the whole demo bake, by the CLI (its defaults), and with --regularise
     if not args.skip_fit:
-        t0 = time.perf_counter()
-        model3 = fit_ldprt(prt, FitSettings(lobes=3, regularise=True))
-        t3 = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        model1 = fit_ldprt(prt, FitSettings(lobes=1))
-        t1 = time.perf_counter() - t0
-        f = model3.metadata["fit"]
-        print(f"2. 3-lobe fit (regularised) of {prt.n_samples} samples: {t3:.1f} s; relative RMS {f['rel_rms']:.4f}, "
-              f"{f['rel_rms_half']:.4f} in half floats, {100 * f['converged']:.1f}% converged; baseline "
-              f"closed-form 1-lobe fit of the same file {t1:.1f} s (ratio {t3 / t1:.0f}x)")
+        model3 = cli_fits(what_path, prt.n_samples)
     else:
-        model3 = fit_ldprt(prt, FitSettings(lobes=3, max_iter=5, starts=1))       # timing only
+        model3 = fit_ldprt(prt, FitSettings(lobes=3, regularise=True, max_iter=5, starts=1))   # timing only
 
     # 3. shading: full O(n^2) against light-specialised O(n) tables (kernels on prepared world axes; the frame
     #    and axis turning, common to both, is timed apart)
@@ -112,6 +111,32 @@ def main():
               f"{t_fill_c * 1e3:.2f} ms; rel. error {rel(r_c):.2e}); turning frames and axes {t_prep * 1e3:.1f} ms")
 
     kernels_one_thread(prt.n_samples)
+
+
+def cli_fits(prt_path, n_samples):
+    """2. `prtkit ldprt fit PRT -o X --lobes 3 [-q]` (CLI defaults), then with --regularise, timed around the CLI
+    call (load, fit, save); returns the --regularise model as written."""
+    from prtkit.cli.main import main as cli
+    from prtkit.ldprt.model import load_ldprt
+
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, extra in (("default", []), ("--regularise", ["--regularise"])):
+            dst = Path(tmp) / f"demo3{len(extra)}.ldprt"
+            load0 = os.getloadavg()[0]
+            t0 = time.perf_counter()
+            rc = cli(["ldprt", "fit", str(prt_path), "-o", str(dst), "--lobes", "3", "-q"] + extra)
+            dt = time.perf_counter() - t0
+            if rc != 0:
+                raise SystemExit(f"prtkit ldprt fit failed ({rc})")
+            m = load_ldprt(dst)
+            f = m.metadata["fit"]
+            print(f"2. prtkit ldprt fit {prt_path} --lobes 3 {' '.join(extra)} ({n_samples} samples): {dt:.1f} s "
+                  f"(target < 120 s; lambda {f['lambda']:g}; relative RMS {f['rel_rms']:.4f}, {f['rel_rms_half']:.4f} "
+                  f"in half floats, {100 * f['converged']:.1f}% converged); load average {load0:.1f} before, "
+                  f"{os.getloadavg()[0]:.1f} after, {len(os.sched_getaffinity(0))} cores")
+            out[name] = m
+    return out["--regularise"]
 
 
 def kernels_one_thread(n):

@@ -1,5 +1,7 @@
 """LDPRT in the viewer: frame cost of full evaluation against the light-specialised tables, in headless Chromium
-(software WebGL2 on SwiftShader: CPU figures, not a GPU's), and the per-light-change table fill.
+(software WebGL2 on SwiftShader: CPU figures, not a GPU's), and the per-light-change table fill. The tables are
+timed both ways in the same page: filtered by the texture unit (float32 LINEAR, OES_texture_float_linear) and by
+four texelFetch and mixes (the fallback); bands 0-1 are in closed form in both.
 
 The model is a dense sphere (`--subdivisions 7`: 163,842 vertices) rigged by `procedural_bend` and posed half-way
 through its bend, RGB, order 6, 3 lobes with random axes and coefficients (the shader's cost does not depend on the
@@ -35,12 +37,17 @@ v.bgMesh.visible = false;
 v.setAnimation('bend'); v.setTime(0.5);
 v.setOrbit(30, 20, v.framingDistance());
 const out = {};
-for (const e of ['full', 'latlong', 'cube', 'full', 'latlong', 'cube']) {
-  v.setEvaluation(e);
+const runs = [['full', 'auto'], ['latlong', 'hardware'], ['cube', 'hardware'], ['latlong', 'manual'], ['cube', 'manual']];
+out.floatLinear = !!v.stage.renderer.getContext().getExtension('OES_texture_float_linear');
+for (const rep of [0, 1]) for (const [e, f] of runs) {
+  if (f === 'hardware' && !out.floatLinear) continue;
+  v.setEvaluation(e); v.setFilter(f);
   v.renderOnce(); v.renderOnce();
   const ms = v.benchFrames(FRAMES);
-  (out[e] = out[e] || []).push(ms);
+  const key = e === 'full' ? e : `${e}-${f}`;
+  (out[key] = out[key] || []).push(ms);
 }
+v.setFilter('auto');
 v.mesh.visible = false;
 out.empty = [v.benchFrames(FRAMES)];
 v.mesh.visible = true;
@@ -116,14 +123,18 @@ def main() -> None:
         res = json.loads(op.read_text())["results"][0]
     if "evalError" in res:
         raise SystemExit(res["evalError"])
-    best = {k: min(res[k]) for k in ("full", "latlong", "cube", "empty")}
+    keys = [k for k in ("full", "latlong-hardware", "cube-hardware", "latlong-manual", "cube-manual", "empty")
+            if k in res]
+    best = {k: min(res[k]) for k in keys}
     load = os.getloadavg()[0]
     print(f"LDPRT viewer benchmark: {len(model.mesh_vertices):,} vertices, RGB, order 6, {args.lobes} lobes, "
-          f"skinned (2 joints), canvas 160x120; {res['renderer']}; load average {load:.1f}; page run {wall:.0f} s")
-    print(f"  frame (synced, best of 2 x {args.frames}): full {best['full']:.1f} ms, lat-long 64x32 "
-          f"{best['latlong']:.1f} ms, cube 16x16 {best['cube']:.1f} ms; mesh hidden {best['empty']:.1f} ms")
+          f"skinned (2 joints), canvas 160x120; {res['renderer']}; OES_texture_float_linear "
+          f"{'yes' if res['floatLinear'] else 'no (hardware filtering not measured)'}; load average {load:.1f}; "
+          f"page run {wall:.0f} s")
+    print(f"  frame (synced, best of 2 x {args.frames}): " + ", ".join(f"{k} {best[k]:.1f} ms" for k in keys[:-1])
+          + f"; mesh hidden {best['empty']:.1f} ms")
     e = best["empty"]
-    for k in ("latlong", "cube"):
+    for k in keys[1:-1]:
         print(f"  full / {k}: whole frame {best['full'] / best[k]:.2f}x, LDPRT mesh pass "
               f"{(best['full'] - e) / max(best[k] - e, 1e-9):.2f}x")
     print(f"  table fill per light change (CPU, in the page): lat-long {res['fills']['latlong']:.2f} ms, "

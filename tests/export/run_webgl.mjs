@@ -2,7 +2,8 @@
 // usage: node run_webgl.mjs spec.json out.json
 // spec: {vert, frag: GLSL sources; n: vertices; attributes: {NAME: {b64, type: "FLOAT"|"SHORT"|"UNSIGNED_SHORT",
 //        size, normalized, integer (vertexAttribIPointer)}}; constants: {b64 (RGBA float32 texels), width, height}
-//        bound as uConst on unit 0; textures (optional): {NAME: {b64, width, height, format: "RGBA"|"RGB"}}
+//        bound as uConst on unit 0; textures (optional): {NAME: {b64, width, height, format: "RGBA"|"RGB",
+//        filter (optional): "LINEAR" (needs OES_texture_float_linear; NEAREST otherwise), wrapS: "REPEAT" (else clamp)}}
 //        on units 1, 2, ...; uniforms: {NAME: number (uniform1f) or {fn: "uniform3fv"|"uniformMatrix4fv"|...,
 //        value}}; width; feedbackOnly (optional: skip the rendering pass, for shaders that place vertices)}
 // out:  {feedback: b64 float32 (n, 3) of vRadiance by transform feedback, pixels: b64 float32 (H, W, 4) of
@@ -69,8 +70,12 @@ try {
         bind(name, unb64(a.b64), a.type, a.size, a.normalized, a.integer);
       const texture = (unit, t, name) => {
         const tex = gl.createTexture(); gl.activeTexture(gl.TEXTURE0 + unit); gl.bindTexture(gl.TEXTURE_2D, tex);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        const linear = t.filter === 'LINEAR';
+        if (linear && !gl.getExtension('OES_texture_float_linear')) throw new Error('no OES_texture_float_linear');
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, linear ? gl.LINEAR : gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, linear ? gl.LINEAR : gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, t.wrapS === 'REPEAT' ? gl.REPEAT : gl.CLAMP_TO_EDGE);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
         const rgb = t.format === 'RGB';
         gl.texImage2D(gl.TEXTURE_2D, 0, rgb ? gl.RGB32F : gl.RGBA32F, t.width, t.height, 0, rgb ? gl.RGB : gl.RGBA,
                       gl.FLOAT, new Float32Array(unb64(t.b64)));

@@ -88,7 +88,7 @@ def test_cli_fit_info_and_bad_input(tmp_path, capsys):
     from prtkit.ldprt.model import load_ldprt
 
     weak, stiff = load_ldprt(out), load_ldprt(strong)
-    assert stiff.metadata["fit"]["lambda"] == 1e-2 and weak.metadata["fit"]["lambda"] == 1e-4
+    assert stiff.metadata["fit"]["lambda"] == 1e-2 and weak.metadata["fit"]["lambda"] == 1e-3
     assert np.abs(stiff.zh.astype(float)).sum() < np.abs(weak.zh.astype(float)).sum()
     for args, what in ((["--lobes", "5"], "--lobes"), (["--lobes", "0"], "--lobes"), (["--ridge", "-1"], "--ridge")):
         bad = tmp_path / "bad.ldprt"

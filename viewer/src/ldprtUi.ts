@@ -1,6 +1,6 @@
 // The page of the LDPRT viewer: its panel (evaluation, lighting, exposure, animation, play/pause, time scrub,
 // light spin), the shift/right-drag that turns the light, and window.prtViewer for tests and benchmarks.
-import { type LDPRTEvaluation } from 'three-prt';
+import { type LDPRTEvaluation, type LDPRTFilter } from 'three-prt';
 import { LDPRTViewer, type LDPRTManifest } from './ldprtViewer';
 import { bindLightDrag } from './ui';
 
@@ -10,6 +10,9 @@ const PANEL = `
   <label>evaluation <select id="ldprtEval">
     <option value="full">full (SH in each lobe axis)</option><option value="latlong">table 64x32 lat-long</option>
     <option value="cube">table 16x16 cube</option></select></label>
+  <label>table lookup <select id="ldprtFilter">
+    <option value="auto">auto</option><option value="hardware">texture unit (float linear)</option>
+    <option value="manual">4 texelFetch + mix</option></select></label>
   <label>lighting <select id="probe"></select></label>
   <label>exposure <input id="exposure" type="range" min="-8" max="8" step="0.1" value="0"><span id="exposureValue"></span></label>
   <label>animation <select id="ldprtAnim"></select></label>
@@ -51,6 +54,8 @@ export async function startLDPRT(params: URLSearchParams, manifestUrl: string,
   await loadOrReport(api, showMessage, async () => {
     await v.load(manifestUrl, { probe: params.get('probe'), evaluation: params.get('evaluation'),
                                 animation: params.get('animation') });
+    const filter = params.get('filter');
+    if (filter) v.setFilter(filter as LDPRTFilter);
     bind(v, params.get('exposure'));
   });
 }
@@ -72,6 +77,7 @@ export async function loadOrReport(api: { ready: boolean; errors: string[] }, sh
 function sync(v: LDPRTViewer) {
   if (!v.manifest || !$('ldprtEval')) return;
   $<HTMLSelectElement>('ldprtEval').value = v.evaluation;
+  $<HTMLSelectElement>('ldprtFilter').value = v.material.filter;
   $<HTMLButtonElement>('ldprtPlay').textContent = v.playing ? 'pause' : 'play';
   $<HTMLInputElement>('ldprtSpin').checked = v.spinning;
   const t = $<HTMLInputElement>('ldprtTime');
@@ -84,6 +90,7 @@ function bind(v: LDPRTViewer, exposure: string | null) {
   options($('ldprtAnim'), [['', 'rest pose'], ...m.animations.map((a): [string, string] => [a.name, `${a.name} (${a.duration.toFixed(2)} s)`])],
           v.animation ?? '');
   $<HTMLSelectElement>('ldprtEval').onchange = (e) => v.setEvaluation((e.target as HTMLSelectElement).value as LDPRTEvaluation);
+  $<HTMLSelectElement>('ldprtFilter').onchange = (e) => v.setFilter((e.target as HTMLSelectElement).value as LDPRTFilter);
   $<HTMLSelectElement>('ldprtAnim').onchange = (e) => v.setAnimation((e.target as HTMLSelectElement).value || null);
   $<HTMLButtonElement>('ldprtPlay').onclick = () => v.play(!v.playing);
   $<HTMLInputElement>('ldprtTime').oninput = (e) => { v.play(false); v.setTime(Number((e.target as HTMLInputElement).value)); };

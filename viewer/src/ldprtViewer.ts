@@ -3,7 +3,7 @@
 // The payload is prtkit.viewer.payload_ldprt: model.glb, the table bases, the probes.
 import * as THREE from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
-import { LDPRTExtension, LDPRTMaterial, PRTLighting, axisAngle, mat3Mul, type LDPRTEvaluation } from 'three-prt';
+import { LDPRTExtension, LDPRTMaterial, PRTLighting, axisAngle, mat3Mul, type LDPRTEvaluation, type LDPRTFilter } from 'three-prt';
 import { Loader, type ArrayRef, type Probe } from './data';
 import { Background } from './output';
 import { Stage } from './stage';
@@ -99,6 +99,17 @@ export class LDPRTViewer {
     this.timeLightChange(() => { this.material.evaluation = e; });
     this.events.changed();
   }
+
+  /** Table filtering: 'auto' (the texture unit where the context filters float textures), 'hardware', 'manual'. */
+  setFilter(f: LDPRTFilter) {
+    if (!['auto', 'hardware', 'manual'].includes(f)) throw new Error(`filter must be auto, hardware or manual, got ${f}`);
+    this.material.filter = f;
+    this.requestRender();
+    this.events.changed();
+  }
+
+  /** Whether the band tables are filtered by the texture unit (after the first draw for 'auto'). */
+  get hardwareFilter(): boolean { return this.material.prt.hardwareFilter; }
 
   /** Table fill time of the last light change (ms; 0 for full evaluation). */
   get tableFillMs(): number { return this.evaluation === 'full' ? 0 : this.material.prt.tables[this.evaluation].fillMs; }
@@ -203,7 +214,8 @@ export class LDPRTViewer {
 
   infoText(): string {
     const m = this.manifest;
-    const fill = this.evaluation === 'full' ? '' : ` · table fill ${this.tableFillMs.toFixed(2)} ms`;
+    const fill = this.evaluation === 'full' ? '' : ` · table fill ${this.tableFillMs.toFixed(2)} ms · ` +
+      `${this.hardwareFilter ? 'hardware' : 'manual'} bilinear`;
     return `frame ${this.frameMs.toFixed(1)} ms · light change ${this.lightChangeMs.toFixed(2)} ms${fill}\n` +
       `LDPRT ${m.lobes} lobe${m.lobes > 1 ? 's' : ''} · order ${m.order} · ${m.channels === 3 ? 'RGB' : 'mono'} · ` +
       `${this.evaluation} · ${m.nVertices.toLocaleString()} vertices\n` +

@@ -13,7 +13,7 @@
 // removed from the geometry (more than WebGL2's 16 attributes otherwise).
 import type * as THREE from 'three';
 import type { GLTF, GLTFLoaderPlugin, GLTFParser } from 'three/addons/loaders/GLTFLoader.js';
-import { LDPRTMaterial, ldprtShading, ldprtTexelsPerVertex, type LDPRTEvaluation, type LDPRTModel } from './LDPRTMaterial.js';
+import { LDPRTMaterial, ldprtShading, ldprtTexelsPerVertex, type LDPRTEvaluation, type LDPRTFilter, type LDPRTModel } from './LDPRTMaterial.js';
 
 /** asset.extras.prtkit_ldprt of an LDPRT glTF. */
 export interface LDPRTAssetInfo {
@@ -24,6 +24,8 @@ export interface LDPRTExtensionOptions {
   evaluation?: LDPRTEvaluation;
   /** Least-squares table bases (prtkit.ldprt.evaluate.basis_tables), texels x order^2 float32; point samples if absent. */
   basis?: { latlong?: Float32Array | null; cube?: Float32Array | null };
+  /** Table filtering (default 'auto': the texture unit where the context filters float textures). */
+  filter?: LDPRTFilter;
 }
 
 /** Pack an LDPRT primitive's coefficient attributes into the coefficient texture's texels (and remove them). */
@@ -67,7 +69,7 @@ export class LDPRTExtension implements GLTFLoaderPlugin {
         if (!mesh.isMesh || !mesh.geometry.getAttribute('_ldprt_axis0')) return;
         const model = packLDPRTAttributes(mesh.geometry, info, `mesh ${JSON.stringify(mesh.name)}`);
         const old = mesh.material as THREE.Material;
-        const shading = ldprtShading(model, this.options.evaluation ?? 'full', this.options.basis ?? {});
+        const shading = ldprtShading(model, this.options.evaluation ?? 'full', this.options.basis ?? {}, this.options.filter ?? 'auto');
         mesh.material = new LDPRTMaterial(shading, info.albedoApplied, { name: old?.name ?? '', vertexColors: !!mesh.geometry.getAttribute('color') });
         old?.dispose();
         mesh.userData.ldprt = { order: info.order, lobes: info.lobes, channels: info.channels };

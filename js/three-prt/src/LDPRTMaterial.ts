@@ -8,6 +8,9 @@
 //   cube:     the same from a 16x16 cube with a one-texel border
 // with s_l = sqrt(4 pi / (2l + 1)) and the band tables f_l(d) = s_l sum_m Y_lm(d) L_lm refilled on each light
 // change (LDPRTTables). The GLSL is prtkit's exported ldprt.vert.glsl (ldprtChunks.ts, generated from it).
+// The tables' bands 0-1 are exact in closed form; bands 2.. are one hardware-filtered fetch each where the context
+// filters float textures (OES_texture_float_linear: filter 'auto' asks the renderer on the first draw), else four
+// texelFetch and a manual bilinear mix ('manual').
 import * as THREE from 'three';
 import { makeDataTexture } from './dataTexture.js';
 import { LDPRT_GLSL } from './ldprtChunks.js';
@@ -15,6 +18,9 @@ import { PRTMaterial, type PRTShading } from './PRTMaterial.js';
 import { evalSH } from './sh.js';
 
 export type LDPRTEvaluation = 'full' | 'latlong' | 'cube';
+/** Bilinear lookup of the band tables: the texture unit ('hardware', float32 LINEAR filtering), four texelFetch and
+ * mixes ('manual'), or 'auto': hardware where the renderer has OES_texture_float_linear. */
+export type LDPRTFilter = 'auto' | 'hardware' | 'manual';
 
 /** An LDPRT vertex model: the glTF's asset.extras.prtkit_ldprt and its packed coefficients. */
 export interface LDPRTModel {
@@ -127,6 +133,16 @@ export class LDPRTTables {
     this.fillMs = performance.now() - t0;
   }
 
+  /** Texture-unit bilinear filtering (LINEAR, the lat-long wrapping in S) or none (NEAREST, for texelFetch). */
+  setFiltering(linear: boolean): void {
+    const f = linear ? THREE.LinearFilter : THREE.NearestFilter;
+    const wrap = linear && this.kind === 'latlong' ? THREE.RepeatWrapping : THREE.ClampToEdgeWrapping;
+    if (this.texture.magFilter === f && this.texture.wrapS === wrap) return;
+    this.texture.minFilter = this.texture.magFilter = f;
+    this.texture.wrapS = wrap;
+    this.texture.needsUpdate = true;
+  }
+
   dispose(): void { this.texture.dispose(); }
 }
 
@@ -135,6 +151,12 @@ const TABLE_DEFINE: Record<LDPRTEvaluation, number> = { full: 0, latlong: 1, cub
 /** The PRTShading of an LDPRT model, with its evaluation switchable (`evaluation`; recompiles the material). */
 export interface LDPRTShading extends PRTShading {
   evaluation: LDPRTEvaluation;
+  /** The requested table filtering (switching it recompiles the material). */
+  filter: LDPRTFilter;
+  /** Whether the tables are filtered by the texture unit now ('auto' resolves on the first draw). */
+  readonly hardwareFilter: boolean;
+  /** Resolve 'auto' for a context that has (or lacks) OES_texture_float_linear; true if the GLSL changed. */
+  resolveFilter(floatLinear: boolean): boolean;
   readonly tables: { latlong: LDPRTTables; cube: LDPRTTables };
 }
 
@@ -144,7 +166,8 @@ export interface LDPRTShading extends PRTShading {
  * the coefficients live in a data texture indexed by gl_VertexID.
  */
 export function ldprtShading(m: LDPRTModel, evaluation: LDPRTEvaluation = 'full',
-                             basis: { latlong?: Float32Array | null; cube?: Float32Array | null } = {}): LDPRTShading {
+                             basis: { latlong?: Float32Array | null; cube?: Float32Array | null } = {},
+                             filter: LDPRTFilter = 'auto'): LDPRTShading {
   const NT = ldprtTexelsPerVertex(m);
   if (m.coefficients.length !== m.vertices * NT * 4) {
     throw new Error(`three-prt: LDPRT coefficients hold ${m.coefficients.length} values, expected ${m.vertices} x ${NT} x 4`);
@@ -162,13 +185,26 @@ export function ldprtShading(m: LDPRTModel, evaluation: LDPRTEvaluation = 'full'
     axesDecl += `attribute vec3 ldprtAxis${k};\n`;
     axesSet += `  ldprtAxes[${k}] = ldprtAxis${k};\n`;
   }
+  let hw = filter === 'hardware', floatLinear: boolean | null = null;
+  const applyFilter = () => { tables.latlong.setFiltering(hw); tables.cube.setFiltering(hw); };
+  applyFilter();
   const shading: LDPRTShading = {
-    kind: 'ldprt', order: m.order, evaluation,
-    get key() { return `ldprt:${m.order}:${m.lobes}:${m.channels}:${+m.explicitLinear}:${this.evaluation}`; },
+    kind: 'ldprt', order: m.order, evaluation, filter,
+    get hardwareFilter() { return hw; },
+    resolveFilter(has: boolean) {
+      floatLinear = has;
+      const want = this.filter === 'hardware' || (this.filter === 'auto' && has);
+      if (want === hw) return false;
+      hw = want;
+      applyFilter();
+      return true;
+    },
+    get key() { return `ldprt:${m.order}:${m.lobes}:${m.channels}:${+m.explicitLinear}:${this.evaluation}:${+hw}`; },
     uniforms,
     get vertexHead() {
       return `#define LDPRT_ORDER ${m.order}\n#define LDPRT_LOBES ${m.lobes}\n#define LDPRT_CHANNELS ${m.channels}\n` +
         `#define LDPRT_LINEAR ${+m.explicitLinear}\n#define LDPRT_TABLE ${TABLE_DEFINE[this.evaluation]}\n` +
+        `#define LDPRT_FILTER ${+hw}\n` +
         `attribute vec4 ldprtTangent;\n${axesDecl}varying vec3 vPrtRadiance;\n${LDPRT_GLSL}`;
     },
     // after <begin_vertex>: skinMatrix (three.js's blended bone matrix, <skinnormal_vertex>) is in scope
@@ -207,6 +243,16 @@ vec3 prtRadiance(vec3 albedo) { return vPrtRadiance * mix(vec3(1.0), albedo, uPr
       if (last) shading.update(last);
     },
   });
+  let fm = filter;
+  Object.defineProperty(shading, 'filter', {
+    get: () => fm,
+    set: (v: LDPRTFilter) => {
+      if (!['auto', 'hardware', 'manual'].includes(v)) throw new Error(`three-prt: filter must be auto, hardware or manual, got ${v}`);
+      fm = v;
+      if (v !== 'auto') shading.resolveFilter(floatLinear ?? false);
+      else if (floatLinear !== null) shading.resolveFilter(floatLinear);
+    },
+  });
   return shading;
 }
 
@@ -220,6 +266,19 @@ export class LDPRTMaterial extends PRTMaterial {
   }
 
   get evaluation(): LDPRTEvaluation { return this.prt.evaluation; }
+
+  /** Table filtering: 'auto' (hardware where the context filters float textures), 'hardware' or 'manual'. */
+  get filter(): LDPRTFilter { return this.prt.filter; }
+  set filter(v: LDPRTFilter) {
+    const was = this.prt.hardwareFilter;
+    this.prt.filter = v;
+    if (this.prt.hardwareFilter !== was) this.needsUpdate = true;
+  }
+
+  // 'auto' filtering needs the renderer's extensions, known only at the draw; resolved before the program is chosen.
+  override onBeforeRender(renderer: THREE.WebGLRenderer): void {
+    if (this.prt.resolveFilter(renderer.extensions.has('OES_texture_float_linear'))) this.needsUpdate = true;
+  }
   set evaluation(v: LDPRTEvaluation) {
     if (v === this.prt.evaluation) return;
     this.prt.evaluation = v;

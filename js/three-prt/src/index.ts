@@ -27,7 +27,7 @@ export {
 export const VERSION = '0.1.0';
 export {
   LDPRTMaterial, LDPRTTables, ldprtShading, ldprtTexelsPerVertex, tableDirections, CUBE_SIZE, LATLONG_SIZE,
-  type LDPRTEvaluation, type LDPRTModel, type LDPRTShading,
+  type LDPRTEvaluation, type LDPRTFilter, type LDPRTModel, type LDPRTShading,
 } from './LDPRTMaterial.js';
 export { LDPRTExtension, packLDPRTAttributes, type LDPRTAssetInfo, type LDPRTExtensionOptions } from './LDPRTExtension.js';
 export { LDPRT_GLSL } from './ldprtChunks.js';

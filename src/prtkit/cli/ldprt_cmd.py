@@ -73,12 +73,12 @@ def ldprt_group() -> None:
 @click.option("--optimise-axis", is_flag=True, help="One lobe: optimise its axis (never worse than the linear "
               "axis). More lobes always optimise.")
 @click.option("--explicit-linear", is_flag=True, help="Store bands 0 and 1 exactly; lobes fit bands >= 2.")
-@click.option("--regularise", is_flag=True, help="Ridge-regularised fit (lambda 1e-4): no large cancelling "
+@click.option("--regularise", is_flag=True, help="Ridge-regularised fit (lambda 1e-3): no large cancelling "
               "coefficients to blow up in half floats.")
 @click.option("--ridge", default=None, type=float, metavar="LAMBDA",
-              help="The ridge lambda of --regularise (implies it; default 1e-4). 1e-3 lets the lobes cancel less, "
-              "which cuts the light-specialised tables' error about 1.7x for 2% more radiance error "
-              "(docs/ldprt.md).")
+              help="The ridge lambda of --regularise (implies it; default 1e-3, which keeps the light-specialised "
+              "tables' error under 1e-3; 1e-4 fits 2% closer but lets the lobes cancel, 1.7x the tables' error; "
+              "docs/ldprt.md).")
 @click.option("--starts", default=3, show_default=True, type=int, help="Starts of the multi-lobe fit.")
 @click.option("--skin", "skin_path", default=None, type=click.Path(dir_okay=False, path_type=Path),
               help="glTF (.glb) whose skin and animations drive the mesh (must match the bake's mesh).")

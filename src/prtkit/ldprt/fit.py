@@ -23,7 +23,10 @@ __all__ = ["FitSettings", "fit_ldprt", "fit_transfer", "relative_rms", "MAX_LOBE
 
 MAX_LOBES = 4
 #: Ridge weight of the regularised fit (relative to the unit-diagonal band Gram matrices of `lobes` eq. 5).
-REGULARISE_LAMBDA = 1e-4
+#: 1e-3 rather than 1e-4: the lobes cancel less (sum of magnitudes / magnitude of the sum 1.18 against 1.66 on
+#: the demo bake), which is what multiplies the light-specialised tables' error (8.5e-4 against 1.5e-3 for a
+#: 64x32 lat-long), for 2% more radiance fit error (docs/ldprt.md).
+REGULARISE_LAMBDA = 1e-3
 #: Samples per block of the non-linear fit (bounds memory; one progress step each).
 BLOCK = 4096
 

@@ -6,6 +6,10 @@
 //   LDPRT_TABLE 0: full evaluation, sum_l z_l s_l sum_m Y_lm(a) L_lm          O(n^2) per lobe
 //   LDPRT_TABLE 1: light-specialised, sum_l z_l f_l(a) from the band table   O(n) per lobe, 64x32 lat-long
 //   LDPRT_TABLE 2: the same from a 16x16 cube with a one-texel border
+// The tables' bands 0 and 1 are not looked up: f_0 = L_00 and f_1(d) = -L_1-1 d.y + L_10 d.z - L_11 d.x, exact
+// in closed form (prtkit.ldprt.evaluate.analytic_bands); bands 2.. are one bilinear lookup each, by the texture
+// unit (LDPRT_FILTER 1: one textureLod of a LINEAR-filtered float texture, which needs OES_texture_float_linear;
+// the lat-long wraps in S with REPEAT) or by four texelFetch and two mixes (LDPRT_FILTER 0, any context).
 // The lat-long band table (uBands) is RGB float, 64 x (32 * ORDER): band l in rows 32 l .. 32 l + 31, row j of a
 // band at polar angle pi j / 31 from +Y, column i at azimuth 2 pi i / 64 (longitude wraps), filled per light with
 // f_l(d) = s_l sum_m Y_lm(d) L_lm (prtkit.ldprt.evaluate.latlong_tables). The cube table is RGB float,
@@ -34,6 +38,9 @@ precision highp int;
 #endif
 #ifndef LDPRT_LINEAR
 #define LDPRT_LINEAR 0
+#endif
+#ifndef LDPRT_FILTER
+#define LDPRT_FILTER 0
 #endif
 #define MAX_JOINTS 64
 
@@ -152,39 +159,49 @@ Taps tableTaps(vec3 d) {
 #endif
 
 // f_l at the taps: bilinear in band l's rows.
+#if LDPRT_FILTER
+// The texture unit's bilinear filter at the taps' texel coordinates (texel centres at integer + 0.5; lookups stay
+// within band l's rows, so the filter never mixes two bands).
+vec3 bandAt(Taps p, int l) {
+    vec2 size = vec2(textureSize(uBands, 0));
+    vec2 uv = (vec2(float(p.c0) + p.tx, float(p.r0 + l * p.rs) + p.ty) + 0.5) / size;
+    return textureLod(uBands, uv, 0.0).rgb;
+}
+#else
 vec3 bandAt(Taps p, int l) {
     int r = p.r0 + l * p.rs;
     vec3 a = mix(texelFetch(uBands, ivec2(p.c0, r), 0).rgb, texelFetch(uBands, ivec2(p.c1, r), 0).rgb, p.tx);
     vec3 b = mix(texelFetch(uBands, ivec2(p.c0, r + 1), 0).rgb, texelFetch(uBands, ivec2(p.c1, r + 1), 0).rgb, p.tx);
     return mix(a, b, p.ty);
 }
+#endif
+
+// Band l's z_l (RGB) from the lobe's coefficient texels.
+#if LDPRT_CHANNELS == 3
+#define ZBAND(z, l) vec3(z[(l) / 4][(l) % 4], z[NJ + (l) / 4][(l) % 4], z[2 * NJ + (l) / 4][(l) % 4])
+#else
+#define ZBAND(z, l) vec3(z[(l) / 4][(l) % 4])
+#endif
 
 // Lobe k's exit radiance: its z_l (ZC NJ texels, fetched once) times the lit band sums at its world axis.
 vec3 lobe(int k, vec3 axisWorld) {
     vec4 z[ZC * NJ];
     for (int i = 0; i < ZC * NJ; ++i) z[i] = coef(k * ZC * NJ + i);
-    vec3 acc = vec3(0.0);
 #if LDPRT_TABLE
     Taps p = tableTaps(axisWorld);
+    vec3 d = axisWorld;
+    vec3 acc = ZBAND(z, 0) * uL[0] + ZBAND(z, 1) * (d.z * uL[2] - d.y * uL[1] - d.x * uL[3]);
+    for (int l = 2; l < LDPRT_ORDER; ++l) acc += ZBAND(z, l) * bandAt(p, l);
 #else
     float Y[NC];
     shEval(axisWorld, Y);
-#endif
+    vec3 acc = vec3(0.0);
     for (int l = 0; l < LDPRT_ORDER; ++l) {
-        int j = l / 4, e = l - 4 * j;
-#if LDPRT_CHANNELS == 3
-        vec3 zl = vec3(z[j][e], z[NJ + j][e], z[2 * NJ + j][e]);
-#else
-        vec3 zl = vec3(z[j][e]);
-#endif
-#if LDPRT_TABLE
-        acc += zl * bandAt(p, l);
-#else
         vec3 band = vec3(0.0);
         for (int i = l * l; i < (l + 1) * (l + 1); ++i) band += Y[i] * uL[i];
-        acc += zl * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
-#endif
+        acc += ZBAND(z, l) * sqrt(4.0 * PI / (2.0 * float(l) + 1.0)) * band;
     }
+#endif
     return acc;
 }
 
