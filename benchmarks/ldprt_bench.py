@@ -5,8 +5,8 @@ evaluation against light-specialised tables (error and speed), each beside a bas
     .venv/bin/python benchmarks/ldprt_bench.py --prt prtkit-demo/demo.prt --fit-only
 
 Part 2 (alone with --fit-only) times the CLI itself, in this process: `prtkit ldprt fit DEMO -o X --lobes 3` (the
-command of the issue's 2-minute target, CLI defaults) and the same with `--regularise`, with the load average
-before and after; part 3's table errors use the `--regularise` model as the CLI wrote it (half floats).
+command of the issue's 2-minute target, CLI defaults: ridge 1e-3) and the same with `--no-regularise`, with the
+load average before and after; part 3's table errors use the default model as the CLI wrote it (half floats).
 
 Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples): the
 parallel timings of part 3 swing 2x with the machine's load, a single thread much less.
@@ -114,14 +114,14 @@ def main():
 
 
 def cli_fits(prt_path, n_samples):
-    """2. `prtkit ldprt fit PRT -o X --lobes 3 [-q]` (CLI defaults), then with --regularise, timed around the CLI
-    call (load, fit, save); returns the --regularise model as written."""
+    """2. `prtkit ldprt fit PRT -o X --lobes 3 -q` (CLI defaults), then with --no-regularise, timed around the CLI
+    call (load, fit, save); returns the default model as written."""
     from prtkit.cli.main import main as cli
     from prtkit.ldprt.model import load_ldprt
 
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for name, extra in (("default", []), ("--regularise", ["--regularise"])):
+        for name, extra in (("default", []), ("--no-regularise", ["--no-regularise"])):
             dst = Path(tmp) / f"demo3{len(extra)}.ldprt"
             load0 = os.getloadavg()[0]
             t0 = time.perf_counter()
@@ -136,7 +136,7 @@ def cli_fits(prt_path, n_samples):
                   f"in half floats, {100 * f['converged']:.1f}% converged); load average {load0:.1f} before, "
                   f"{os.getloadavg()[0]:.1f} after, {len(os.sched_getaffinity(0))} cores")
             out[name] = m
-    return out["--regularise"]
+    return out["default"]
 
 
 def kernels_one_thread(n):

@@ -89,6 +89,12 @@ def test_cli_fit_info_and_bad_input(tmp_path, capsys):
 
     weak, stiff = load_ldprt(out), load_ldprt(strong)
     assert stiff.metadata["fit"]["lambda"] == 1e-2 and weak.metadata["fit"]["lambda"] == 1e-3
+    # the CLI regularises by default (its file holds half floats); --no-regularise fits without a ridge
+    for flag, lam in (([], 1e-3), (["--no-regularise"], 0.0)):
+        dst = tmp_path / f"default{len(flag)}.ldprt"
+        assert main(["ldprt", "fit", str(src), "-o", str(dst), "--lobes", "2", "-q"] + flag) == 0
+        assert load_ldprt(dst).metadata["fit"]["lambda"] == lam
+    assert np.array_equal(load_ldprt(tmp_path / "default0.ldprt").zh, weak.zh)
     assert np.abs(stiff.zh.astype(float)).sum() < np.abs(weak.zh.astype(float)).sum()
     for args, what in ((["--lobes", "5"], "--lobes"), (["--lobes", "0"], "--lobes"), (["--ridge", "-1"], "--ridge")):
         bad = tmp_path / "bad.ldprt"

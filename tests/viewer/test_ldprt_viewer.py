@@ -53,7 +53,10 @@ def fox_payload(fox, data_dir):
     from prtkit.viewer.payload_ldprt import build_ldprt_payload
     from prtkit.viewer.probes import probe_from_file
 
-    probe = probe_from_file(data_dir / "probes" / "uffizi_latlong_256x128.hdr", 6, "uffizi", "uffizi")
+    # unwindowed: the 'auto' window without a transfer keeps only bands 0-1 of this probe, which the table paths
+    # evaluate in closed form, so the tables would not be tested
+    probe = probe_from_file(data_dir / "probes" / "uffizi_latlong_256x128.hdr", 6, "uffizi", "uffizi", window="none")
+    assert np.abs(np.asarray(probe["sh"])[4:]).max() > 0.05 * np.abs(probe["sh"][0]).max()
     return build_ldprt_payload(fox, name="fox.ldprt", probes=[probe])
 
 
@@ -100,13 +103,14 @@ def _camera(fox):
     return orbit(30.0, 15.0, bounds=np.stack([v.min(0), v.max(0)]), fov=35.0, width=W, height=H)
 
 
-def _step(evaluation: str, t: float, cam, R=None) -> dict:
+def _step(evaluation: str, t: float, cam, R=None, filt: str = "auto") -> dict:
     rot = "" if R is None else f"v.setLightRotation({json.dumps(np.asarray(R, float).ravel().tolist())});"
     return {"eval": f"""
 const v = window.prtViewer.viewer;
 v.bgMesh.visible = false;
 v.setLightRotation([1, 0, 0, 0, 1, 0, 0, 0, 1]); {rot}
 v.setEvaluation({json.dumps(evaluation)});
+v.setFilter({json.dumps(filt)});
 v.setAnimation({json.dumps(ANIM)});
 v.setTime({t});
 v.setCamera({cam.eye.tolist()}, {cam.target.tolist()}, {cam.up.tolist()}, {cam.fov});
@@ -122,10 +126,21 @@ def test_posed_frames_match_prtkit_render(fox, fox_url, fox_payload, drive, page
     L = np.asarray(fox_payload.manifest["probes"][0]["sh"])
     a = np.radians(70.0)
     R = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
-    cases = [("full", 0.2, None), ("latlong", 0.2, None), ("cube", 0.2, None), ("full", 0.5, None),
-             ("latlong", 0.5, R)]
-    steps = [_step(e, t, cam, rot) for e, t, rot in cases]
-    # the table paths read the tables: emptied tables (a zero light) darken them, and full evaluation not at all
+    # the tables filtered by the texture unit ('auto' on SwiftShader, which has OES_texture_float_linear) and by the
+    # texelFetch fallback ('manual')
+    cases = [("full", 0.2, None, "auto"), ("latlong", 0.2, None, "auto"), ("cube", 0.2, None, "auto"),
+             ("full", 0.5, None, "auto"), ("latlong", 0.5, R, "auto"), ("latlong", 0.2, None, "manual"),
+             ("cube", 0.5, R, "manual")]
+    steps = [_step(e, t, cam, rot, f) for e, t, rot, f in cases]
+    steps.append({"eval": """
+const v = window.prtViewer.viewer, out = {};
+for (const f of ['manual', 'hardware', 'auto']) { v.setEvaluation('latlong'); v.setFilter(f); v.renderOnce();
+  out[f] = [v.hardwareFilter, v.material.prt.tables.latlong.texture.magFilter, v.material.prt.tables.latlong.texture.wrapS]; }
+out.floatLinear = !!v.stage.renderer.getContext().getExtension('OES_texture_float_linear');
+out.info = document.getElementById('info').textContent;
+return out;"""})
+    # the table paths read bands 2.. from the tables: emptied tables (a zero light) leave only their closed-form
+    # bands 0-1, and full evaluation does not change at all
     steps.append({"eval": """
 const v = window.prtViewer.viewer, out = {};
 const mean = (r) => { const a = new Float32Array(Uint8Array.from(atob(r.base64), c => c.charCodeAt(0)).buffer);
@@ -156,7 +171,13 @@ return {skinned: !!v.mesh.isSkinnedMesh, attributes: a, bones: v.mesh.skeleton ?
     out = drive({"url": fox_url, "width": 480, "height": 360, "steps": steps})
     assert page_errors(out) == []
     res = out["results"]
-    meta, played, emptied = res[-1], res[-2], res[-3]
+    meta, played, emptied, filters = res[-1], res[-2], res[-3], res[-4]
+    # 'auto' takes the texture unit where the context filters float textures (LINEAR = 1006, NEAREST 1003, REPEAT
+    # 1000, CLAMP 1001 in three.js); 'manual' and 'hardware' are what they say
+    print("filters:", filters)
+    assert filters["floatLinear"], "SwiftShader is expected to have OES_texture_float_linear"
+    assert filters["manual"] == [False, 1003, 1001] and filters["hardware"] == [True, 1006, 1000]
+    assert filters["auto"] == filters["hardware"]
     # the animation advanced while playing and stopped when paused; the light turned about +Y
     assert played["t1"] != 0.1 and played["t2"] == played["t1"] and played["playLabel"] == "play", played
     R = np.asarray(played["R"]).reshape(3, 3)
@@ -165,23 +186,25 @@ return {skinned: !!v.mesh.isSkinnedMesh, attributes: a, bones: v.mesh.skeleton ?
     assert emptied["full"][0] > 0 and abs(emptied["full"][1] - emptied["full"][0]) < 1e-6 * emptied["full"][0]
     for e in ("latlong", "cube"):
         assert abs(emptied[e][0] - emptied["full"][0]) < 0.02 * emptied["full"][0]
-        assert emptied[e][1] < 1e-6 * emptied[e][0], e
+        # bands 0-1 stay (closed form), bands 2.. are gone: the two table paths agree on what is left
+        assert 1e-3 * emptied[e][0] < abs(emptied[e][1] - emptied[e][0]) and emptied[e][1] > 0.1 * emptied[e][0], e
+    assert abs(emptied["latlong"][1] - emptied["cube"][1]) < 1e-4 * emptied["latlong"][1]
     assert meta["skinned"] and meta["bones"] == 24
     assert "ldprtAxis2" in meta["attributes"] and not any(n.startswith("_ldprt_zh") for n in meta["attributes"])
     images = {}
-    for (ev, t, rot), r in zip(cases, res):
+    for (ev, t, rot, filt), r in zip(cases, res):
         rgb, alpha = decode_linear(r)
-        images[(ev, t, rot is not None)] = rgb
+        images[(ev, t, rot is not None, filt)] = rgb
         # the page's evaluation against the CPU's same path (light turned: g(d) = f(R^T d))
         light = L if rot is None else _rotated(L, rot)
         ref, ref_alpha = ldprt_frame(fox, light, cam, ANIM, t, ev, spp=1)
         err, n_pix = cpu_ref.rel_mad(rgb, alpha, ref, ref_alpha)
-        print(f"LDPRT page vs CPU, {ev}, t={t}{', light turned' if rot is not None else ''}: "
+        print(f"LDPRT page vs CPU, {ev} ({filt}), t={t}{', light turned' if rot is not None else ''}: "
               f"{100 * err:.3f}% over {n_pix} pixels")
         assert n_pix > 0.03 * W * H, (ev, t, n_pix)
         assert err < 0.02, (ev, t, err)
     # the pose changes the picture (the mask moves and the shading with it), so matching at both times can fail
-    a, b = images[("full", 0.2, False)], images[("full", 0.5, False)]
+    a, b = images[("full", 0.2, False, "auto")], images[("full", 0.5, False, "auto")]
     assert np.abs(a - b).mean() > 0.05 * np.abs(a).mean()
 
 
