@@ -8,8 +8,9 @@ Part 2 (alone with --fit-only) times the CLI itself, in this process: `prtkit ld
 command of the issue's 2-minute target, CLI defaults: ridge 1e-3) and the same with `--no-regularise`, with the
 load average before and after; part 3's table errors use the default model as the CLI wrote it (half floats).
 
-Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples): the
-parallel timings of part 3 swing 2x with the machine's load, a single thread much less.
+Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples; the three
+kernels timed in turn, best of 15 rounds): the parallel timings of part 3 swing 2x with the machine's load, a
+single thread much less.
 
 --prt: the `prtkit demo` bake (prtkit-demo/demo.prt); without it the demo scene is baked here at 256 rays
 (same mesh, order 6, interreflected) and cached in $TMPDIR.
@@ -42,6 +43,18 @@ def best_of(fn, repeat=3):
     return best, out
 
 
+def best_interleaved(fns, repeat):
+    """Best time of each function over `repeat` rounds that run them in turn: a change of load during the run
+    then slows every candidate alike, which best-of-n of one after the other does not."""
+    best = [np.inf] * len(fns)
+    for _ in range(repeat):
+        for i, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            fn()
+            best[i] = min(best[i], time.perf_counter() - t0)
+    return best
+
+
 def demo_prt(path):
     if path:
         return load_prt(path), path, path
@@ -60,6 +73,9 @@ def main():
     ap.add_argument("--skip-fit", action="store_true")
     ap.add_argument("--kernels-only", action="store_true", help="only part 4")
     ap.add_argument("--fit-only", action="store_true", help="only part 2 (the CLI's 3-lobe fit of the demo bake)")
+    ap.add_argument("--table-errors", type=int, metavar="N", default=0,
+                    help="only part 5: table errors of 3-lobe fits (ridge 1e-4 and the default 1e-3) on N random "
+                         "demo samples, with exact and with 8-bit bilinear weights")
     args = ap.parse_args()
     print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()[0]:.1f}")
     if args.kernels_only:
@@ -68,6 +84,8 @@ def main():
     print(f"data: {what}: {prt.n_samples} samples, {prt.n_channels} channels, order {prt.order}")
     if args.fit_only:
         return cli_fits(what_path, prt.n_samples)
+    if args.table_errors:
+        return table_errors(prt, args.table_errors)
 
     # 1. closed-form single lobe on 1M samples, order 6 (mono), beside reading the data once (a dot product)
     reps = -(-args.samples // prt.n_samples)
@@ -139,6 +157,62 @@ def cli_fits(prt_path, n_samples):
     return out["default"]
 
 
+def table_errors(prt, n, seed=0):
+    """5. Relative RMS of the 64x32 lat-long and 16x16 cube against full evaluation (the lobe sum (8), Uffizi), on
+    n random samples of the bake fitted with 3 lobes (`fit_transfer`, world frame) at ridge 1e-4 and at the
+    default REGULARISE_LAMBDA, axes and coefficients rounded to half floats as the file stores them; and the same
+    lookups with the bilinear fractions rounded to 8 bits, as a GPU's texture unit weighs its taps (the
+    texture-filtered shader path on real hardware; SwiftShader filters in float)."""
+    from prtkit.ldprt.evaluate import _taps_kernel, analytic_bands, shade_full, shade_tables
+    from prtkit.ldprt.fit import REGULARISE_LAMBDA, fit_transfer
+
+    L = project_probe(load_probe(bundled_probe("uffizi")), prt.order)
+    idx = np.sort(np.random.default_rng(seed).choice(prt.n_samples, min(n, prt.n_samples), replace=False))
+    t = np.asarray(prt.transfer[idx], np.float64)
+    for lam in (1e-4, REGULARISE_LAMBDA):
+        t0 = time.perf_counter()
+        axes, zh, _, _ = fit_transfer(t, FitSettings(lobes=3, regularise=lam), fallback=np.asarray(prt.normals[idx]))
+        fit_s = time.perf_counter() - t0
+        axes = axes.astype(np.float16).astype(np.float64)
+        axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+        zh = zh.astype(np.float16).astype(np.float64)
+        ref = shade_full(axes, zh, L)
+        cancel = np.abs(zh).sum(axis=1).sum() / np.abs(zh.sum(axis=1)).sum()
+        row = []
+        for kind, tab, H, W in (("lat-long", latlong_tables(L, prt.order), 32, 64),
+                                ("cube", cube_tables(L, prt.order), 18, 18)):
+            r = shade_tables(axes, zh, tab, L)
+            r8 = _quantised_lookup(axes, zh, tab, L, kind == "cube", H, W, 8, _taps_kernel, analytic_bands)
+            row.append(f"{kind} {_rel(r, ref):.2e} (8-bit weights {_rel(r8, ref):.2e})")
+        print(f"5. {len(idx)} random demo samples, 3 lobes, ridge {lam:g} (fit {fit_s:.1f} s; lobes' sum of "
+              f"magnitudes / magnitude of the sum {cancel:.2f}): " + "; ".join(row))
+
+
+def _rel(r, ref):
+    return float(np.sqrt(((r - ref) ** 2).sum() / (ref ** 2).sum()))
+
+
+def _quantised_lookup(axes, zh, tab, L, cube, H, W, bits, taps_kernel, analytic_bands):
+    """The lobe sum by the table path with the bilinear fractions tx, ty rounded to `bits` bits (NumPy)."""
+    n, N = axes.shape[:2]
+    order = zh.shape[3]
+    q = np.ascontiguousarray(axes.reshape(-1, 3))
+    ii = np.empty((4, len(q)), np.int32)
+    ww = np.empty((4, len(q)), np.float32)
+    taps_kernel(q, cube, H, W, ii, ww)
+    tx, ty = (ww[1] + ww[3]).astype(np.float64), (ww[2] + ww[3]).astype(np.float64)
+    s = float(2 ** bits)
+    tx, ty = np.round(tx * s) / s, np.round(ty * s) / s
+    w = np.stack([(1 - ty) * (1 - tx), (1 - ty) * tx, ty * (1 - tx), ty * tx])
+    rows = np.asarray(tab, np.float64).reshape(-1, order, 3)
+    f = np.einsum("tq,tqlc->qlc", w, rows[ii])                         # (n N, order, 3)
+    c0, V = analytic_bands(L)
+    f[:, 0] = c0
+    f[:, 1] = q @ V.T
+    zc = zh if zh.shape[2] == 3 else np.repeat(zh, 3, axis=2)
+    return np.einsum("pkcl,pklc->pc", zc, f.reshape(n, N, order, 3))
+
+
 def kernels_one_thread(n):
     """4. full against table shading, the kernels alone on one thread, 1 and 3 lobes of random unit axes."""
     import numba
@@ -157,9 +231,8 @@ def kernels_one_thread(n):
             zh = rng.normal(size=(n, N, 3, 6)) * 0.1
             for tab in (None, tl, tc):
                 (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab, L))
-            t_full, _ = best_of(lambda: shade_full(ax, zh, L), 7)
-            t_ll, _ = best_of(lambda: shade_tables(ax, zh, tl, L), 7)
-            t_c, _ = best_of(lambda: shade_tables(ax, zh, tc, L), 7)
+            t_full, t_ll, t_c = best_interleaved([lambda: shade_full(ax, zh, L), lambda: shade_tables(ax, zh, tl, L),
+                                                  lambda: shade_tables(ax, zh, tc, L)], 15)
             print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order 6: full {t_full * 1e3:.2f} ms; lat-long "
                   f"{t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x)")
     finally:

@@ -76,7 +76,7 @@ def ldprt_group() -> None:
 @click.option("--regularise/--no-regularise", default=True, show_default=True,
               help="Ridge-regularised fit (lambda 1e-3): no large cancelling coefficients to blow up in half floats "
               "(the file stores half floats). --no-regularise fits without a ridge: on the demo bake's 3 lobes "
-              "0.125 relative RMS after half floats against 0.065, and 1.9x the time.")
+              "0.125 relative RMS after half floats against 0.065.")
 @click.option("--ridge", default=None, type=float, metavar="LAMBDA",
               help="The ridge lambda of --regularise (implies it; default 1e-3, which keeps the light-specialised "
               "tables' error under 1e-3; 1e-4 fits 2% closer but lets the lobes cancel, 1.7x the tables' error; "
