@@ -246,8 +246,8 @@ def _cube_taps(R, x, y, z):
 @nb.njit(cache=True, inline="always", fastmath=True, error_model="numpy")
 def _block_taps(d, cube, H, W, idx, wt):
     """Taps of the directions d (3, B) float32 into idx (4, B) int32 and wt (4, B) float32: one loop with no
-    branches over rows of plain float32, which LLVM vectorises across directions (8 ns a direction from
-    interleaved float64 input, 1 ns from this). The angles or the cube face cost more than the lookups they
+    branches over rows of plain float32, which LLVM vectorises across directions (from interleaved float64
+    input it did not: 13.5 against 1.8 ns a direction, measured on one loaded core). The angles or the cube face cost more than the lookups they
     feed, so they are computed many at a time. The caller's error_model must be "numpy": a checked division
     (ZeroDivisionError) stops the vectoriser."""
     for q in range(d.shape[1]):
@@ -288,6 +288,13 @@ def pack_tables(tables) -> np.ndarray:
     lanes), so the four bilinear taps of a lobe are four contiguous row loads, and each channel's dot with the
     lobe's z_l (contiguous in `zh`) is over contiguous lanes; rows start on 64-byte boundaries (one cache line
     each at P = 16). Bands 0 and 1 are left out (`analytic_bands`).
+
+    Examples
+    --------
+    >>> tab = np.arange(2 * 4 * 6 * 3, dtype=np.float32).reshape(2, 4, 6, 3)      # (H, W, order 6, RGB)
+    >>> P = pack_tables(tab)
+    >>> P.shape, P[0, :4].tolist() == tab[0, 0, 2:, 0].tolist(), bool((P[:, 12:] == 0).all())
+    ((8, 16), True, True)
     """
     tab = np.asarray(tables, np.float32)
     order = tab.shape[-2]
@@ -326,14 +333,14 @@ def _table_kernel(axes, zh, tab, c0, V, cube, H, W, out):
     for ci in nb.prange((n_s + chunk - 1) // chunk):
         p0, p1 = ci * chunk, min(n_s, (ci + 1) * chunk)
         acc = np.empty(P, np.float32)
-        d = np.empty((3, (p1 - p0) * N), np.float32)
+        dirs = np.empty((3, (p1 - p0) * N), np.float32)        # the block's axes as float32 rows
         for p in range(p0, p1):
             for k in range(N):
                 for e in range(3):
-                    d[e, (p - p0) * N + k] = axes[p, k, e]
+                    dirs[e, (p - p0) * N + k] = axes[p, k, e]
         idx = np.empty((4, (p1 - p0) * N), np.int32)
         wt = np.empty((4, (p1 - p0) * N), np.float32)
-        _block_taps(d, cube, H, W, idx, wt)
+        _block_taps(dirs, cube, H, W, idx, wt)
         for p in range(p0, p1):
             r0 = 0.0
             r1 = 0.0
