@@ -206,8 +206,9 @@ def test_cli_volume_mode_bad_input_exits_2_with_one_line(room, tmp_path, capsys)
     from prtkit.volume.volume import Volume
 
     prt, vol, obj, d = room
-    # an adaptive (tetrahedral) volume: the page draws grids only
-    tets = Volume(vol.samples, TetLayout(vol.samples.positions, np.array([[0, 1, 2, 3]]), vol.bounds))
+    # an adaptive (tetrahedral) volume whose tetrahedra name a probe it does not have
+    n = vol.samples.n
+    tets = Volume(vol.samples, TetLayout(vol.samples.positions, np.array([[0, 1, 2, n]]), vol.bounds))
     save_volume(tmp_path / "tets.vol", tets)
     broken = tmp_path / "broken.prt"
     broken.write_bytes(b"PK\x03\x04 garbage")
@@ -218,7 +219,7 @@ def test_cli_volume_mode_bad_input_exits_2_with_one_line(room, tmp_path, capsys)
                          (["view", scene, "--volume", v, "--object", str(broken)], "broken.prt"),
                          (["view", scene, "--volume", v, "--object", o, "--object-at", "1,2"], "--object-at"),
                          (["view", scene, "--volume", v, "--object", o, "--object-scale", "0"], "--object-scale"),
-                         (["view", scene, "--volume", str(tmp_path / "tets.vol"), "--object", o], "regular grid")]:
+                         (["view", scene, "--volume", str(tmp_path / "tets.vol"), "--object", o], "tets.vol")]:
         assert main(args) == 2, args
         err = capsys.readouterr().err
         assert err.startswith("prtkit: error: ") and expect in err and err.count("\n") == 1, (args, err)

@@ -7,16 +7,17 @@
 // the controls. Both materials are lit by the viewer's PRTLighting, so the volume is relit with the scene.
 import * as THREE from 'three';
 import {
-  PRTMaterial, ProbeGrid, ProbeQueryPass, movingObjectShading, probeDisplayShading, type BSplineVolume,
+  PRTMaterial, ProbeGrid, ProbeQueryPass, ProbeTetra, movingObjectShading, probeDisplayShading, type BSplineVolume,
   type FullTransfer, type MovingObjectShading, type ProbeSource,
 } from 'three-prt';
 import type { ArrayRef, Loader } from './data';
 import { controlPointSpheres, loadPrv, type PrvEntry } from './prvMode';
 import type { Viewer } from './viewer';
 
-/** The manifest's `volume` entry (prtkit.viewer.payload_volume). */
+/** The manifest's `volume` entry (prtkit.viewer.payload_volume): a grid, or tetrahedra (`tets`, `box`). */
 export interface VolumeEntry {
-  layout: 'grid'; origin: number[]; spacing: number[]; shape: number[]; orderIn: number; orderOut: number;
+  layout: 'grid' | 'tetrahedra'; origin: number[]; spacing: number[]; shape: number[]; orderIn: number; orderOut: number;
+  tets?: ArrayRef; box?: number[][];
   channels: number; nProbes: number; nInvalid: number; transfer: ArrayRef; positions: ArrayRef; valid: ArrayRef;
   gradients: ArrayRef | null; gradientDirs: number[]; depth: ArrayRef | null; depthResolution: number;
   bounds: number[][]; name: string;
@@ -32,7 +33,7 @@ export interface ObjectEntry {
 
 export class VolumeMode {
   readonly object: THREE.Mesh;
-  /** The probes as spheres (a grid; null for a PRV, which has control points, not probes). */
+  /** The probes as spheres (a grid or tetrahedra; null for a PRV, which has control points, not probes). */
   readonly probes: THREE.InstancedMesh | null = null;
   /** A PRV's control points as spheres, one mesh per level (prvMode.ts; empty for a grid). */
   readonly controlPoints: THREE.InstancedMesh[] = [];
@@ -42,7 +43,7 @@ export class VolumeMode {
   private dragging: { plane: THREE.Plane; offset: THREE.Vector3 } | null = null;
   private readonly objectTransfer: FullTransfer;
 
-  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | BSplineVolume,
+  constructor(private readonly viewer: Viewer, readonly grid: ProbeGrid | ProbeTetra | BSplineVolume,
               readonly entry: ObjectEntry, geometry: THREE.BufferGeometry, transfer: Float32Array) {
     this.objectTransfer = { order: entry.order, channels: entry.channels, texelsPerVertex: entry.texelsPerVertex,
                             samples: entry.nVertices, transfer };
@@ -56,14 +57,15 @@ export class VolumeMode {
     this.object.onBeforeRender = () => this.shading.refresh();
     viewer.stage.scene.add(this.object);
     viewer.lighting.add(this.object);
-    if (grid instanceof ProbeGrid) this.probes = this.probeSpheres(grid);
+    if (grid instanceof ProbeGrid) this.probes = this.probeSpheres(grid, grid.spacing);
+    else if (grid instanceof ProbeTetra) this.probes = this.probeSpheres(grid.probes, grid.spacing);
     else this.controlPoints = controlPointSpheres(viewer, grid);
     this.setPosition(entry.start);
   }
 
-  private probeSpheres(grid: ProbeGrid): THREE.InstancedMesh {
+  private probeSpheres(grid: ProbeGrid, spacing: number): THREE.InstancedMesh {
     // the probes: small spheres, one instance each, radius a tenth of the spacing
-    const sphere = new THREE.SphereGeometry(0.1 * grid.spacing, 16, 12);
+    const sphere = new THREE.SphereGeometry(0.1 * spacing, 16, 12);
     sphere.setAttribute('color', new THREE.BufferAttribute(new Float32Array(sphere.attributes.position.count * 3).fill(1), 3));
     const n = grid.n;
     const index = new Float32Array(n);
@@ -105,7 +107,7 @@ export class VolumeMode {
 
   /** Chebyshev visibility weights in the volume query (when the volume has depth moments). */
   setVisibility(on: boolean) {
-    if (this.grid instanceof ProbeGrid) this.grid.visibility = on;
+    if (this.grid instanceof ProbeGrid || this.grid instanceof ProbeTetra) this.grid.visibility = on;
     this.viewer.requestRender();
   }
 
@@ -271,12 +273,13 @@ export class VolumeMode {
     }, `prvControlPoints${i}`));
     if (this.grid.gradientCount) row('object: SH gradients', true, (on) => this.setGradients(on), 'volumeGradients');
     const grid = this.grid;
-    if (grid instanceof ProbeGrid && grid.data.depth) {
+    if ((grid instanceof ProbeGrid || grid instanceof ProbeTetra) && grid.data.depth) {
       row('probe visibility test', true, (on) => this.setVisibility(on), 'volumeVisibility');
     }
     const hint = document.createElement('div');
     hint.className = 'hint';
     const what = grid instanceof ProbeGrid ? `the volume (${grid.data.shape.join(' x ')} probes)`
+      : grid instanceof ProbeTetra ? `the adaptive volume (${grid.n} probes, ${grid.nTets} tetrahedra)`
       : `the PRV (${grid.data.levels.length} B-spline levels, ${grid.n} control points)`;
     hint.textContent = `${this.entry.name} lit by ${what}: drag it, `
       + 'or arrow keys / PageUp / PageDown (shift: small steps)';
@@ -298,13 +301,28 @@ async function loadGrid(L: Loader, ve: VolumeEntry): Promise<ProbeGrid> {
   });
 }
 
-/** Build the volume mode from the manifest's `volume` (a grid or a PRV) and `object` entries (after `viewer.load`). */
+/** The manifest's tetrahedral `volume` entry as a ProbeTetra (queried on the CPU, once per frame). */
+async function loadTetra(L: Loader, ve: VolumeEntry): Promise<ProbeTetra> {
+  const [tets, transfer, positions, valid, gradients, depth] = await Promise.all([
+    L.array(ve.tets!), L.array(ve.transfer), L.array(ve.positions), L.array(ve.valid),
+    ve.gradients ? L.array(ve.gradients) : Promise.resolve(null), ve.depth ? L.array(ve.depth) : Promise.resolve(null),
+  ]);
+  return new ProbeTetra({
+    orderIn: ve.orderIn, orderOut: ve.orderOut, channels: ve.channels, tets: tets as Uint32Array, box: ve.box!,
+    transfer: transfer as Float32Array, gradients: gradients as Float32Array | null, gradientDirs: ve.gradientDirs,
+    positions: positions as Float32Array, valid: valid as Uint8Array, depth: depth as Float32Array | null,
+    depthResolution: ve.depthResolution,
+  });
+}
+
+/** Build the volume mode from the manifest's `volume` (a grid, tetrahedra or a PRV) and `object` entries (after `viewer.load`). */
 export async function attachVolume(viewer: Viewer): Promise<VolumeMode | null> {
   const m = viewer.manifest as unknown as { volume?: VolumeEntry | PrvEntry; object?: ObjectEntry };
   const ve = m.volume, oe = m.object;
   if (!ve || !oe) return null;
   const L = viewer.loader;
-  const source = ve.layout === 'prv' ? await loadPrv(L, ve) : await loadGrid(L, ve);
+  const source = ve.layout === 'prv' ? await loadPrv(L, ve)
+    : ve.layout === 'tetrahedra' ? await loadTetra(L, ve) : await loadGrid(L, ve);
   const [pos, nrm, alb, idx, T] = await Promise.all([oe.positions, oe.normals, oe.albedo, oe.indices, oe.transfer].map((r) => L.array(r)));
   // the object's frame with its bounding-box centre at the origin (prtkit.render.dynamic.place_object)
   const p = Float32Array.from(pos as Float32Array);

@@ -256,8 +256,7 @@ export class ProbeGrid implements ProbeSource {
    * the probes' last relight: L (n_out^2 * 3) and dL (max(g, 1) * n_out^2 * 3), RGB minor.
    */
   query(x: ArrayLike<number>, L: Float32Array, dL: Float32Array): void {
-    const { origin, spacing, shape, positions, valid } = this.data;
-    const no2 = this.orderOut * this.orderOut, g = this.gradientCount, B = (1 + g) * no2, inc = this.incident;
+    const { origin, spacing, shape, valid } = this.data;
     L.fill(0);
     dL.fill(0);
     const xq = [0, 0, 0], base = [0, 0, 0], fr = [0, 0, 0];
@@ -278,8 +277,18 @@ export class ProbeGrid implements ProbeSource {
       sum += ww[c];
     }
     if (sum <= 1e-12) { sum = 1; for (let c = 0; c < 8; c++) ww[c] = w[c]; }
+    this.blendAt(xq, idx, ww, sum, L, dL);
+  }
+
+  /**
+   * Add the Hermite-like blend of probes `idx` with weights `ww / sum` at the clamped point xq (module comment)
+   * to L and dL, from the last relight (the grid's query, and ProbeTetra's on its tetrahedra).
+   */
+  blendAt(xq: number[], idx: number[], ww: number[], sum: number, L: Float32Array, dL: Float32Array): void {
+    const positions = this.data.positions, inc = this.incident;
+    const no2 = this.orderOut * this.orderOut, g = this.gradientCount, B = (1 + g) * no2;
     const s = new Array(Math.max(g, 1)).fill(0), dirs = this.gradientDirs;
-    for (let c = 0; c < 8; c++) {
+    for (let c = 0; c < idx.length; c++) {
       const wc = ww[c] / sum, p = idx[c];
       if (wc === 0) continue;
       for (let a = 0; a < g; a++) {
@@ -301,7 +310,7 @@ export class ProbeGrid implements ProbeSource {
   }
 
   /** Chebyshev visibility of x from probe p (the GLSL `pvVisibility`: bilinear in the clamped octahedral map). */
-  private visibilityAt(p: number, x: number[]): number {
+  visibilityAt(p: number, x: number[]): number {
     const depth = this.data.depth;
     if (!depth) return 1;
     const R = this.data.depthResolution, pos = this.data.positions;

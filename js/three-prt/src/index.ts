@@ -32,6 +32,7 @@ export {
 export { LDPRTExtension, packLDPRTAttributes, type LDPRTAssetInfo, type LDPRTExtensionOptions } from './LDPRTExtension.js';
 export { LDPRT_GLSL } from './ldprtChunks.js';
 export { ProbeGrid, type ProbeGridData, type ProbeSource } from './ProbeVolume.js';
+export { ProbeTetra, type ProbeTetraData } from './ProbeTetra.js';
 export {
   evalSHGLSL, lambertianBands, movingObjectShading, probeDisplayShading, type MovingObjectShading,
 } from './ProbeVolumeShading.js';

@@ -3,11 +3,13 @@
 
 The scene's own payload (prtkit.viewer.payload) is extended with two manifest entries:
 
-- ``volume``: the regular probe grid as `prtkit.volume.Volume` holds it (origin, spacing, shape, orders), the
+- ``volume``: the regular probe grid as `prtkit.volume.Volume` holds it (origin, spacing, shape, orders) or an
+  adaptive layout (``layout: "tetrahedra"``: the box and the tetrahedra ``(t, 4) uint32``), the
   transfer matrices ``(n, c, n_out**2, n_in**2) float32``, the gradients ``(n, g, c, n_out**2, n_in**2)`` and
   their directions, the probe positions (relocated ones moved), ``valid`` (uint8) and the depth moments
   ``(n, r, r, 2)``. The page lights every probe once per light change and queries the grid in GLSL
-  (three-prt's ProbeVolume.ts) exactly as `Volume.transfer_at` / `gradient_at` do.
+  (three-prt's ProbeVolume.ts) exactly as `Volume.transfer_at` / `gradient_at` do; tetrahedra are looked up on
+  the CPU (ProbeTetra.ts), once per frame at the object's centre, as Unity's light probes.
 - ``object``: the object's own vertex bake (mesh, normals, albedo and the full transfer packed as the viewer's
   "full" sets), its bounding-box centre (the point placed at the object's position, as
   prtkit.render.dynamic.place_object), a scale and a start position.
@@ -44,15 +46,30 @@ def load_object_bake(path):
 
 
 def check_volume(volume, volume_name: str = "volume"):
-    """PrtkitError naming `volume_name` if the page cannot draw this volume (not a grid, too many bands)."""
+    """PrtkitError naming `volume_name` if the page cannot draw this volume (an unknown layout, tetrahedra that
+    name missing probes, too many bands)."""
     from ..volume.grid import ProbeGrid
+    from ..volume.tetra import TetLayout
 
-    if not isinstance(volume.layout, ProbeGrid):
-        raise PrtkitError(f"{volume_name}: the viewer draws volumes on a regular grid; this one is adaptive "
-                          "(tetrahedra); bake it without --adaptive")
+    lay = volume.layout
+    if not isinstance(lay, (ProbeGrid, TetLayout)):
+        raise PrtkitError(f"{volume_name}: the viewer draws volumes on a regular grid or on tetrahedra, "
+                          f"not on a {type(lay).__name__}")
+    if isinstance(lay, TetLayout):
+        t = np.asarray(lay.tets)
+        if t.ndim != 2 or t.shape[1] != 4 or len(t) == 0 or t.min() < 0 or t.max() >= volume.samples.n:
+            raise PrtkitError(f"{volume_name}: its tetrahedra name probes outside 0..{volume.samples.n - 1}")
     if volume.samples.order_out > MAX_VOLUME_ORDER:
         raise PrtkitError(f"{volume_name}: order_out {volume.samples.order_out} is above the viewer's limit of "
                           f"{MAX_VOLUME_ORDER}")
+
+
+def _query_tets(lay) -> np.ndarray:
+    """(t, 4) uint32: the tetrahedra `TetLayout.corners` looks points up in (the Delaunay tetrahedralisation of
+    the probes as they are now, which a loaded layout rebuilds; relocated probes can change it), so the page's
+    query picks the same tetrahedron as the Python one."""
+    lay.corners(lay.box[:1])
+    return np.asarray(lay._tri.simplices, np.uint32)
 
 
 def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, scale: float = 1.0,
@@ -62,7 +79,7 @@ def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, 
     Parameters
     ----------
     payload : Payload of the scene's bake (prtkit.viewer.build_payload)
-    volume : prtkit.volume.Volume on a regular grid
+    volume : prtkit.volume.Volume on a regular grid or tetrahedra
     obj : PRTData, the object's own vertex bake in its frame
     start : (3,) float, optional
         Where the object's centre starts (default: the middle of the volume's lower half).
@@ -82,9 +99,14 @@ def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, 
     if start is None:
         start = [0.5 * (b[0, 0] + b[1, 0]), b[0, 1] + 0.25 * (b[1, 1] - b[0, 1]), 0.5 * (b[0, 2] + b[1, 2])]
     g = 0 if s.gradients is None else int(s.gradients.shape[1])
+    if hasattr(lay, "tets"):   # tetrahedra: looked up on the page's CPU (three-prt ProbeTetra)
+        geo = {"layout": "tetrahedra", "box": np.asarray(lay.box, float).tolist(),
+               "tets": payload.add_array("volume/tets.bin", _query_tets(lay))}
+    else:
+        geo = {"layout": "grid", "origin": list(map(float, lay.origin)), "spacing": list(map(float, lay.spacing)),
+               "shape": [int(x) for x in lay.shape]}
     vm = {
-        "layout": "grid", "origin": list(map(float, lay.origin)), "spacing": list(map(float, lay.spacing)),
-        "shape": [int(x) for x in lay.shape], "orderIn": int(s.order_in), "orderOut": int(s.order_out),
+        **geo, "orderIn": int(s.order_in), "orderOut": int(s.order_out),
         "channels": int(s.channels), "nProbes": int(s.n), "nInvalid": int((~s.valid).sum()),
         "transfer": payload.add_array("volume/transfer.bin", np.asarray(s.transfer, np.float32)),
         "positions": payload.add_array("volume/positions.bin", np.asarray(s.positions, np.float32)),
