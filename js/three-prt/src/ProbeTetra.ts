@@ -13,25 +13,18 @@
 // display) but its `incidentSH` returns zero, so a shading must use `query` (movingObjectShading does, as it
 // does for the grid, unless asked for perVertexQuery).
 import * as THREE from 'three';
-import { ProbeGrid, type ProbeSource } from './ProbeVolume.js';
+import { ProbeGrid, type ProbeGridData, type ProbeSource } from './ProbeVolume.js';
 
-/** A tetrahedral probe layout as `prtkit view --volume` sends it (prtkit.viewer.payload_volume). */
-export interface ProbeTetraData {
-  orderIn: number; orderOut: number; channels: number;
+/**
+ * A tetrahedral probe layout as `prtkit view --volume` sends it (prtkit.viewer.payload_volume): the grid's probe
+ * records (transfer, gradients, positions, validity, depth moments; `ProbeGridData`) without the grid, plus the
+ * tetrahedra and the box.
+ */
+export interface ProbeTetraData extends Omit<ProbeGridData, 'origin' | 'spacing' | 'shape'> {
   /** (t, 4) probe indices of each tetrahedron (the Delaunay tetrahedralisation of `positions`). */
   tets: Int32Array | Uint32Array;
   /** (2, 3) the box queries are clamped to. */
   box: number[][];
-  /** (n, c, n_out^2, n_in^2) float32. */
-  transfer: Float32Array;
-  /** (n, g, c, n_out^2, n_in^2) float32, or null. */
-  gradients: Float32Array | null;
-  gradientDirs: number[];
-  /** (n, 3) probe positions: the tetrahedra's vertices. */
-  positions: Float32Array;
-  valid: ArrayLike<number>;
-  depth: Float32Array | null;
-  depthResolution: number;
 }
 
 /** Barycentric coordinates within which a point counts as inside a tetrahedron (scipy's find_simplex tol). */
