@@ -7,6 +7,7 @@ piece fails instead, so CI cannot pass by skipping.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import subprocess
@@ -142,6 +143,19 @@ def _serve(srv):
     t = threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True)
     t.start()
     return f"http://127.0.0.1:{srv.server_address[1]}/"
+
+
+@contextlib.contextmanager
+def served(payload):
+    """The `prtkit view` server on a free port for `payload`, shut down on exit; yields its URL."""
+    from prtkit.viewer import make_server
+
+    srv = make_server(payload)
+    try:
+        yield _serve(srv)
+    finally:
+        srv.shutdown()
+        srv.server_close()
 
 
 @pytest.fixture(scope="session")

@@ -9,10 +9,10 @@ shaded by the ray caster) for the object's pixels, as tests/viewer/test_volume_v
 
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 import pytest
+
+from .conftest import served
 
 W, H = 200, 160
 SCALE = 0.1
@@ -41,17 +41,14 @@ def tet_room(data_dir):
 
 @pytest.fixture(scope="module")
 def tet_url(tet_room, probes):
-    from prtkit.viewer import build_payload, make_server
+    from prtkit.viewer import build_payload
     from prtkit.viewer.payload_volume import add_volume
 
     prt, vol, obj = tet_room
     p = build_payload(prt, name="room.prt", probes=probes, compress=False, show_progress=False)
     add_volume(p, vol, obj, name="bunny.prt", start=LIT, scale=SCALE)
-    srv = make_server(p)
-    threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True).start()
-    yield f"http://127.0.0.1:{srv.server_address[1]}/", p
-    srv.shutdown()
-    srv.server_close()
+    with served(p) as url:
+        yield url, p
 
 
 def test_tetra_query_matches_the_python_volume(drive, tet_url, tet_room, page_errors):

@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from .conftest import served
+
 W, H = 200, 160
 #: Object scale (the bunny is ~10 units tall) and two centres: out in the courtyard under the open sky, and
 #: inside the house behind the window wall, under its roof.
@@ -44,19 +46,14 @@ def room(data_dir, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def volume_url(room, probes):
-    from prtkit.viewer import build_payload, make_server
+    from prtkit.viewer import build_payload
     from prtkit.viewer.payload_volume import add_volume
 
     prt, vol, obj, _ = room
     p = build_payload(prt, name="room.prt", probes=probes, compress=False, show_progress=False)
     add_volume(p, vol, obj, name="bunny.prt", start=LIT, scale=SCALE)
-    srv = make_server(p)
-    import threading
-
-    threading.Thread(target=srv.serve_forever, kwargs={"poll_interval": 0.1}, daemon=True).start()
-    yield f"http://127.0.0.1:{srv.server_address[1]}/", p
-    srv.shutdown()
-    srv.server_close()
+    with served(p) as url:
+        yield url, p
 
 
 def test_object_in_the_volume_matches_the_cpu_renderer_and_darkens_in_shadow(drive, volume_url, room, cpu_ref,
