@@ -22,6 +22,7 @@ beyond the face edge, so bilinear lookup never reads across faces).
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import NamedTuple
 
 import numba as nb
 import numpy as np
@@ -32,7 +33,7 @@ from ..sh.jit import legendre_tables, sh_row as _eval_sh_row
 from .zhfit import band_scale
 
 __all__ = ["prepare", "full_radiance", "shade_full", "shade_tables", "latlong_tables", "cube_tables", "basis_tables",
-           "table_radiance", "radiance", "analytic_bands", "pack_tables", "LANES"]
+           "table_radiance", "radiance", "analytic_bands", "pack_tables", "pack_zh", "TableZH", "LANES"]
 
 
 def _light(light, order: int) -> np.ndarray:
@@ -318,21 +319,78 @@ def _pack_kernel(rows, out):
                 out[t, ch * nb_ + l] = rows[t, l + 2, ch]
 
 
-@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True, error_model="numpy")
-def _table_kernel(axes, zh, tab, c0, V, cube, H, W, out):
-    """Eq. (8) from packed rows `tab` (texels, P) float32 (`pack_tables`) of a flattened lat-long (H x W) or
-    bordered cube (6 x H x H, W = H), bands 0-1 from c0 (3,), V (3, 3) (`analytic_bands`). Per block of samples:
-    the taps of all its lobes (vectorised, `_block_taps`), then per lobe four row loads and FMAs over the lanes
-    and the dot with z_l."""
-    n_s, N = axes.shape[0], axes.shape[1]
-    c = zh.shape[2]
-    order = zh.shape[3]
-    P = tab.shape[1]
+class TableZH(NamedTuple):
+    """ZH coefficients laid out as the table kernel reads them (`pack_zh`): light- and frame-independent, so
+    made once per model, like the texel rows once per light.
+
+    Attributes
+    ----------
+    z0 : (n, 3) float64
+        sum_k z_pk0 per channel: band 0 is the constant f_0, so the lobes' band-0 terms add up before shading.
+    z1 : (n, N, 3) float64
+        z_pk1 per channel (band 1, dotted with the lobe axis in closed form, kept float64 so that bands 0-1 stay
+        exact).
+    zt : (n, N, P) float32
+        Bands 2..order-1 per lobe in the lanes of `pack_tables` (lane ch (order - 2) + l - 2), zero-padded to P;
+        one lane-wise multiply of a lobe's bilinear row by its zt row is then the whole dot with z_l. Rows start on
+        64-byte boundaries. float32 holds the `.ldprt` file's half floats exactly.
+    order : int
+    """
+
+    z0: np.ndarray
+    z1: np.ndarray
+    zt: np.ndarray
+    order: int
+
+
+def _aligned(shape, dtype=np.float32) -> np.ndarray:
+    """An uninitialised C-contiguous array whose first element is on a 64-byte boundary."""
+    size = int(np.prod(shape))
+    itemsize = np.dtype(dtype).itemsize
+    buf = np.empty(size + 64 // itemsize, dtype)
+    off = (-buf.__array_interface__["data"][0] // itemsize) % (64 // itemsize)
+    return buf[off:off + size].reshape(shape)
+
+
+def pack_zh(zh) -> TableZH:
+    """`TableZH` of zh (n, N, c, order), c = 1 (grey, used for every channel) or 3, any float dtype.
+
+    Examples
+    --------
+    >>> zh = np.arange(2 * 3 * 6, dtype=np.float64).reshape(1, 2, 3, 6)      # 1 sample, 2 lobes, RGB, order 6
+    >>> z = pack_zh(zh)
+    >>> z.z0.tolist(), z.zt.shape, z.zt[0, 1, 4:8].tolist() == zh[0, 1, 1, 2:].tolist()
+    ([[18.0, 30.0, 42.0]], (1, 2, 16), True)
+    """
+    zh = np.asarray(zh)
+    if zh.ndim != 4 or zh.shape[2] not in (1, 3) or zh.shape[3] < 2:
+        raise PrtkitError(f"zh must have shape (n, N, 1 or 3, order >= 2), got {zh.shape}")
+    n, N, c, order = zh.shape
+    ch = np.arange(3) if c == 3 else np.zeros(3, int)
+    z0 = np.ascontiguousarray(zh[:, :, ch, 0].sum(axis=1, dtype=np.float64))
+    z1 = np.ascontiguousarray(zh[:, :, ch, 1], np.float64)
     nb_ = order - 2
+    P = max(LANES, -(-3 * nb_ // LANES) * LANES)
+    zt = _aligned((n, N, P))
+    zt[..., 3 * nb_:] = 0.0
+    zt[..., :3 * nb_] = zh[:, :, ch, 2:].reshape(n, N, 3 * nb_)
+    return TableZH(z0, z1, zt, order)
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True, error_model="numpy")
+def _table_kernel(axes, z0, z1, zt, nb_, tab, c0, V, cube, H, W, out):
+    """Eq. (8) from packed rows `tab` (texels, P) float32 (`pack_tables`) of a flattened lat-long (H x W) or
+    bordered cube (6 x H x H, W = H) and the packed coefficients z0, z1, zt (`TableZH`), bands 0-1 from c0 (3,),
+    V (3, 3) (`analytic_bands`), nb_ = order - 2 bands per channel in the lanes. Per block of samples: the taps of all its lobes (vectorised, `_block_taps`), then
+    per lobe four row loads, FMAs over the lanes and one lane-wise multiply-add by its zt row into the sample's
+    lane sums, which are added up per channel once per sample. Everything per lane is float32 (16 lanes, one
+    vector); bands 0-1 are float64."""
+    n_s, N = axes.shape[0], axes.shape[1]
+    P = tab.shape[1]
     chunk = 256
     for ci in nb.prange((n_s + chunk - 1) // chunk):
         p0, p1 = ci * chunk, min(n_s, (ci + 1) * chunk)
-        acc = np.empty(P, np.float32)
+        sacc = np.empty(P, np.float32)
         dirs = np.empty((3, (p1 - p0) * N), np.float32)        # the block's axes as float32 rows
         for p in range(p0, p1):
             for k in range(N):
@@ -342,32 +400,35 @@ def _table_kernel(axes, zh, tab, c0, V, cube, H, W, out):
         wt = np.empty((4, (p1 - p0) * N), np.float32)
         _block_taps(dirs, cube, H, W, idx, wt)
         for p in range(p0, p1):
-            r0 = 0.0
-            r1 = 0.0
-            r2 = 0.0
+            for i in range(P):
+                sacc[i] = 0.0
+            m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
             for k in range(N):
                 q = (p - p0) * N + k
                 a, b, cc, d = idx[0, q], idx[1, q], idx[2, q], idx[3, q]
                 fa, fb, fc, fd = wt[0, q], wt[1, q], wt[2, q], wt[3, q]
-                for i in range(P):                     # four row loads and FMAs, vectorised over the lanes
-                    acc[i] = fa * tab[a, i] + fb * tab[b, i] + fc * tab[cc, i] + fd * tab[d, i]
+                zr = zt[p, k]
+                for i in range(P):                     # four row loads, FMAs and the dot with z, over the lanes
+                    sacc[i] += zr[i] * (fa * tab[a, i] + fb * tab[b, i] + fc * tab[cc, i] + fd * tab[d, i])
                 x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
-                z0 = zh[p, k, 0]
-                z1 = zh[p, k, 1] if c == 3 else z0
-                z2 = zh[p, k, 2] if c == 3 else z0
-                s0 = z0[0] * c0[0] + z0[1] * (V[0, 0] * x + V[0, 1] * y + V[0, 2] * z)
-                s1 = z1[0] * c0[1] + z1[1] * (V[1, 0] * x + V[1, 1] * y + V[1, 2] * z)
-                s2 = z2[0] * c0[2] + z2[1] * (V[2, 0] * x + V[2, 1] * y + V[2, 2] * z)
-                for l in range(2, order):
-                    s0 += z0[l] * acc[l - 2]
-                    s1 += z1[l] * acc[nb_ + l - 2]
-                    s2 += z2[l] * acc[2 * nb_ + l - 2]
-                r0 += s0
-                r1 += s1
-                r2 += s2
-            out[p, 0] = r0
-            out[p, 1] = r1
-            out[p, 2] = r2
+                w0, w1, w2 = z1[p, k, 0], z1[p, k, 1], z1[p, k, 2]
+                m00 += w0 * x
+                m01 += w0 * y
+                m02 += w0 * z
+                m10 += w1 * x
+                m11 += w1 * y
+                m12 += w1 * z
+                m20 += w2 * x
+                m21 += w2 * y
+                m22 += w2 * z
+            out[p, 0] = z0[p, 0] * c0[0] + V[0, 0] * m00 + V[0, 1] * m01 + V[0, 2] * m02
+            out[p, 1] = z0[p, 1] * c0[1] + V[1, 0] * m10 + V[1, 1] * m11 + V[1, 2] * m12
+            out[p, 2] = z0[p, 2] * c0[2] + V[2, 0] * m20 + V[2, 1] * m21 + V[2, 2] * m22
+            for ch in range(3):
+                r = np.float32(0.0)
+                for l in range(nb_):
+                    r += sacc[ch * nb_ + l]
+                out[p, ch] += r
 
 
 @nb.njit(cache=True, boundscheck=False, error_model="numpy")
@@ -435,24 +496,30 @@ def table_radiance(model, tables: np.ndarray, light, frames=None) -> np.ndarray:
     `light` (the tables' light) gives bands 0 and 1, which are evaluated exactly (`analytic_bands`), and the
     explicit linears.
     """
-    axes, zh, lin = prepare(model, frames)
+    F = model.frames() if frames is None else frames
     L = _light(light, model.order)
-    return _finish(model, shade_tables(axes, zh, tables, L), lin, L)
+    return _finish(model, shade_tables(model.world_axes(F), pack_zh(model.zh), tables, L), model.world_linear(F), L)
 
 
 def shade_tables(axes, zh, tables, light) -> np.ndarray:
     """(n, 3) float64 lobe sum (8) from band tables: bands 0-1 in closed form from `light` (order**2, 3),
-    bands >= 2 by one bilinear lookup per lobe (four packed texel rows, `pack_tables`)."""
+    bands >= 2 by one bilinear lookup per lobe (four packed texel rows, `pack_tables`).
+
+    zh is (n, N, c, order) or, packed once ahead of many lights or poses, its `TableZH` (`pack_zh`); the packing
+    is light- and pose-independent, like that of the tables (done here per call)."""
     tab = np.asarray(tables)
     cube = tab.ndim == 5
-    order = zh.shape[3]
+    z = zh if isinstance(zh, TableZH) else pack_zh(zh)
+    order = z.order
     if tab.shape[-2] != order:
         raise PrtkitError(f"tables hold {tab.shape[-2]} bands, the model {order}")
+    if z.zt.shape[:2] != np.shape(axes)[:2]:
+        raise PrtkitError(f"zh holds {z.zt.shape[:2]} samples x lobes, the axes {np.shape(axes)[:2]}")
     c0, V = analytic_bands(_light(light, order))
     out = np.empty((len(axes), 3))
     H, W = (tab.shape[1], tab.shape[2]) if cube else (tab.shape[0], tab.shape[1])
-    _table_kernel(np.ascontiguousarray(axes, np.float64), np.ascontiguousarray(zh, np.float64),
-                  pack_tables(tab), c0, V, cube, H, W, out)
+    _table_kernel(np.ascontiguousarray(axes, np.float64), z.z0, z.z1, z.zt, order - 2, pack_tables(tab), c0, V,
+                  cube, H, W, out)
     return out
 
 
