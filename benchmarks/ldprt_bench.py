@@ -9,7 +9,7 @@ command of the issue's 2-minute target, CLI defaults: ridge 1e-3) and the same w
 load average before and after; part 3's table errors use the default model as the CLI wrote it (half floats).
 
 Part 4 times the shading kernels alone on one thread (random unit axes, as many as the demo's samples; the three
-kernels timed in turn, best of 15 rounds): the parallel timings of part 3 swing 2x with the machine's load, a
+kernels timed in turn, best of 15 rounds; order 6 with 1 and 3 lobes, order 8 with 3): the parallel timings of part 3 swing 2x with the machine's load, a
 single thread much less.
 
 --prt: the `prtkit demo` bake (prtkit-demo/demo.prt); without it the demo scene is baked here at 256 rays
@@ -106,19 +106,20 @@ def main():
 
     # 3. shading: full O(n^2) against light-specialised O(n) tables (kernels on prepared world axes; the frame
     #    and axis turning, common to both, is timed apart)
-    from prtkit.ldprt.evaluate import prepare, shade_full, shade_tables
+    from prtkit.ldprt.evaluate import pack_zh, prepare, shade_full, shade_tables
 
     for name, model in (("1 lobe", fit_ldprt(prt, FitSettings(lobes=1))), ("3 lobes", model3)):
         F = model.frames()
         t_prep, (axes, zh, _) = best_of(lambda: prepare(model, F))
+        zp = pack_zh(model.zh)                  # the tables' coefficients, once per model (light- and pose-free)
         shade_full(axes[:10], zh[:10], L)
         shade_tables(axes[:10], zh[:10], latlong_tables(L, model.order), L)
         shade_tables(axes[:10], zh[:10], cube_tables(L, model.order), L)
         t_full, ref = best_of(lambda: shade_full(axes, zh, L), 5)
         t_fill_ll, tab_ll = best_of(lambda: latlong_tables(L, model.order))
-        t_ll, r_ll = best_of(lambda: shade_tables(axes, zh, tab_ll, L), 5)
+        t_ll, r_ll = best_of(lambda: shade_tables(axes, zp, tab_ll, L), 5)
         t_fill_c, tab_c = best_of(lambda: cube_tables(L, model.order))
-        t_c, r_c = best_of(lambda: shade_tables(axes, zh, tab_c, L), 5)
+        t_c, r_c = best_of(lambda: shade_tables(axes, zp, tab_c, L), 5)
 
         def rel(r):
             return float(np.sqrt(((r - ref) ** 2).sum() / (ref ** 2).sum()))
@@ -214,27 +215,33 @@ def _quantised_lookup(axes, zh, tab, L, cube, H, W, bits, taps_kernel, analytic_
 
 
 def kernels_one_thread(n):
-    """4. full against table shading, the kernels alone on one thread, 1 and 3 lobes of random unit axes."""
+    """4. full against table shading, the kernels alone on one thread, 1 and 3 lobes of random unit axes at order 6,
+    and 3 lobes at order 8 (full evaluation grows as order^2 per lobe, the tables as order). Each path gets its
+    fastest input, made once outside the timed calls as a renderer makes it once per model: full evaluation the
+    float64 coefficients, the tables their lane-packed float32 `pack_zh` (and the light's tables; the texel rows
+    are packed inside the timed call)."""
     import numba
 
-    from prtkit.ldprt.evaluate import shade_full, shade_tables
+    from prtkit.ldprt.evaluate import pack_zh, shade_full, shade_tables
 
-    L = project_probe(load_probe(bundled_probe("uffizi")), 6)
-    tl, tc = latlong_tables(L, 6), cube_tables(L, 6)
     rng = np.random.default_rng(0)
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
-        for N in (1, 3):
+        for order, N in ((6, 1), (6, 3), (8, 3)):
+            L = project_probe(load_probe(bundled_probe("uffizi")), order)
+            tl, tc = latlong_tables(L, order), cube_tables(L, order)
             ax = rng.normal(size=(n, N, 3))
             ax /= np.linalg.norm(ax, axis=-1, keepdims=True)
-            zh = rng.normal(size=(n, N, 3, 6)) * 0.1
+            zh = rng.normal(size=(n, N, 3, order)) * 0.1
+            zp = pack_zh(zh)
             for tab in (None, tl, tc):
                 (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab, L))
-            t_full, t_ll, t_c = best_interleaved([lambda: shade_full(ax, zh, L), lambda: shade_tables(ax, zh, tl, L),
-                                                  lambda: shade_tables(ax, zh, tc, L)], 15)
-            print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order 6: full {t_full * 1e3:.2f} ms; lat-long "
-                  f"{t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms ({t_full / t_c:.1f}x)")
+            t_full, t_ll, t_c = best_interleaved([lambda: shade_full(ax, zh, L), lambda: shade_tables(ax, zp, tl, L),
+                                                  lambda: shade_tables(ax, zp, tc, L)], 15)
+            print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order {order}: full {t_full * 1e3:.2f} ms; "
+                  f"lat-long {t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms "
+                  f"({t_full / t_c:.1f}x); load average {os.getloadavg()[0]:.1f}")
     finally:
         numba.set_num_threads(threads)
 

@@ -366,50 +366,72 @@ def pack_zh(zh) -> TableZH:
     if zh.ndim != 4 or zh.shape[2] not in (1, 3) or zh.shape[3] < 2:
         raise PrtkitError(f"zh must have shape (n, N, 1 or 3, order >= 2), got {zh.shape}")
     n, N, c, order = zh.shape
-    ch = np.arange(3) if c == 3 else np.zeros(3, int)
-    z0 = np.ascontiguousarray(zh[:, :, ch, 0].sum(axis=1, dtype=np.float64))
-    z1 = np.ascontiguousarray(zh[:, :, ch, 1], np.float64)
-    nb_ = order - 2
-    P = max(LANES, -(-3 * nb_ // LANES) * LANES)
-    zt = _aligned((n, N, P))
-    zt[..., 3 * nb_:] = 0.0
-    zt[..., :3 * nb_] = zh[:, :, ch, 2:].reshape(n, N, 3 * nb_)
+    P = max(LANES, -(-3 * (order - 2) // LANES) * LANES)
+    z0, z1, zt = np.empty((n, 3)), np.empty((n, N, 3)), _aligned((n, N, P))
+    _pack_zh_kernel(np.ascontiguousarray(zh), z0, z1, zt)
     return TableZH(z0, z1, zt, order)
+
+
+@nb.njit(cache=True, parallel=True, boundscheck=False)
+def _pack_zh_kernel(zh, z0, z1, zt):
+    n, N, c, order = zh.shape
+    nb_ = order - 2
+    for p in nb.prange(n):
+        for ch in range(3):
+            cz = ch if c == 3 else 0
+            s = 0.0
+            for k in range(N):
+                s += zh[p, k, cz, 0]
+                z1[p, k, ch] = zh[p, k, cz, 1]
+                for l in range(nb_):
+                    zt[p, k, ch * nb_ + l] = zh[p, k, cz, l + 2]
+            z0[p, ch] = s
+        for k in range(N):
+            for i in range(3 * nb_, zt.shape[2]):
+                zt[p, k, i] = 0.0
 
 
 @nb.njit(cache=True, parallel=True, boundscheck=False, fastmath=True, error_model="numpy")
 def _table_kernel(axes, z0, z1, zt, nb_, tab, c0, V, cube, H, W, out):
     """Eq. (8) from packed rows `tab` (texels, P) float32 (`pack_tables`) of a flattened lat-long (H x W) or
     bordered cube (6 x H x H, W = H) and the packed coefficients z0, z1, zt (`TableZH`), bands 0-1 from c0 (3,),
-    V (3, 3) (`analytic_bands`), nb_ = order - 2 bands per channel in the lanes. Per block of samples: the taps of all its lobes (vectorised, `_block_taps`), then
-    per lobe four row loads, FMAs over the lanes and one lane-wise multiply-add by its zt row into the sample's
-    lane sums, which are added up per channel once per sample. Everything per lane is float32 (16 lanes, one
-    vector); bands 0-1 are float64."""
+    V (3, 3) (`analytic_bands`), nb_ = order - 2 bands per channel in the lanes. Per block of samples: the taps of
+    all its lobes (vectorised, `_block_taps`), then per lobe one loop over the lanes: four row loads and FMAs, the
+    product with the lobe's zt row, and three sums of it, each over one channel's lanes (weighted by 0/1 lane
+    masks). The loop stores nothing, so LLVM vectorises it without the run-time overlap checks it puts in front of
+    a loop that accumulates into an array (those checks, per lobe, cost more than the lookups: 3.8 against 2.9 ms
+    for 3 lobes on 40,172 samples, one thread), and the texel indices are unsigned, which spares the
+    negative-index wrap-around of every row lookup (2.6 against 3.1 ms). Lanes are float32, bands 0-1 float64."""
     n_s, N = axes.shape[0], axes.shape[1]
     P = tab.shape[1]
     chunk = 256
     for ci in nb.prange((n_s + chunk - 1) // chunk):
         p0, p1 = ci * chunk, min(n_s, (ci + 1) * chunk)
-        sacc = np.empty(P, np.float32)
+        msk = np.zeros((3, P), np.float32)                 # lane masks of the three channels
+        for ch in range(3):
+            for l in range(nb_):
+                msk[ch, ch * nb_ + l] = 1.0
         dirs = np.empty((3, (p1 - p0) * N), np.float32)        # the block's axes as float32 rows
         for p in range(p0, p1):
             for k in range(N):
                 for e in range(3):
                     dirs[e, (p - p0) * N + k] = axes[p, k, e]
-        idx = np.empty((4, (p1 - p0) * N), np.int32)
+        idx = np.empty((4, (p1 - p0) * N), np.uint32)     # unsigned: no negative-index wrap per lookup
         wt = np.empty((4, (p1 - p0) * N), np.float32)
         _block_taps(dirs, cube, H, W, idx, wt)
         for p in range(p0, p1):
-            for i in range(P):
-                sacc[i] = 0.0
-            m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+            m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0     # sum_k z_pk1 a_pk per channel
+            r0 = r1 = r2 = np.float32(0.0)
             for k in range(N):
                 q = (p - p0) * N + k
                 a, b, cc, d = idx[0, q], idx[1, q], idx[2, q], idx[3, q]
                 fa, fb, fc, fd = wt[0, q], wt[1, q], wt[2, q], wt[3, q]
-                zr = zt[p, k]
-                for i in range(P):                     # four row loads, FMAs and the dot with z, over the lanes
-                    sacc[i] += zr[i] * (fa * tab[a, i] + fb * tab[b, i] + fc * tab[cc, i] + fd * tab[d, i])
+                zr, ta, tb, tc, td = zt[p, k], tab[a], tab[b], tab[cc], tab[d]
+                for i in range(P):                     # vectorised over the lanes; reductions only, no stores
+                    v = zr[i] * (fa * ta[i] + fb * tb[i] + fc * tc[i] + fd * td[i])
+                    r0 += v * msk[0, i]
+                    r1 += v * msk[1, i]
+                    r2 += v * msk[2, i]
                 x, y, z = axes[p, k, 0], axes[p, k, 1], axes[p, k, 2]
                 w0, w1, w2 = z1[p, k, 0], z1[p, k, 1], z1[p, k, 2]
                 m00 += w0 * x
@@ -421,14 +443,10 @@ def _table_kernel(axes, z0, z1, zt, nb_, tab, c0, V, cube, H, W, out):
                 m20 += w2 * x
                 m21 += w2 * y
                 m22 += w2 * z
-            out[p, 0] = z0[p, 0] * c0[0] + V[0, 0] * m00 + V[0, 1] * m01 + V[0, 2] * m02
-            out[p, 1] = z0[p, 1] * c0[1] + V[1, 0] * m10 + V[1, 1] * m11 + V[1, 2] * m12
-            out[p, 2] = z0[p, 2] * c0[2] + V[2, 0] * m20 + V[2, 1] * m21 + V[2, 2] * m22
-            for ch in range(3):
-                r = np.float32(0.0)
-                for l in range(nb_):
-                    r += sacc[ch * nb_ + l]
-                out[p, ch] += r
+            # bands 0-1 (closed form, float64) plus the table bands
+            out[p, 0] = z0[p, 0] * c0[0] + V[0, 0] * m00 + V[0, 1] * m01 + V[0, 2] * m02 + r0
+            out[p, 1] = z0[p, 1] * c0[1] + V[1, 0] * m10 + V[1, 1] * m11 + V[1, 2] * m12 + r1
+            out[p, 2] = z0[p, 2] * c0[2] + V[2, 0] * m20 + V[2, 1] * m21 + V[2, 2] * m22 + r2
 
 
 @nb.njit(cache=True, boundscheck=False, error_model="numpy")
