@@ -368,7 +368,9 @@ def pack_zh(zh) -> TableZH:
     n, N, c, order = zh.shape
     P = max(LANES, -(-3 * (order - 2) // LANES) * LANES)
     z0, z1, zt = np.empty((n, 3)), np.empty((n, N, 3)), _aligned((n, N, P))
-    _pack_zh_kernel(np.ascontiguousarray(zh), z0, z1, zt)
+    # numba has no float16: the file's half floats widen to float32 exactly
+    dtype = zh.dtype if zh.dtype in (np.float32, np.float64) else np.float32
+    _pack_zh_kernel(np.ascontiguousarray(zh, dtype), z0, z1, zt)
     return TableZH(z0, z1, zt, order)
 
 
