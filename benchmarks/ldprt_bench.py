@@ -237,8 +237,12 @@ def kernels_one_thread(n):
             zp = pack_zh(zh)
             for tab in (None, tl, tc):
                 (shade_full(ax[:5], zh[:5], L) if tab is None else shade_tables(ax[:5], zh[:5], tab, L))
-            t_full, t_ll, t_c = best_interleaved([lambda: shade_full(ax, zh, L), lambda: shade_tables(ax, zp, tl, L),
-                                                  lambda: shade_tables(ax, zp, tc, L)], 15)
+            # full evaluation runs before each table kernel, so that both find the caches as full evaluation left
+            # them (its 17 MB evict the tables' inputs); one table kernel right after the other ran up to 1.35x faster
+            full = lambda: shade_full(ax, zh, L)                                   # noqa: E731
+            t_f1, t_ll, t_f2, t_c = best_interleaved([full, lambda: shade_tables(ax, zp, tl, L), full,
+                                                      lambda: shade_tables(ax, zp, tc, L)], 15)
+            t_full = min(t_f1, t_f2)
             print(f"4. kernels, one thread, {N} lobe(s), {n} samples, order {order}: full {t_full * 1e3:.2f} ms; "
                   f"lat-long {t_ll * 1e3:.2f} ms ({t_full / t_ll:.1f}x faster); cube {t_c * 1e3:.2f} ms "
                   f"({t_full / t_c:.1f}x); load average {os.getloadavg()[0]:.1f}")
