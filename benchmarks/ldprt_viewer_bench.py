@@ -8,7 +8,7 @@ through its bend, RGB, order 6, 3 lobes with random axes and coefficients (the s
 values). The canvas is small (160 x 120) so that the vertex shader, where the lobes are shaded, dominates the
 frame. Baseline in the same page: the same frame with the mesh hidden (what the frame costs without LDPRT).
 
-Run: .venv/bin/python benchmarks/ldprt_viewer_bench.py [--subdivisions 7] [--lobes 3] [--frames 20]
+Run: .venv/bin/python benchmarks/ldprt_viewer_bench.py [--subdivisions 7] [--lobes 3] [--frames 20] [--per-lobe]
      .venv/bin/python benchmarks/ldprt_viewer_bench.py --picture docs/gallery/ldprt_viewer_fox.png
 (needs node, chromium and viewer/node_modules: make browser-deps). --picture instead writes the gallery picture:
 the page playing the Fox (tests/data/scenes/Fox.glb; shadowed bake, 256 rays, 3 lobes) at Walk 0.5 s, beside
@@ -95,21 +95,44 @@ def main() -> None:
     ap.add_argument("--lobes", type=int, default=3)
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--picture", default=None)
+    ap.add_argument("--per-lobe", action="store_true",
+                    help="time 1-lobe and 3-lobe models and print the cost of one lobe per path (shared costs cancel)")
     args = ap.parse_args()
     if args.picture:
         return picture(Path(args.picture))
+    if args.per_lobe:
+        return per_lobe(args)
+    model = dense_model(args.subdivisions, args.lobes)
+    best, res, wall = measure(model, args.frames)
+    keys = list(best)
+    load = os.getloadavg()[0]
+    print(f"LDPRT viewer benchmark: {len(model.mesh_vertices):,} vertices, RGB, order 6, {args.lobes} lobes, "
+          f"skinned (2 joints), canvas 160x120; {res['renderer']}; OES_texture_float_linear "
+          f"{'yes' if res['floatLinear'] else 'no (hardware filtering not measured)'}; load average {load:.1f}; "
+          f"page run {wall:.0f} s")
+    print(f"  frame (synced, best of 2 x {args.frames}): " + ", ".join(f"{k} {best[k]:.1f} ms" for k in keys[:-1])
+          + f"; mesh hidden {best['empty']:.1f} ms")
+    e = best["empty"]
+    for k in keys[1:-1]:
+        print(f"  full / {k}: whole frame {best['full'] / best[k]:.2f}x, LDPRT mesh pass "
+              f"{(best['full'] - e) / max(best[k] - e, 1e-9):.2f}x")
+    print(f"  table fill per light change (CPU, in the page): lat-long {res['fills']['latlong']:.2f} ms, "
+          f"cube {res['fills']['cube']:.2f} ms")
+
+
+def measure(model, frames: int):
+    """Best frame time (ms) per evaluation path of `model` in one page, the page's raw results, the wall time."""
     from prtkit.viewer import make_server
     from prtkit.viewer.payload_ldprt import build_ldprt_payload
     from prtkit.viewer.probes import probe_from_file
 
-    model = dense_model(args.subdivisions, args.lobes)
     probe = probe_from_file(DATA / "probes" / "uffizi_latlong_256x128.hdr", 6, "uffizi", "uffizi")
     payload = build_ldprt_payload(model, name="sphere.ldprt", probes=[probe])
     srv = make_server(payload)
     threading.Thread(target=srv.serve_forever, daemon=True).start()
     url = f"http://127.0.0.1:{srv.server_address[1]}/?exposure=0"
     spec = {"url": url, "width": 160, "height": 120, "timeoutMs": 590000,
-            "steps": [{"eval": BENCH_JS.replace("FRAMES", str(args.frames))}]}
+            "steps": [{"eval": BENCH_JS.replace("FRAMES", str(frames))}]}
     with tempfile.TemporaryDirectory() as tmp:
         sp, op = Path(tmp) / "spec.json", Path(tmp) / "out.json"
         sp.write_text(json.dumps(spec))
@@ -125,20 +148,27 @@ def main() -> None:
         raise SystemExit(res["evalError"])
     keys = [k for k in ("full", "latlong-hardware", "cube-hardware", "latlong-manual", "cube-manual", "empty")
             if k in res]
-    best = {k: min(res[k]) for k in keys}
-    load = os.getloadavg()[0]
-    print(f"LDPRT viewer benchmark: {len(model.mesh_vertices):,} vertices, RGB, order 6, {args.lobes} lobes, "
-          f"skinned (2 joints), canvas 160x120; {res['renderer']}; OES_texture_float_linear "
-          f"{'yes' if res['floatLinear'] else 'no (hardware filtering not measured)'}; load average {load:.1f}; "
-          f"page run {wall:.0f} s")
-    print(f"  frame (synced, best of 2 x {args.frames}): " + ", ".join(f"{k} {best[k]:.1f} ms" for k in keys[:-1])
-          + f"; mesh hidden {best['empty']:.1f} ms")
-    e = best["empty"]
-    for k in keys[1:-1]:
-        print(f"  full / {k}: whole frame {best['full'] / best[k]:.2f}x, LDPRT mesh pass "
-              f"{(best['full'] - e) / max(best[k] - e, 1e-9):.2f}x")
-    print(f"  table fill per light change (CPU, in the page): lat-long {res['fills']['latlong']:.2f} ms, "
-          f"cube {res['fills']['cube']:.2f} ms")
+    return {k: min(res[k]) for k in keys}, res, wall
+
+
+def per_lobe(args) -> None:
+    """The cost of shading one lobe: frames of a 3-lobe and a 1-lobe model on the same mesh, subtracted. What the
+    two share (skinning, the frame, rasterisation) cancels, so the ratio is that of the evaluations themselves
+    (per lobe: fetch its axis and ZH, turn the axis, then the full SH basis against bands 0-1 in closed form and
+    one lookup per band from 2), the figure the CPU kernels are compared on."""
+    m1 = dense_model(args.subdivisions, 1)
+    b1, res, w1 = measure(m1, args.frames)
+    b3, _, w3 = measure(dense_model(args.subdivisions, 3), args.frames)
+    print(f"LDPRT viewer, per-lobe cost: {res['renderer']}; {len(m1.mesh_vertices):,} vertices, RGB, "
+          f"order 6; load average {os.getloadavg()[0]:.1f}; page runs {w1:.0f} + {w3:.0f} s")
+    for k in b1:
+        if k != "empty":
+            print(f"  {k}: 1 lobe {b1[k]:.1f} ms, 3 lobes {b3[k]:.1f} ms, per lobe {(b3[k] - b1[k]) / 2:.1f} ms")
+    d_full = b3["full"] - b1["full"]
+    for k in b1:
+        if k not in ("full", "empty"):
+            print(f"  full / {k}, per lobe: {d_full / max(b3[k] - b1[k], 1e-9):.2f}x "
+                  f"(whole 3-lobe frame {b3['full'] / b3[k]:.2f}x)")
 
 
 def picture(out: Path) -> None:
