@@ -68,8 +68,7 @@ def _query_tets(lay) -> np.ndarray:
     """(t, 4) uint32: the tetrahedra `TetLayout.corners` looks points up in (the Delaunay tetrahedralisation of
     the probes as they are now, which a loaded layout rebuilds; relocated probes can change it), so the page's
     query picks the same tetrahedron as the Python one."""
-    lay.corners(lay.box[:1])
-    return np.asarray(lay._tri.simplices, np.uint32)
+    return lay.query_tets().astype(np.uint32)
 
 
 def add_volume(payload: Payload, volume, obj, name: str = "object", start=None, scale: float = 1.0,

@@ -67,14 +67,25 @@ class TetLayout:
     def positions(self) -> np.ndarray:
         return self.points
 
-    def corners(self, points) -> tuple[np.ndarray, np.ndarray]:
-        """(q, 4) int64 probe indices and (q, 4) float64 barycentric weights of the tetrahedron holding each
-        point (clamped onto the box first)."""
+    def _delaunay(self):
+        """The tetrahedralisation queries use: of the probes as they are now (a loaded layout rebuilds it once;
+        relocated probes can make it differ from the stored `tets`)."""
         tri = getattr(self, "_tri", None)
         if tri is None:
             from scipy.spatial import Delaunay
 
             tri = self._tri = Delaunay(self.points)
+        return tri
+
+    def query_tets(self) -> np.ndarray:
+        """(t, 4) int32 probe indices of the tetrahedra `corners` looks points up in (what a runtime that must pick
+        the same tetrahedron, such as the viewer's, needs)."""
+        return self._delaunay().simplices.astype(np.int32)
+
+    def corners(self, points) -> tuple[np.ndarray, np.ndarray]:
+        """(q, 4) int64 probe indices and (q, 4) float64 barycentric weights of the tetrahedron holding each
+        point (clamped onto the box first)."""
+        tri = self._delaunay()
         q = np.clip(np.asarray(points, np.float64).reshape(-1, 3), self.box[0], self.box[1])
         s = tri.find_simplex(q, tol=1e-9)
         miss = s < 0
