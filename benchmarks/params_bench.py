@@ -5,6 +5,11 @@ the gradient check; and the translucency models against a fresh slab simulation.
 
     .venv/bin/python benchmarks/params_bench.py [--rays 512] [--amplitudes 64] [--phases 255] [--texture 32]
         [--cache sims.npz] [--save wrinkles.prtp] [--skip-translucency] [--skip-wrinkles]
+        [--wedges [--wedge-photons 2000000]]
+
+--wedges adds the one-parameter model against simulated wedges (params/wedge.py): the slab's T(mu_i = 1, t(x))
+at the local thickness against the wedge's binned front exit, for back-face tilts 0 (the noise floor), 5, 15, 30
+degrees.
 
 Errors are relative RMS of the transfer vectors (and of the exit radiance under the Uffizi probe turned into the
 wrinkle frame); times are wall-clock on this machine, printed with the load average.
@@ -94,6 +99,38 @@ def bench_wrinkles(args):
           f"as float16 = 4 (the texture, {tex.linear.size + tex.lobes.size} numbers, is shared)")
 
 
+def bench_wedges(args):
+    from prtkit.params.wedge import local_slab_prediction, simulate_wedge
+
+    tau0, t_far, lo, hi = 2.0, 8.0, 0.5, 4.0
+    print(f"wedges: tau0 {tau0}, lit and bounded from the apex to t = {t_far} (open end), bins of 0.25 in t, "
+          f"{args.wedge_photons} photons; relative error of T_slab(t(x)) against the wedge's front exit over "
+          f"bins with {lo} <= t <= {hi} (optical depth; beam along -z)")
+    print(f"  {'alpha':>5s} {'beta':>5s}  {'rel.RMS':>7s} {'mean':>7s} {'min':>7s} {'max':>7s}   "
+          f"{'T1 rel.RMS':>10s}  (T1: single scattering against the analytic slab T_1)")
+    from prtkit.params.slab import single_scattering
+
+    for alpha in args.wedge_albedos:
+        for beta in (0.0, 5.0, 15.0, 30.0):
+            t0 = time.perf_counter()
+            tb = np.tan(np.radians(beta))
+            if beta == 0:
+                x_range, bins = (-60.0, 60.0), 60      # a slab: the bins are just repeated samples of t = tau0
+            else:
+                x_range, bins = (-tau0 / tb, (t_far - tau0) / tb), int(t_far / 0.25)
+            r = simulate_wedge(tau0, beta, alpha, x_range, bins, args.wedge_photons, seed=11)
+            sel = (r.thickness >= lo) & (r.thickness <= hi)
+            if beta == 0:
+                sel = np.abs(r.centres) < 30
+            model = local_slab_prediction(r, alpha, photons=40_000 if beta else 200_000)
+            e = r.T[sel] / model[sel] - 1.0
+            T1 = np.array([single_scattering([1.0], t, alpha)[0][0] for t in r.thickness])
+            e1 = r.T1[sel] / T1[sel] - 1.0
+            print(f"  {alpha:5.2f} {beta:5.0f}  {np.sqrt(np.mean(e ** 2)):7.4f} {e.mean():+7.4f} {e.min():+7.4f} "
+                  f"{e.max():+7.4f}   {np.sqrt(np.mean(e1 ** 2)):10.4f}  ({time.perf_counter() - t0:.1f} s, "
+                  f"ends {r.ends:.3f}, back {r.back:.3f})")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rays", type=int, default=512)
@@ -105,6 +142,9 @@ def main():
     ap.add_argument("--skip-translucency", action="store_true")
     ap.add_argument("--skip-wrinkles", action="store_true", help="only the translucency models")
     ap.add_argument("--save", type=Path, default=None, help="write the fitted texture (.prtp)")
+    ap.add_argument("--wedges", action="store_true", help="also the one-parameter model against wedges")
+    ap.add_argument("--wedge-photons", type=int, default=2_000_000)
+    ap.add_argument("--wedge-albedos", type=float, nargs="+", default=[0.99, 0.9])
     args = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores")
     if not args.skip_wrinkles:
@@ -125,6 +165,8 @@ def main():
         for k, (e, per) in r.items():
             print(f"  {k:32s} {e:.4f}  (per thickness {per.min():.3f}..{per.max():.3f})")
         print(f"  ad-hoc / fitted: {r['ad-hoc'][0] / r['fitted'][0]:.1f}x")
+    if args.wedges:
+        bench_wedges(args)
 
 
 if __name__ == "__main__":
