@@ -167,9 +167,12 @@ def simulate_wedge(tau0: float, beta_deg: float, alpha: float, x_range=(-10.0, 1
 
     Examples
     --------
-    >>> r = simulate_wedge(1.0, 10.0, 0.0, photons=1000)   # no scattering: all of it is the ballistic beam
-    >>> float(r.T.sum()), round(r.ballistic + r.front + r.back + r.ends, 12)
-    (0.0, 1.0)
+    >>> r = simulate_wedge(1.0, 10.0, 0.0, photons=20000)  # black medium: nothing but the ballistic beam leaves
+    >>> float(r.T.sum()), r.front + r.back + r.ends
+    (0.0, 0.0)
+    >>> t1 = 1.0 + 10.0 * np.tan(np.radians(10.0))          # from the apex (t = 0) to x = 10: mean of e^(-t)
+    >>> abs(r.ballistic - (1 - np.exp(-t1)) / t1) < 0.01
+    True
     """
     if not (np.isfinite(tau0) and tau0 > 0):
         raise PrtkitError(f"optical thickness tau0 must be positive, got {tau0}")
