@@ -171,7 +171,7 @@ def simulate_wedge(tau0: float, beta_deg: float, alpha: float, x_range=(-10.0, 1
     >>> float(r.T.sum()), r.front + r.back + r.ends
     (0.0, 0.0)
     >>> t1 = 1.0 + 10.0 * np.tan(np.radians(10.0))          # from the apex (t = 0) to x = 10: mean of e^(-t)
-    >>> abs(r.ballistic - (1 - np.exp(-t1)) / t1) < 0.01
+    >>> bool(abs(r.ballistic - (1 - np.exp(-t1)) / t1) < 0.01)
     True
     """
     if not (np.isfinite(tau0) and tau0 > 0):
