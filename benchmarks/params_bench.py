@@ -129,6 +129,10 @@ def bench_wedges(args):
             print(f"  {alpha:5.2f} {beta:5.0f}  {np.sqrt(np.mean(e ** 2)):7.4f} {e.mean():+7.4f} {e.min():+7.4f} "
                   f"{e.max():+7.4f}   {np.sqrt(np.mean(e1 ** 2)):10.4f}  ({time.perf_counter() - t0:.1f} s, "
                   f"ends {r.ends:.3f}, back {r.back:.3f})")
+            if beta == 30.0:                           # where the error lies: thin side against thick
+                near = [int(np.argmin(np.abs(r.thickness - t))) for t in (0.375, 1.125, 2.125, 3.875)]
+                print("        by t: " + ", ".join(f"t {r.thickness[i]:.2f} {r.T[i] / model[i] - 1:+.3f}"
+                                               for i in near))
 
 
 def main():
